@@ -1,1 +1,2 @@
-"""Placeholder until its issue lands."""
+"""The cooperative intersection on SUMO: junction geometry, scenarios, the simulation session,
+controllers, metrics and the ``traffic`` command line (DESIGN.md section 6)."""
