@@ -1,0 +1,339 @@
+"""Interval arithmetic and forward/backward propagation over the lowered DAG (6.5.3).
+
+Every node of the cone of the asserted atoms holds an interval ``[lo, hi]``. The upward pass
+evaluates each node's interval from its children's; the asserted literals then bound their atom
+roots; the downward pass projects each node's interval back onto its children (``x = out - y`` for
+sums, ``x in +-sqrt(out)`` for squares, ...). Passes alternate until the summed relative narrowing
+of the variables falls below a threshold (the dissertation notes two rounds usually suffice).
+
+Arithmetic is outward-correct: every computed bound is widened by ulps with ``np.nextafter``
+(two for transcendental functions, whose library results may be off by one), ``sin`` and ``cos``
+take their extrema where the interval contains ``pi/2 + k pi``, and operations that cannot narrow
+safely (projections through ``sin``/``cos``/``tan``, through a product whose other factor
+contains 0) leave the child unchanged. So an empty interval proves that the asserted literals
+have no common solution in the domain box: a *safe* conclusion for the SAT core (8.2).
+Operations are grouped by level and operator like the compiled kernels, one numpy call per group.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .compiled import Program
+
+_INF = np.inf
+_TWO_PI = 2.0 * np.pi
+
+
+def _down(x: np.ndarray, ulps: int = 1) -> np.ndarray:
+    for _ in range(ulps):
+        x = np.nextafter(x, -_INF)
+    return x
+
+
+def _up(x: np.ndarray, ulps: int = 1) -> np.ndarray:
+    for _ in range(ulps):
+        x = np.nextafter(x, _INF)
+    return x
+
+
+def _contains_point(lo: np.ndarray, hi: np.ndarray, t0: float, period: float) -> np.ndarray:
+    """Whether ``[lo, hi]`` contains some ``t0 + k * period`` (conservatively true when huge)."""
+    k = np.ceil((lo - t0) / period)
+    return ((t0 + k * period) <= hi) | (np.abs(lo) > 1e15) | (np.abs(hi) > 1e15) | ((hi - lo) >= period)
+
+
+def _periodic(lo: np.ndarray, hi: np.ndarray, fn, t_max: float, t_min: float) -> tuple[np.ndarray, np.ndarray]:
+    """Range of sin or cos over ``[lo, hi]`` using its maxima at ``t_max + 2k pi``, minima at ``t_min``."""
+    a, b = fn(lo), fn(hi)
+    out_lo = np.where(_contains_point(lo, hi, t_min, _TWO_PI), -1.0, _down(np.minimum(a, b), 2))
+    out_hi = np.where(_contains_point(lo, hi, t_max, _TWO_PI), 1.0, _up(np.maximum(a, b), 2))
+    return np.maximum(out_lo, -1.0), np.minimum(out_hi, 1.0)
+
+
+def _mul(al, ah, bl, bh) -> tuple[np.ndarray, np.ndarray]:
+    with np.errstate(invalid="ignore"):
+        p = np.stack([al * bl, al * bh, ah * bl, ah * bh])
+    p = np.where(np.isnan(p), 0.0, p)  # 0 * inf contributes 0
+    return _down(p.min(axis=0)), _up(p.max(axis=0))
+
+
+def _div(al, ah, bl, bh) -> tuple[np.ndarray, np.ndarray]:
+    """``a / b``; the whole line when ``b`` contains 0."""
+    zero = (bl <= 0.0) & (bh >= 0.0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        rl, rh = _mul(al, ah, _down(1.0 / bh), _up(1.0 / bl))
+    return np.where(zero, -_INF, rl), np.where(zero, _INF, rh)
+
+
+def _even_inverse(ol, oh, xl, xh, root) -> tuple[np.ndarray, np.ndarray]:
+    """Project ``out = f(x)`` for an even function with inverse ``root`` on ``[0, inf)``."""
+    with np.errstate(invalid="ignore"):
+        r_hi = _up(root(np.maximum(oh, 0.0)))
+        r_lo = _down(root(np.maximum(ol, 0.0)))
+    # x lies in [-r_hi, -r_lo] or in [r_lo, r_hi]: intersect each part with x, take the hull
+    pl, ph = np.maximum(xl, r_lo), np.minimum(xh, r_hi)
+    nl, nh = np.maximum(xl, -r_hi), np.minimum(xh, -r_lo)
+    p_ok, n_ok = pl <= ph, nl <= nh
+    lo = np.where(n_ok, nl, np.where(p_ok, pl, _INF))
+    hi = np.where(p_ok, ph, np.where(n_ok, nh, -_INF))
+    return lo, hi
+
+
+@dataclass(frozen=True)
+class _Group:
+    kind: str
+    nodes: np.ndarray
+    args: tuple[np.ndarray, ...]  # child node ids per argument position (lin: flattened)
+    coefs: np.ndarray | None = None
+    offsets: np.ndarray | None = None
+    starts: np.ndarray | None = None
+    owner: np.ndarray | None = None
+    param: np.ndarray | None = None
+
+
+class IntervalPropagator:
+    """Interval propagation for sets of asserted atom roots of one :class:`Program`."""
+
+    def __init__(self, program: Program, max_rounds: int = 8, threshold: float = 1e-3) -> None:
+        self.program = program
+        self.max_rounds = max_rounds
+        self.threshold = threshold
+        self._plans: dict[tuple[int, ...], list[_Group]] = {}
+
+    def _plan(self, roots: tuple[int, ...]) -> list[_Group]:
+        plan = self._plans.get(roots)
+        if plan is not None:
+            return plan
+        nodes = self.program.nodes
+        cone: set[int] = set()
+        stack = list(roots)
+        while stack:
+            n = stack.pop()
+            if n not in cone:
+                cone.add(n)
+                stack.extend(nodes[n].args)
+        inner = sorted((n for n in cone if nodes[n].kind not in ("var", "const")),
+                       key=lambda n: (nodes[n].level, nodes[n].kind, n))
+        plan = []
+        i = 0
+        while i < len(inner):
+            j = i
+            key = (nodes[inner[i]].level, nodes[inner[i]].kind)
+            while j < len(inner) and (nodes[inner[j]].level, nodes[inner[j]].kind) == key:
+                j += 1
+            members = inner[i:j]
+            kind = key[1]
+            ids = np.array(members, dtype=np.intp)
+            if kind == "lin":
+                sizes = [len(nodes[n].args) for n in members]
+                plan.append(_Group(
+                    kind, ids, (np.array([a for n in members for a in nodes[n].args], dtype=np.intp),),
+                    coefs=np.array([c for n in members for c in nodes[n].param[0]], dtype=float),  # type: ignore[index]
+                    offsets=np.array([nodes[n].param[1] for n in members], dtype=float),  # type: ignore[index]
+                    starts=np.cumsum([0] + sizes[:-1]).astype(np.intp),
+                    owner=np.repeat(np.arange(len(members)), sizes)))
+            else:
+                arity = len(nodes[members[0]].args)
+                args = tuple(np.array([nodes[n].args[k] for n in members], dtype=np.intp) for k in range(arity))
+                param = np.array([nodes[n].param for n in members], dtype=float) if kind == "powc" else None
+                plan.append(_Group(kind, ids, args, param=param))
+            i = j
+        self._plans[roots] = plan
+        return plan
+
+    def initial(self, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Node intervals for variable boxes ``lo``/``hi``: constants exact, the rest unbounded."""
+        n = len(self.program.nodes)
+        L, H = np.full(n, -_INF), np.full(n, _INF)
+        L[: len(lo)], H[: len(hi)] = lo, hi
+        for i, nd in enumerate(self.program.nodes):
+            if nd.kind == "const":
+                L[i] = H[i] = nd.param  # type: ignore[assignment]
+        return L, H
+
+    def ranges(self, var_lo: np.ndarray, var_hi: np.ndarray, roots: list[int]) -> tuple[np.ndarray, np.ndarray]:
+        """One upward pass: the interval of every node of the roots' cone over the box."""
+        L, H = self.initial(var_lo, var_hi)
+        with np.errstate(all="ignore"):
+            for g in self._plan(tuple(sorted(set(roots)))):
+                lo, hi = self._forward(g, L, H)
+                L[g.nodes] = np.maximum(L[g.nodes], lo)
+                H[g.nodes] = np.minimum(H[g.nodes], hi)
+        return L, H
+
+    def propagate(self, var_lo: np.ndarray, var_hi: np.ndarray, roots: list[int],
+                  root_lo: np.ndarray, root_hi: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+        """Narrow the variable box given that each root node lies in ``[root_lo, root_hi]``.
+
+        Returns the narrowed ``(lo, hi)`` of the variables, or None when some interval became
+        empty (the roots' bounds are jointly infeasible in the box).
+        """
+        key = tuple(sorted(set(roots)))
+        plan = self._plan(key)
+        L, H = self.initial(var_lo, var_hi)
+        r = np.array(roots, dtype=np.intp)
+        nv = self.program.n_vars
+        width0 = np.maximum(var_hi - var_lo, 1e-300)
+        with np.errstate(all="ignore"):
+            for _ in range(self.max_rounds):
+                before_lo, before_hi = L[:nv].copy(), H[:nv].copy()
+                for g in plan:
+                    lo, hi = self._forward(g, L, H)
+                    L[g.nodes] = np.maximum(L[g.nodes], lo)
+                    H[g.nodes] = np.minimum(H[g.nodes], hi)
+                np.maximum.at(L, r, root_lo)
+                np.minimum.at(H, r, root_hi)
+                if np.any(L > H):
+                    return None
+                for g in reversed(plan):
+                    self._backward(g, L, H)
+                if np.any(L > H) or np.any(np.isnan(L[:nv])) or np.any(np.isnan(H[:nv])):
+                    return None
+                change = (np.abs(L[:nv] - before_lo) + np.abs(before_hi - H[:nv])) / width0
+                if not np.isfinite(change).all() or change.sum() < self.threshold:
+                    break
+        return L[:nv].copy(), H[:nv].copy()
+
+    # forward ------------------------------------------------------------------------------
+    def _forward(self, g: _Group, L: np.ndarray, H: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        k = g.kind
+        al, ah = L[g.args[0]], H[g.args[0]]
+        if k == "lin":
+            c = g.coefs
+            tl = np.where(c > 0, c * al, c * ah)
+            th = np.where(c > 0, c * ah, c * al)
+            tl = np.where(np.isnan(tl), -_INF, tl)
+            th = np.where(np.isnan(th), _INF, th)
+            lo = np.add.reduceat(tl, g.starts) + g.offsets
+            hi = np.add.reduceat(th, g.starts) + g.offsets
+            n = np.bincount(g.owner).astype(float)  # one rounding per addition
+            return _down(lo - np.abs(lo) * 2.3e-16 * n), _up(hi + np.abs(hi) * 2.3e-16 * n)
+        if k in ("mul", "div", "min", "max"):
+            bl, bh = L[g.args[1]], H[g.args[1]]
+            if k == "mul":
+                return _mul(al, ah, bl, bh)
+            if k == "div":
+                return _div(al, ah, bl, bh)
+            if k == "min":
+                return np.minimum(al, bl), np.minimum(ah, bh)
+            return np.maximum(al, bl), np.maximum(ah, bh)
+        if k == "sqr":
+            a2, b2 = al * al, ah * ah
+            lo = np.where(al >= 0, a2, np.where(ah <= 0, b2, 0.0))
+            return _down(lo), _up(np.maximum(a2, b2))
+        if k == "powc":
+            return self._pow_forward(al, ah, g.param)
+        if k == "sqrt":
+            return _down(np.sqrt(np.maximum(al, 0.0))), np.where(ah < 0, -_INF, _up(np.sqrt(np.maximum(ah, 0.0))))
+        if k == "exp":
+            return np.maximum(_down(np.exp(al), 2), 0.0), _up(np.exp(ah), 2)
+        if k == "log":
+            return _down(np.log(np.maximum(al, 0.0)), 2), np.where(ah <= 0, -_INF, _up(np.log(np.maximum(ah, 0.0)), 2))
+        if k == "abs":
+            lo = np.where(al >= 0, al, np.where(ah <= 0, -ah, 0.0))
+            return lo, np.maximum(np.abs(al), np.abs(ah))
+        if k == "sin":
+            return _periodic(al, ah, np.sin, np.pi / 2, -np.pi / 2)
+        if k == "cos":
+            return _periodic(al, ah, np.cos, 0.0, np.pi)
+        if k == "tan":
+            pole = _contains_point(al, ah, np.pi / 2, np.pi)
+            return np.where(pole, -_INF, _down(np.tan(al), 2)), np.where(pole, _INF, _up(np.tan(ah), 2))
+        raise AssertionError(k)
+
+    @staticmethod
+    def _pow_forward(al, ah, p) -> tuple[np.ndarray, np.ndarray]:
+        integer = p == np.round(p)
+        a, b = al ** p, ah ** p
+        lo_e, hi_e = np.minimum(a, b), np.maximum(a, b)
+        straddles = (al < 0) & (ah > 0)
+        even = integer & (np.mod(p, 2) == 0)
+        # integer powers: monotone on each half-line; across 0 even powers bottom out at 0,
+        # odd positive powers stay monotone, negative powers blow up
+        lo = np.where(straddles, np.where(p < 0, -_INF, np.where(even, 0.0, a)), lo_e)
+        hi = np.where(straddles, np.where(p < 0, _INF, np.where(even, hi_e, b)), hi_e)
+        # non-integer powers are defined for x >= 0 only (math.pow semantics)
+        c = np.maximum(al, 0.0) ** p
+        d = np.where(ah < 0, np.nan, ah ** p)
+        lo = np.where(integer, lo, np.minimum(c, d))
+        hi = np.where(integer, hi, np.where(ah < 0, -_INF, np.maximum(c, d)))
+        lo = np.where(np.isnan(lo), -_INF, lo)
+        hi = np.where(np.isnan(hi), _INF, hi)
+        return _down(lo, 2), _up(hi, 2)
+
+    # backward -----------------------------------------------------------------------------
+    def _narrow(self, L: np.ndarray, H: np.ndarray, idx: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> None:
+        lo = np.where(np.isnan(lo), -_INF, lo)
+        hi = np.where(np.isnan(hi), _INF, hi)
+        np.maximum.at(L, idx, _down(lo))
+        np.minimum.at(H, idx, _up(hi))
+
+    def _backward(self, g: _Group, L: np.ndarray, H: np.ndarray) -> None:
+        k = g.kind
+        ol, oh = L[g.nodes], H[g.nodes]
+        a = g.args[0]
+        al, ah = L[a], H[a]
+        if k == "lin":
+            c = g.coefs
+            tl = np.where(c > 0, c * al, c * ah)
+            th = np.where(c > 0, c * ah, c * al)
+            sl = np.add.reduceat(tl, g.starts)[g.owner]
+            sh = np.add.reduceat(th, g.starts)[g.owner]
+            # the other terms' sum, computed by subtraction (valid while all finite)
+            others_l, others_h = sl - tl, sh - th
+            finite = np.isfinite(others_l) & np.isfinite(others_h)
+            slack = (np.abs(sl) + np.abs(sh) + 1.0) * 1e-15 * np.bincount(g.owner)[g.owner]
+            off = g.offsets[g.owner]
+            t_lo = ol[g.owner] - off - others_h - slack
+            t_hi = oh[g.owner] - off - others_l + slack
+            x_lo = np.where(c > 0, t_lo / c, t_hi / c)
+            x_hi = np.where(c > 0, t_hi / c, t_lo / c)
+            self._narrow(L, H, a, np.where(finite, x_lo, -_INF), np.where(finite, x_hi, _INF))
+            return
+        if k in ("mul", "div", "min", "max"):
+            b = g.args[1]
+            bl, bh = L[b], H[b]
+            if k == "mul":  # a = out / b where b excludes 0, and symmetrically
+                lo, hi = _div(ol, oh, bl, bh)
+                self._narrow(L, H, a, lo, hi)
+                lo, hi = _div(ol, oh, L[a], H[a])
+                self._narrow(L, H, b, lo, hi)
+            elif k == "div":  # out = a / b: a = out * b; b = a / out
+                lo, hi = _mul(ol, oh, bl, bh)
+                self._narrow(L, H, a, lo, hi)
+                lo, hi = _div(L[a], H[a], ol, oh)
+                self._narrow(L, H, b, lo, hi)
+            elif k == "min":  # both arguments are >= the minimum
+                self._narrow(L, H, a, ol, np.full_like(ol, _INF))
+                self._narrow(L, H, b, ol, np.full_like(ol, _INF))
+            else:
+                self._narrow(L, H, a, np.full_like(oh, -_INF), oh)
+                self._narrow(L, H, b, np.full_like(oh, -_INF), oh)
+            return
+        if k == "sqr":
+            self._narrow(L, H, a, *_even_inverse(ol, oh, al, ah, np.sqrt))
+        elif k == "abs":
+            self._narrow(L, H, a, *_even_inverse(ol, oh, al, ah, lambda v: v))
+        elif k == "sqrt":
+            o = np.maximum(ol, 0.0)
+            self._narrow(L, H, a, np.where(oh < 0, _INF, o * o), oh * oh)
+        elif k == "exp":
+            self._narrow(L, H, a, _down(np.log(np.maximum(ol, 0.0)), 2), _up(np.log(oh), 2))
+        elif k == "log":
+            self._narrow(L, H, a, _down(np.exp(ol), 2), _up(np.exp(oh), 2))
+        elif k == "powc":
+            p = g.param
+            odd = (p == np.round(p)) & (np.mod(p, 2) == 1) & (p > 0)
+            even = (p == np.round(p)) & (np.mod(p, 2) == 0) & (p > 0)
+            frac = (p != np.round(p)) & (p > 0)
+            root = lambda v: np.sign(v) * np.abs(v) ** (1.0 / p)  # noqa: E731
+            lo = np.where(odd | frac, root(ol), -_INF)
+            hi = np.where(odd | frac, root(oh), _INF)
+            elo, ehi = _even_inverse(ol, oh, al, ah, lambda v: v ** (1.0 / p))
+            lo = np.where(even, elo, lo)
+            hi = np.where(even, ehi, hi)
+            self._narrow(L, H, a, _down(lo, 2), _up(hi, 2))
+        # sin, cos, tan: no narrowing through periodic functions (still outward-correct)

@@ -1,0 +1,154 @@
+"""Rprop local search over many seeds at once (6.5.4; Riedmiller and Braun's resilient propagation).
+
+Rprop ignores the gradient's length: each variable of each seed has its own step, grown by
+``eta_plus`` while the gradient keeps its sign and shrunk by ``eta_minus`` when it flips (a passed
+optimum; the iRprop- variant then skips that move). Steps are bounded relative to the width of the
+search box. All seeds are columns of one matrix, so a step is a handful of numpy calls whatever the
+number of seeds, and the first seed that satisfies the objective ends the search.
+
+A budget object counts work: one unit per batched step (one compiled value-and-gradient evaluation
+over all seeds). Budgets stop on work or on wall-clock time, whichever the caller set.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from .membership import Objective
+
+
+@dataclass(frozen=True)
+class RpropConfig:
+    """Parameters of Rprop. Steps are fractions of each variable's box width."""
+
+    eta_plus: float = 1.2
+    eta_minus: float = 0.5
+    initial_step: float = 0.05
+    min_step: float = 1e-10
+    max_step: float = 0.5
+    max_steps: int = 300
+    patience: int = 40
+
+    def __post_init__(self) -> None:
+        if not (self.eta_plus > 1.0 and 0.0 < self.eta_minus < 1.0):
+            raise ValueError(f"Rprop needs eta_plus > 1 and 0 < eta_minus < 1, got {self.eta_plus}, {self.eta_minus}")
+        if not (0.0 < self.min_step <= self.initial_step <= self.max_step):
+            raise ValueError("Rprop steps must satisfy 0 < min_step <= initial_step <= max_step")
+        if self.max_steps < 1 or self.patience < 1:
+            raise ValueError("Rprop max_steps and patience must be positive")
+
+
+class Budget:
+    """Work and time limits shared by every part of one solver call.
+
+    ``work`` counts batched local-search steps and SAT conflicts; with no time limit, everything a
+    solver does is a function of its inputs and this count, never of the clock.
+    """
+
+    def __init__(self, work_limit: int | None, time_limit: float | None) -> None:
+        self.work_limit = work_limit
+        self.work = 0
+        self.deadline = None if time_limit is None else time.perf_counter() + time_limit
+
+    def spend(self, units: int = 1) -> None:
+        self.work += units
+
+    def exhausted(self) -> bool:
+        if self.work_limit is not None and self.work >= self.work_limit:
+            return True
+        return self.deadline is not None and time.perf_counter() >= self.deadline
+
+
+@dataclass
+class SearchResult:
+    """Outcome of one local search: the first satisfying seed, if any, and the best seen."""
+
+    solution: np.ndarray | None
+    best: np.ndarray
+    best_fitness: float
+    steps: int
+
+
+class _Steps:
+    """Per-variable, per-seed Rprop step sizes and the update rule (iRprop-)."""
+
+    def __init__(self, X: np.ndarray, lo: np.ndarray, hi: np.ndarray, free: np.ndarray, config: RpropConfig) -> None:
+        width = np.maximum(hi - lo, 1e-300)[:, None]
+        self.config = config
+        self.step = np.broadcast_to(width * config.initial_step, X.shape).copy()
+        self.smin, self.smax = width * config.min_step, width * config.max_step
+        self.prev = np.zeros_like(X)
+        self.free = free[:, None]
+        self.lo, self.hi = lo[:, None], hi[:, None]
+
+    def move(self, X: np.ndarray, grad: np.ndarray) -> None:
+        """One ascent step of ``X`` (in place) along the signs of ``grad``."""
+        c = self.config
+        s = np.sign(np.nan_to_num(grad)) * self.free
+        turn = s * self.prev
+        self.step = np.where(turn > 0, self.step * c.eta_plus, np.where(turn < 0, self.step * c.eta_minus, self.step))
+        np.clip(self.step, self.smin, self.smax, out=self.step)
+        s[turn < 0] = 0.0
+        X += s * self.step
+        np.clip(X, self.lo, self.hi, out=X)
+        self.prev = s
+
+
+def rprop(objective: Objective, X: np.ndarray, lo: np.ndarray, hi: np.ndarray, free: np.ndarray,
+          config: RpropConfig, budget: Budget) -> SearchResult:
+    """Maximise ``objective`` from the seeds in the columns of ``X`` (modified in place).
+
+    Only variables with ``free`` set move; the others keep their seed values. Stops at the first
+    feasible seed, after ``config.max_steps`` steps, when the best fitness has not improved for
+    ``config.patience`` steps, or when the budget is exhausted.
+    """
+    steps = _Steps(X, lo, hi, free, config)
+    best_fit, best_x, stall = -np.inf, X[:, 0].copy(), 0
+    n = 0
+    with np.errstate(all="ignore"):
+        while True:
+            fitness, feasible, grad, _ = objective.evaluate(X)
+            budget.spend()
+            n += 1
+            if feasible.any():
+                k = int(np.argmax(feasible))
+                return SearchResult(X[:, k].copy(), X[:, k].copy(), 1.0, n)
+            fitness = np.nan_to_num(fitness, nan=-np.inf)
+            k = int(np.argmax(fitness))
+            if fitness[k] > best_fit + 1e-12 + 1e-9 * abs(best_fit if np.isfinite(best_fit) else 0.0):
+                best_fit, best_x, stall = float(fitness[k]), X[:, k].copy(), 0
+            else:
+                stall += 1
+            if n >= config.max_steps or stall >= config.patience or budget.exhausted():
+                return SearchResult(None, best_x, best_fit, n)
+            steps.move(X, grad)
+
+
+def ascend_utility(objective: Objective, X: np.ndarray, lo: np.ndarray, hi: np.ndarray, free: np.ndarray,
+                   config: RpropConfig, budget: Budget, n_steps: int) -> tuple[np.ndarray | None, float]:
+    """Improve a utility while staying feasible (6.5.5): at feasible seeds follow the utility's
+    gradient, at infeasible ones the constraints' gradient, and keep the best feasible point seen.
+
+    ``objective`` must carry a utility root. Returns ``(best feasible point, its utility)`` or
+    ``(None, -inf)`` when no seed was ever feasible.
+    """
+    block = objective.block
+    steps = _Steps(X, lo, hi, free, config)
+    best_u, best_x = -np.inf, None
+    with np.errstate(all="ignore"):
+        for _ in range(n_steps):
+            _, feasible, cgrad, V = objective.evaluate(X)
+            budget.spend()
+            u = np.nan_to_num(np.where(feasible, block.utility(V), -np.inf), nan=-np.inf)
+            k = int(np.argmax(u))
+            if u[k] > best_u:
+                best_u, best_x = float(u[k]), X[:, k].copy()
+            if budget.exhausted():
+                break
+            cgrad = cgrad.copy()  # the next backward pass reuses the kernel's buffer
+            ugrad = block.gradient(np.zeros((len(block.literals), X.shape[1])), np.ones(X.shape[1]))
+            steps.move(X, np.where(feasible, ugrad, cgrad))
+    return best_x, best_u

@@ -1,0 +1,202 @@
+"""The membership transformation of atoms and the fitness functions of local search (6.5.4).
+
+Each literal (an atom or its negation) becomes a membership value ``m`` that is positive (or zero,
+for non-strict literals) exactly when the literal holds, following equations 6.7-6.14: ``a < b``
+and ``not (a >= b)`` give ``<*(a, b)`` with ``m = b - a`` strict, ``not (a < b)`` gives
+``<=*(b, a)`` with ``m = a - b`` non-strict, and so on. Equality holds within an absolute tolerance
+``tol``: ``m = tol - |a - b|``. A literal's *fitness* is 1 when it holds and ``min(m, 0)``
+otherwise.
+
+Conjunctions use the sum-based combination of equations 6.16-6.18: 1 when every part holds, else
+the sum of the parts' ``min(0, .)``; its gradient is the sum of the violated parts' gradients
+(6.18-6.20). The GSolver combines disjunctions with ``max`` (``Rprop(Sigma_and, max)``, [158]).
+Everything is evaluated through a compiled :class:`~cnsmt.compiled.Kernel` for all seeds at once.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from .compiled import Kernel, Program
+from .terms import Atom, Rel, Term, abs_
+
+
+@dataclass(frozen=True)
+class Literal:
+    """Atom number ``atom`` of an :class:`AtomTable`, asserted true (``positive``) or false."""
+
+    atom: int
+    positive: bool
+
+    def negated(self) -> Literal:
+        return Literal(self.atom, not self.positive)
+
+
+class AtomTable:
+    """The atoms of a problem lowered into one :class:`Program`.
+
+    For atom ``i`` the program computes ``d_i = rhs - lhs`` (``|rhs - lhs|`` for equalities);
+    :meth:`params` gives the sign, offset and strictness turning ``d_i`` into the membership of a
+    literal, ``m = sign * d + offset``.
+    """
+
+    def __init__(self, program: Program, atoms: Sequence[Atom], eq_tolerance: float) -> None:
+        self.program = program
+        self.atoms = tuple(atoms)
+        self.eq_tolerance = eq_tolerance
+        self.root: list[int] = []
+        for a in self.atoms:
+            diff: Term = a.rhs - a.lhs
+            self.root.append(program.node_of(abs_(diff) if a.rel is Rel.EQ else diff))
+
+    def params(self, lit: Literal) -> tuple[float, float, bool]:
+        """``(sign, offset, strict)`` of the membership of ``lit``."""
+        rel = self.atoms[lit.atom].rel
+        if rel is Rel.EQ:
+            return (-1.0, self.eq_tolerance, False) if lit.positive else (1.0, -self.eq_tolerance, True)
+        strict_if_positive = rel is Rel.LT
+        if lit.positive:
+            return 1.0, 0.0, strict_if_positive
+        return -1.0, 0.0, not strict_if_positive
+
+
+class LiteralBlock:
+    """Memberships of a fixed list of literals, plus an optional utility root, as one kernel."""
+
+    def __init__(self, table: AtomTable, literals: Sequence[Literal], utility_root: int | None = None) -> None:
+        self.table = table
+        self.literals = tuple(literals)
+        roots = [table.root[lit.atom] for lit in self.literals]
+        if utility_root is not None:
+            roots.append(utility_root)
+        self.kernel: Kernel = table.program.kernel(roots)
+        pos = {n: i for i, n in enumerate(self.kernel.roots)}
+        self.root_pos = np.array([pos[table.root[lit.atom]] for lit in self.literals], dtype=np.intp)
+        self.utility_pos = pos[utility_root] if utility_root is not None else None
+        self.rows = self.kernel.root_rows[self.root_pos]
+        p = [table.params(lit) for lit in self.literals]
+        self.sign = np.array([s for s, _, _ in p], dtype=float)[:, None]
+        self.offset = np.array([o for _, o, _ in p], dtype=float)[:, None]
+        self.strict = np.array([st for _, _, st in p], dtype=bool)[:, None]
+        self.unique_roots = len(set(self.root_pos.tolist())) == len(self.root_pos)
+
+    def memberships(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(V, m, holds)``: node values, memberships and truth of every literal, per seed."""
+        V = self.kernel.forward(X)
+        m = V[self.rows] * self.sign + self.offset
+        holds = (m > 0.0) | ((m == 0.0) & ~self.strict)
+        return V, m, holds
+
+    def utility(self, V: np.ndarray) -> np.ndarray:
+        assert self.utility_pos is not None
+        return V[self.kernel.root_rows[self.utility_pos]]
+
+    def gradient(self, literal_adjoint: np.ndarray, utility_adjoint: np.ndarray | None = None) -> np.ndarray:
+        """Gradient of ``sum(adj * m) + uadj * utility`` w.r.t. the variables (after memberships)."""
+        S = literal_adjoint.shape[1]
+        adj = np.zeros((len(self.kernel.roots), S))
+        contrib = literal_adjoint * self.sign
+        if self.unique_roots:
+            adj[self.root_pos] = contrib
+        else:
+            np.add.at(adj, self.root_pos, contrib)
+        if utility_adjoint is not None and self.utility_pos is not None:
+            adj[self.utility_pos] += utility_adjoint
+        return self.kernel.backward(adj)
+
+
+class Objective:
+    """A fitness to maximise by local search: 1 at a solution, <= 0 elsewhere."""
+
+    block: LiteralBlock
+
+    def evaluate(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """``(fitness, feasible, gradient, V)`` for the seeds in the columns of ``X``."""
+        raise NotImplementedError
+
+
+class Conjunction(Objective):
+    """The sum-based conjunction (6.16-6.18) of a set of literals: the T-solver's query."""
+
+    def __init__(self, table: AtomTable, literals: Sequence[Literal], utility_root: int | None = None) -> None:
+        self.block = LiteralBlock(table, literals, utility_root)
+
+    def evaluate(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        V, m, holds = self.block.memberships(X)
+        violated = ~holds
+        fitness = np.where(violated, np.minimum(m, 0.0), 0.0).sum(axis=0)
+        feasible = ~violated.any(axis=0)
+        fitness[feasible] = 1.0
+        grad = self.block.gradient(violated.astype(float))
+        return fitness, feasible, grad, V
+
+
+@dataclass(frozen=True)
+class BoolNode:
+    """A node of a negation-normal-form formula for :class:`FormulaFitness`: ``kind`` is "lit"
+    (``index`` into the literal list), "and" or "or" (``children`` are node numbers)."""
+
+    kind: str
+    index: int = -1
+    children: tuple[int, ...] = ()
+
+
+class FormulaFitness(Objective):
+    """The fitness of a whole NNF formula: ``Sigma_and`` for conjunctions, ``max`` for
+    disjunctions (the GSolver's ``Rprop(Sigma_and, max)``). Nodes must be listed children first;
+    the last node is the root."""
+
+    def __init__(self, table: AtomTable, literals: Sequence[Literal], nodes: Sequence[BoolNode],
+                 utility_root: int | None = None) -> None:
+        self.block = LiteralBlock(table, literals, utility_root)
+        self.nodes = tuple(nodes)
+        level = [0] * len(nodes)
+        for i, nd in enumerate(nodes):
+            if nd.kind != "lit":
+                level[i] = 1 + max(level[c] for c in nd.children)
+        self.lit_nodes = np.array([i for i, nd in enumerate(nodes) if nd.kind == "lit"], dtype=np.intp)
+        self.lit_index = np.array([nodes[i].index for i in self.lit_nodes], dtype=np.intp)
+        self.groups: list[tuple[str, np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = []
+        for lv in range(1, max(level, default=0) + 1):
+            for kind in ("and", "or"):
+                members = [i for i, nd in enumerate(nodes) if level[i] == lv and nd.kind == kind]
+                if not members:
+                    continue
+                children = np.array([c for i in members for c in nodes[i].children], dtype=np.intp)
+                owner = np.repeat(np.arange(len(members)), [len(nodes[i].children) for i in members])
+                starts = np.cumsum([0] + [len(nodes[i].children) for i in members[:-1]]).astype(np.intp)
+                self.groups.append((kind, np.array(members, dtype=np.intp), children, owner, starts))
+
+    def evaluate(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        V, m, holds = self.block.memberships(X)
+        S = X.shape[1]
+        B = np.empty((len(self.nodes), S))
+        B[self.lit_nodes] = np.where(holds, 1.0, np.minimum(m, 0.0))[self.lit_index]
+        for kind, members, children, _, starts in self.groups:
+            c = B[children]
+            if kind == "and":
+                total = np.add.reduceat(np.minimum(c, 0.0), starts, axis=0)
+                all_hold = np.logical_and.reduceat(c == 1.0, starts, axis=0)
+                B[members] = np.where(all_hold, 1.0, total)
+            else:
+                B[members] = np.maximum.reduceat(c, starts, axis=0)
+        fitness = B[-1].copy()
+        feasible = fitness == 1.0
+        A = np.zeros_like(B)
+        A[-1] = 1.0
+        for kind, members, children, owner, _ in reversed(self.groups):
+            pa = A[members][owner]
+            c = B[children]
+            if kind == "and":
+                contrib = pa * (c < 1.0)
+            else:
+                pv = B[members][owner]
+                contrib = pa * ((c == pv) & (pv < 1.0))
+            np.add.at(A, children, contrib)
+        lit_adj = np.zeros((len(self.block.literals), S))
+        np.add.at(lit_adj, self.lit_index, A[self.lit_nodes] * ~holds[self.lit_index])
+        grad = self.block.gradient(lit_adj)
+        return fitness, feasible, grad, V

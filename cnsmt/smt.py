@@ -1,0 +1,415 @@
+"""CNSMT: the SMT loop of listing 6.2 over a CDCL core, interval propagation and Rprop (6.5).
+
+One iteration: unit propagation; on a conflict, first-UIP learning, or at level 0 the deletion of
+unsafe conclusions instead of a false UNSAT. Otherwise the asserted atom literals go to the theory:
+interval propagation narrows the box (an empty box is a *safe* conflict), then local search looks
+for a point satisfying them, starting from the cached last solution (so, as figure 6.2 shows, each
+new query starts next to a point satisfying most of it) and freeing first only the variables of the
+violated literals, then their neighbours, then all variables with random restarts inside the box.
+A failure is learned as the *unsafe* clause negating the current decisions. When the model point
+satisfies the whole formula it is checked exactly and returned.
+
+Decisions are VSIDS-ordered but guided by the model: the solver picks a clause that is neither
+satisfied by the assignment nor by the model point (highest activity first) and, in it, the literal
+whose membership at the model is best (least violated), so that the theory's next query is close to
+the current point. Literals already true at the model need no decision at all.
+
+Optimisation (6.5.5): each propositional solution is improved by Rprop on the utility while staying
+feasible; then a *blocking* clause excludes that propositional cell and the search continues until
+the cells are exhausted (the best found is then optimal at the propositional level) or the budget
+ends. Work units: one batched Rprop step, or one SAT conflict.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+
+from .cnf import NNFValuation
+from .intervals import IntervalPropagator
+from .localsearch import Budget, RpropConfig, ascend_utility, rprop
+from .lowering import Lowered, LoweringCache
+from .membership import Conjunction, Literal
+from .problem import DEFAULT_EQ_TOLERANCE, Problem, Result, Status, check_budgets, verified
+from .sat import CDCL, Taint
+from .seeds import rank_by_support, seed_matrix
+
+DEFAULT_WORK_BUDGET = 50_000
+
+
+class CNSMT:
+    """The CNSMT solver (chapter 6). ``interval_propagation=False`` is the dissertation's
+    "CNSMT-no IP". ``cache`` keeps the last solution of each variable set as a seed for the next
+    call (6.5.4); with it off, a call's result depends only on its arguments and the seed."""
+
+    name = "cnsmt"
+
+    def __init__(self, seed: int = 0, interval_propagation: bool = True, *, n_seeds: int = 8,
+                 restarts: int = 2, rprop: RpropConfig = RpropConfig(max_steps=150, patience=25),
+                 eq_tolerance: float = DEFAULT_EQ_TOLERANCE, cache: bool = True,
+                 utility_steps: int = 40, default_work_budget: int = DEFAULT_WORK_BUDGET) -> None:
+        if n_seeds < 1 or restarts < 0 or utility_steps < 0:
+            raise ValueError("CNSMT needs n_seeds >= 1, restarts >= 0 and utility_steps >= 0")
+        if not eq_tolerance >= 0.0:
+            raise ValueError(f"eq_tolerance must be >= 0, got {eq_tolerance!r}")
+        self.seed = seed
+        self.interval_propagation = interval_propagation
+        self.n_seeds = n_seeds
+        self.restarts = restarts
+        self.rprop = rprop
+        self.eq_tolerance = eq_tolerance
+        self.cache = cache
+        self.utility_steps = utility_steps
+        self.default_work_budget = default_work_budget
+        self._lowerings = LoweringCache()
+        self._solutions: dict[tuple[str, ...], dict[str, float]] = {}
+
+    def solve(self, problem: Problem, time_budget: float | None = None,
+              seeds: Sequence[Mapping[str, float]] = (), *, work_budget: int | None = None) -> Result:
+        t0 = time.perf_counter()
+        check_budgets(time_budget, work_budget)
+        if work_budget is None and time_budget is None:
+            work_budget = self.default_work_budget
+        low = self._lowerings.get(problem, self.eq_tolerance)
+        all_seeds = list(seeds)
+        cached = self._solutions.get(problem.names) if self.cache else None
+        if cached is not None:
+            all_seeds.append(cached)
+        search = _Search(self, low, Budget(work_budget, time_budget), seed_matrix(problem.variables, all_seeds))
+        status, point, utility = search.run()
+        assignment = None if point is None else dict(zip(problem.names, map(float, point)))
+        if assignment is not None and self.cache:
+            self._solutions[problem.names] = assignment
+        return Result(status, assignment, utility, time.perf_counter() - t0, self.name, search.stats())
+
+
+class _Search:
+    """The state of one CNSMT call."""
+
+    def __init__(self, cfg: CNSMT, low: Lowered, budget: Budget, seeds: list[np.ndarray]) -> None:
+        self.cfg = cfg
+        self.low = low
+        self.budget = budget
+        self.rng = np.random.default_rng(cfg.seed)
+        self.n_atoms = len(low.nnf.atoms)
+        self.sat = CDCL(low.cnf.n_vars, seed=cfg.seed)
+        self.valuation = NNFValuation(low.nnf)
+        self.ip = IntervalPropagator(low.program) if cfg.interval_propagation else None
+        self.seeds = rank_by_support(seeds, low.hi - low.lo)
+        self.x = self.seeds[0].copy() if self.seeds else self._random(low.lo, low.hi, 1)[:, 0]
+        self.box = (low.lo.copy(), low.hi.copy())
+        self.objectives: dict[tuple[Literal, ...], Conjunction] = {}
+        self.best: tuple[float, np.ndarray] | None = None
+        self.counts = dict(ls_calls=0, ls_steps=0, theory_conflicts=0, ip_conflicts=0, ip_units=0,
+                           unsafe_deletions=0, solutions=0)
+        width = max((len(c) for c in low.cnf.clauses), default=1)
+        self.clause_lits = np.full((len(low.cnf.clauses), width), 2 * low.cnf.n_vars, dtype=np.intp)
+        for i, c in enumerate(low.cnf.clauses):
+            self.clause_lits[i, : len(c)] = c
+        self._evaluate_model()
+
+    # helpers --------------------------------------------------------------------------------
+    def _random(self, lo: np.ndarray, hi: np.ndarray, k: int) -> np.ndarray:
+        return lo[:, None] + (hi - lo)[:, None] * self.rng.random((len(lo), k))
+
+    def stats(self) -> dict[str, int]:
+        s = self.sat
+        return dict(decisions=s.decisions, conflicts=s.conflicts, propagations=s.propagations,
+                    learned_reductions=s.reductions, work=self.budget.work, **self.counts)
+
+    def _evaluate_model(self) -> None:
+        """Membership of every atom's positive literal at the model point, and its truth."""
+        with np.errstate(all="ignore"):
+            _, m, holds = self.low.all_atoms.memberships(self.x[:, None])
+        self.m = m[:, 0]
+        self.atom_true = holds[:, 0]
+        self.node_true = self.valuation.nodes(self.atom_true)
+
+    def _literal_holds(self, lit: Literal) -> bool:
+        return bool(self.atom_true[lit.atom]) == lit.positive
+
+    def _asserted(self) -> list[Literal]:
+        return [Literal(lit >> 1, not (lit & 1)) for lit in self.sat.trail if (lit >> 1) < self.n_atoms]
+
+    def _decisions(self) -> list[int]:
+        return [self.sat.trail[i] for i in self.sat.trail_lim]
+
+    def _trail_taint(self) -> Taint:
+        s = self.sat
+        t = Taint.SAFE
+        for lit in s.trail:
+            r = s.reason[lit >> 1]
+            if r is not None:
+                t = max(t, s.taint[r])
+        return t
+
+    def _objective(self, lits: list[Literal]) -> Conjunction:
+        key = tuple(lits)
+        obj = self.objectives.get(key)
+        if obj is None:
+            obj = Conjunction(self.low.table, lits, self.low.utility_root)
+            self.objectives[key] = obj
+        return obj
+
+    # the loop -------------------------------------------------------------------------------
+    def run(self) -> tuple[Status, np.ndarray | None, float | None]:
+        low, sat = self.low, self.sat
+        if low.cnf.unsatisfiable:
+            return Status.UNSAT, None, None
+        for c in low.cnf.clauses:
+            if not sat.add_clause(c):
+                return Status.UNSAT, None, None
+        if not self._level0_intervals():
+            return Status.UNSAT, None, None
+        while not self.budget.exhausted():
+            confl = sat.propagate()
+            if confl is not None:
+                self.budget.spend()
+                if not sat.resolve_conflict(confl):
+                    outcome = self._level0_conflict(sat.conflict_taint(confl))
+                    if outcome is not None:
+                        return outcome
+                continue
+            lits = self._asserted()
+            if not all(self._literal_holds(lit) for lit in lits):
+                clause = self._theory(lits)
+                if clause is not None:
+                    confl = sat.add_conflict_clause(clause[0], clause[1])
+                    if confl is None:
+                        continue  # no decisions to blame: the theory retries with new seeds
+                    if not sat.resolve_conflict(confl):
+                        outcome = self._level0_conflict(sat.conflict_taint(confl))
+                        if outcome is not None:
+                            return outcome
+                    continue
+            if self.node_true[-1]:
+                done = self._solution(lits)
+                if done is not None:
+                    return done
+                continue
+            self._decide()
+        return self._give_up()
+
+    def _give_up(self) -> tuple[Status, np.ndarray | None, float | None]:
+        if self.best is not None:
+            return Status.SAT, self.best[1], self.best[0]
+        return Status.UNKNOWN, None, None
+
+    def _level0_conflict(self, taint: Taint) -> tuple[Status, np.ndarray | None, float | None] | None:
+        """A conflict at level 0: UNSAT if it rests on safe clauses only, the end of the
+        enumeration if it rests on blocking clauses, otherwise delete unsafe clauses and go on."""
+        if taint == Taint.UNSAFE:
+            self.counts["unsafe_deletions"] += 1
+            self.sat.delete_tainted(Taint.UNSAFE)
+            if self.sat.inconsistent:
+                return self._give_up() if self.best is not None else (Status.UNSAT, None, None)
+            return None
+        if self.best is not None:
+            return Status.SAT, self.best[1], self.best[0]
+        return Status.UNSAT, None, None
+
+    def _level0_intervals(self) -> bool:
+        """Interval propagation in the initialisation phase: narrow the box under the level-0
+        literals and turn atoms whose truth the box decides into safe unit clauses."""
+        if self.ip is None:
+            return True
+        if self.sat.propagate() is not None:
+            return False
+        lits = self._asserted()
+        box = self._propagate(lits, (self.low.lo, self.low.hi))
+        if box is None:
+            return False
+        self.box = box
+        decided = self._decided_atoms(box)
+        for atom, truth in decided:
+            if self.sat.val[2 * atom] == 0:
+                self.counts["ip_units"] += 1
+                if not self.sat.add_clause([2 * atom + (0 if truth else 1)], Taint.SAFE):
+                    return False
+        return self.sat.propagate() is None
+
+    def _propagate(self, lits: list[Literal], box: tuple[np.ndarray, np.ndarray]) -> tuple[np.ndarray, np.ndarray] | None:
+        assert self.ip is not None
+        table = self.low.table
+        roots, rlo, rhi = [], [], []
+        for lit in lits:
+            sign, offset, _ = table.params(lit)
+            roots.append(table.root[lit.atom])
+            if sign > 0:  # d >= -offset
+                rlo.append(-offset)
+                rhi.append(np.inf)
+            else:  # d <= offset
+                rlo.append(-np.inf)
+                rhi.append(offset)
+        if not roots:
+            return box
+        return self.ip.propagate(box[0], box[1], roots, np.array(rlo), np.array(rhi))
+
+    def _decided_atoms(self, box: tuple[np.ndarray, np.ndarray]) -> list[tuple[int, bool]]:
+        """Atoms whose truth is the same everywhere in ``box`` (collapsed intervals, 6.5.3)."""
+        assert self.ip is not None
+        roots = list(self.low.table.root)
+        if not roots:
+            return []
+        L, H = self.ip.ranges(box[0], box[1], roots)
+        out = []
+        tol = self.low.table.eq_tolerance
+        for i, (atom, r) in enumerate(zip(self.low.table.atoms, roots)):
+            lo, hi = L[r], H[r]
+            rel = atom.rel.name
+            if rel == "LT":
+                if lo > 0:
+                    out.append((i, True))
+                elif hi <= 0:
+                    out.append((i, False))
+            elif rel == "LE":
+                if lo >= 0:
+                    out.append((i, True))
+                elif hi < 0:
+                    out.append((i, False))
+            elif lo > tol:  # EQ root is |d|
+                out.append((i, False))
+        return out
+
+    # theory -----------------------------------------------------------------------------------
+    def _theory(self, lits: list[Literal]) -> tuple[list[int], Taint] | None:
+        """Find a point satisfying ``lits``; None on success, else the conflict clause to learn."""
+        low = self.low
+        blame = [lit ^ 1 for lit in self._decisions()]
+        box = self.box
+        if self.ip is not None:
+            narrowed = self._propagate(lits, box)
+            if narrowed is None:
+                self.counts["ip_conflicts"] += 1
+                return blame, self._trail_taint()
+            box = narrowed
+        lo, hi = box
+        obj = self._objective(lits)
+        x0 = np.clip(self.x, lo, hi)
+        violated = [lit for lit in lits if not self._literal_holds(lit)]
+        free = np.zeros(low.n_vars, dtype=bool)
+        for lit in violated:
+            free[low.atom_vars[lit.atom]] = True
+        attempts: list[np.ndarray] = []
+        if free.any() and not free.all():
+            attempts.append(free)
+        attempts += [np.ones(low.n_vars, dtype=bool)] * (1 + self.cfg.restarts)
+        self.counts["ls_calls"] += 1
+        for k, mask in enumerate(attempts):
+            S = self.cfg.n_seeds
+            X = np.repeat(x0[:, None], S, axis=1)
+            rand = self._random(lo, hi, S - 1)
+            X[mask, 1:] = rand[mask]
+            if mask.all():
+                for j, s in enumerate(self.seeds[: S - 1]):
+                    X[:, 1 + j] = np.clip(s, lo, hi)
+                if k > 0 and attempts[k - 1].all():
+                    X[:, 0] = rand[:, 0]  # a true restart: the model point already failed
+            res = rprop(obj, X, lo, hi, mask, self.cfg.rprop, self.budget)
+            self.counts["ls_steps"] += res.steps
+            if res.solution is not None:
+                self.x = res.solution
+                self._evaluate_model()
+                return None
+            if self.budget.exhausted():
+                break
+        self.counts["theory_conflicts"] += 1
+        return blame, Taint.UNSAFE
+
+    # decisions ----------------------------------------------------------------------------------
+    def _decide(self) -> None:
+        sat, low = self.sat, self.low
+        n_atoms = self.n_atoms
+        val = np.array(sat.val + [-1, -1], dtype=np.int8)
+        # model truth of every literal: atoms from the model point, auxiliaries from their gates
+        model = np.zeros(2 * low.cnf.n_vars + 2, dtype=bool)
+        model[0 : 2 * n_atoms : 2] = self.atom_true
+        model[1 : 2 * n_atoms : 2] = ~self.atom_true
+        if low.cnf.aux_nodes:
+            gates = self.node_true[np.array(low.cnf.aux_nodes, dtype=np.intp)]
+            model[2 * n_atoms : 2 * low.cnf.n_vars : 2] = gates
+            model[2 * n_atoms + 1 : 2 * low.cnf.n_vars : 2] = ~gates
+        true_now = (val == 1) | ((val == 0) & model)
+        open_clauses = np.flatnonzero(~true_now[self.clause_lits].any(axis=1))
+        best_lit = None
+        if len(open_clauses):
+            act = sat.activity
+            best_key = None
+            for ci in open_clauses[:64]:
+                for lit in low.cnf.clauses[ci]:
+                    if val[lit] != 0:
+                        continue
+                    v = lit >> 1
+                    if v < n_atoms:
+                        lit_m = self.m[v] if not (lit & 1) else -self.m[v]
+                        key = (1, float(np.nan_to_num(lit_m, nan=-np.inf)), act[v])
+                    else:
+                        key = (0, 0.0, act[v])
+                    if best_key is None or key > best_key:
+                        best_key, best_lit = key, lit
+        if best_lit is None:
+            v = sat.pick_branch_var()
+            if v is None:  # everything assigned yet the model fails the formula: blame decisions
+                clause = [lit ^ 1 for lit in self._decisions()]
+                confl = sat.add_conflict_clause(clause, Taint.UNSAFE)
+                if confl is not None and not sat.resolve_conflict(confl):
+                    sat.delete_tainted(Taint.UNSAFE)
+                return
+            truth = bool(model[2 * v])
+            best_lit = 2 * v + (0 if truth else 1)
+        sat.decide(best_lit)
+
+    # solutions ----------------------------------------------------------------------------------
+    def _solution(self, lits: list[Literal]) -> tuple[Status, np.ndarray | None, float | None] | None:
+        """The model satisfies the formula: check it exactly; optimise and block when there is a
+        utility. Returns the final outcome, or None to continue the search."""
+        low = self.low
+        point = dict(zip(low.problem.names, map(float, self.x)))
+        ok, utility = verified(low.problem, point, low.table.eq_tolerance)
+        if not ok:  # rounding at a boundary: treat as a theory failure of this assignment
+            self.counts["theory_conflicts"] += 1
+            clause = [lit ^ 1 for lit in self._decisions()]
+            confl = self.sat.add_conflict_clause(clause, Taint.UNSAFE)
+            self.x = self._random(*self.box, 1)[:, 0]
+            self._evaluate_model()
+            if confl is not None and not self.sat.resolve_conflict(confl):
+                return self._level0_conflict(Taint.UNSAFE)
+            return None
+        self.counts["solutions"] += 1
+        if low.utility_root is None:
+            return Status.SAT, self.x.copy(), None
+        self._record(self.x, utility)
+        # improve within this propositional cell: the asserted literals plus the literals of
+        # the atoms the model currently relies on
+        cell = list(dict.fromkeys(lits + [Literal(i, bool(t)) for i, t in enumerate(self.atom_true)
+                                          if self.sat.val[2 * i] == 0]))
+        obj = self._objective(cell)
+        X = np.repeat(self.x[:, None], self.cfg.n_seeds, axis=1)
+        free = np.ones(low.n_vars, dtype=bool)
+        bx, _ = ascend_utility(obj, X, self.box[0], self.box[1], free, self.cfg.rprop, self.budget,
+                               self.cfg.utility_steps)
+        if bx is not None:
+            p = dict(zip(low.problem.names, map(float, bx)))
+            ok, u = verified(low.problem, p, low.table.eq_tolerance)
+            if ok:
+                self._record(bx, u)
+        # block this cell: assert the literals it rests on, then exclude the decisions
+        for lit in cell:
+            code = 2 * lit.atom + (0 if lit.positive else 1)
+            if self.sat.val[code] == 0:
+                self.sat.decide(code)
+                if self.sat.propagate() is not None:
+                    break
+        clause = [lit ^ 1 for lit in self._decisions()]
+        confl = self.sat.add_conflict_clause(clause, Taint.BLOCKING)
+        if confl is None or not self.sat.resolve_conflict(confl):
+            return self._level0_conflict(Taint.BLOCKING if confl is not None else Taint.SAFE)
+        return None
+
+    def _record(self, x: np.ndarray, utility: float | None) -> None:
+        if utility is None or not np.isfinite(utility):
+            return
+        if self.best is None or utility > self.best[0]:
+            self.best = (float(utility), x.copy())
