@@ -1,0 +1,198 @@
+"""Run one scenario: build the controller, step SUMO, feed the monitors, write the results.
+
+The loop per simulation step (one per ``step_length``):
+
+1. SUMO steps; departures, arrivals and every vehicle's state are read (:mod:`traffic.session`);
+2. new vehicles get the controller's speed mode; the zone tracker computes who entered, left or
+   changed link in each junction's zone (:mod:`traffic.zones`);
+3. the controller's hooks run, then its :meth:`~traffic.controllers.base.Controller.step`;
+4. the conflict-area monitor and SUMO's collision list are read (:mod:`traffic.metrics`).
+
+It stops when the demand period is over and every vehicle has left, or ``drain`` seconds later.
+"""
+
+from __future__ import annotations
+
+import json
+import random
+import sys
+import time as wallclock
+from collections.abc import Callable
+from dataclasses import asdict
+from pathlib import Path
+from typing import Any
+
+from traffic.controllers import CONTROLLERS
+from traffic.controllers.base import ControlContext, Traffic
+from traffic.demand import write_routes
+from traffic.geometry import NetworkGeometry
+from traffic.metrics import (
+    Body,
+    ControlRecorder,
+    OccupancyMonitor,
+    RunRecord,
+    distinct_pairs,
+    read_tripinfo,
+    write_outputs,
+)
+from traffic.scenario import Scenario
+from traffic.session import SPEED_MODE_SUMO, SessionConfig, SumoSession
+from traffic.zones import ZoneTracker
+
+__all__ = ["run_scenario"]
+
+PROGRESS_AFTER_S = 3.0
+"""Wall seconds after which a run starts printing its progress line."""
+
+
+def run_scenario(
+    scenario: Scenario, out_dir: str | Path, *, progress: bool = False
+) -> dict[str, Any]:
+    """Run ``scenario`` headless, write its outputs to ``out_dir`` and return the summary.
+
+    Outputs: ``summary.json`` (stable keys), ``details.json``, ``vehicles.csv``,
+    ``tripinfo.xml`` (SUMO's), ``routes.rou.xml`` (the demand as run), ``sumo.log``.
+    """
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    cls = CONTROLLERS[scenario.controller.name]
+    net_file = scenario.net_path(cls.variant)
+    geometry = NetworkGeometry.from_net_file(net_file)
+    routes = write_routes(scenario, net_file, out / "routes.rou.xml")
+    session = SumoSession(
+        SessionConfig(
+            net_file=net_file,
+            routes_file=routes,
+            step_length=scenario.step_length,
+            seed=scenario.seed,
+            tripinfo_file=out / "tripinfo.xml",
+            log_file=out / "sumo.log",
+            time_to_teleport=scenario.time_to_teleport,
+            scale=scenario.demand.scale,
+        )
+    )
+    recorder = ControlRecorder()
+    context = ControlContext(
+        geometry=geometry,
+        commands=session,
+        recorder=recorder,
+        rng=random.Random(scenario.seed),
+        step_length=scenario.step_length,
+        zone_m=scenario.zone_m,
+        radio=scenario.radio,
+        infos=session.infos,
+    )
+    controller = cls(scenario.controller.params, context)
+    zones = ZoneTracker(geometry, scenario.zone_m, session.next_via_lanes)
+    monitor = OccupancyMonitor(geometry, scenario.step_length, scenario.metrics.near_miss_s)
+    collisions: set[tuple[str, str]] = set()
+    end = scenario.duration + scenario.drain
+    report = _Progress(scenario, end) if progress else None
+    session.start()
+    try:
+        wall_start = wallclock.perf_counter()
+        while True:
+            now = session.step()
+            for vid in session.departed:
+                if cls.speed_mode != SPEED_MODE_SUMO:
+                    session.set_speed_mode(vid, cls.speed_mode)
+                controller.on_depart(now, vid)
+            events = zones.update(session.states, session.infos)
+            for vid in session.arrived:
+                controller.on_arrive(now, vid)
+            for vid, junction in events.left:
+                controller.on_zone_leave(now, vid, junction)
+            for approach in events.entered:
+                controller.on_zone_enter(now, approach)
+            for approach in events.relinked:
+                controller.on_link_change(now, approach)
+            controller.step(Traffic(now, session.states, zones.current))
+            monitor.update(now, _bodies(zones, session))
+            collisions.update(session.collisions())
+            if report is not None:
+                report.update(now, len(session.states), wallclock.perf_counter() - wall_start)
+            if now >= end - 1e-9:
+                break
+            if now >= scenario.duration and session.expected_vehicles() == 0:
+                break
+        wall = wallclock.perf_counter() - wall_start
+        not_inserted = session.pending_vehicles()
+        controller.close()
+    finally:
+        session.close()
+    if report is not None:
+        report.done()
+    record = RunRecord(
+        scenario=scenario.name,
+        controller=scenario.controller.name,
+        loss=scenario.radio.base_loss,
+        seed=scenario.seed,
+        duration=scenario.duration,
+        sim_time=session.time,
+        wall_time=wall,
+        trips=tuple(read_tripinfo(out / "tripinfo.xml")),
+        sumo_collisions=distinct_pairs(collisions),
+        area_overlaps=dict(monitor.overlaps),
+        near_misses=frozenset(monitor.near_misses()),
+        recorder=recorder,
+        teleports=session.teleports,
+        not_inserted=not_inserted,
+    )
+    summary = write_outputs(out, record)
+    (out / "run.json").write_text(json.dumps(_provenance(scenario, net_file), indent=2) + "\n")
+    return summary
+
+
+def _bodies(zones: ZoneTracker, session: SumoSession) -> list[Body]:
+    """Everyone whose front or rear is inside a coordinated junction."""
+    out = []
+    for a in zones.current.values():
+        if a.inside and a.link is not None:
+            st, kin = session.states[a.vehicle], session.infos[a.vehicle].kinematics
+            out.append(Body(a.vehicle, a.link.id, a.position, kin.length, kin.width,
+                            st.x, st.y, st.angle))
+    return out
+
+
+def _provenance(scenario: Scenario, net_file: Path) -> dict[str, Any]:
+    """What ran, so a result folder can be traced back to its inputs."""
+    return {
+        "scenario": scenario.name,
+        "source": scenario.source,
+        "net_file": str(net_file),
+        "demand_scale": scenario.demand.scale,
+        "duration_s": scenario.duration,
+        "drain_s": scenario.drain,
+        "step_length_s": scenario.step_length,
+        "seed": scenario.seed,
+        "zone_m": scenario.zone_m,
+        "controller": scenario.controller.name,
+        "controller_params": asdict(scenario.controller.params),
+        "radio": asdict(scenario.radio),
+        "near_miss_s": scenario.metrics.near_miss_s,
+    }
+
+
+class _Progress:
+    """A one-line progress report on stderr, for runs that take more than a few seconds."""
+
+    def __init__(self, scenario: Scenario, end: float, write: Callable[[str], Any] | None = None):
+        self.label = f"{scenario.name} / {scenario.controller.name} / seed {scenario.seed}"
+        self.end = end
+        self.write = write or sys.stderr.write
+        self.last = 0.0
+        self.shown = False
+
+    def update(self, sim: float, vehicles: int, wall: float) -> None:
+        if wall < PROGRESS_AFTER_S or wall - self.last < 1.0:
+            return
+        self.last = wall
+        self.shown = True
+        self.write(
+            f"\r{self.label}: t = {sim:6.0f} / {self.end:.0f} s, {vehicles:4d} vehicles, "
+            f"{sim / wall:6.1f}x real time "
+        )
+
+    def done(self) -> None:
+        if self.shown:
+            self.write("\n")

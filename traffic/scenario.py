@@ -1,0 +1,475 @@
+"""Scenario files: what to simulate, read from TOML and checked before SUMO starts.
+
+A scenario names a network (bundled, or a ``.net.xml`` of the user's), the demand (flows per route
+and period, or a routes file), how long vehicles are inserted (``duration``) and how long the
+simulation may run on so they can finish (``drain``), SUMO's step length and seed, the junction
+communication zone, the radio, the controller with its parameters, and metric thresholds. Every
+error names the file, the key and the problem, e.g.
+``cross.toml: radio.base_loss: must be in [0, 1], got 1.5``. The keys are documented in
+``docs/traffic.md``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import tomllib
+import types
+import typing
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import networks
+
+__all__ = [
+    "BurstLoss",
+    "ControllerConfig",
+    "Demand",
+    "Flow",
+    "MetricsConfig",
+    "RadioConfig",
+    "Scenario",
+    "ScenarioError",
+    "bundled_scenarios",
+    "load_scenario",
+    "parse_table",
+]
+
+SCENARIO_DIR = Path(__file__).resolve().parent / "scenarios"
+DEFAULT_SCENARIO = "demo"
+
+
+class ScenarioError(ValueError):
+    """A scenario that cannot run; the message names the file, the key and the problem."""
+
+    def __init__(self, source: str, key: str, problem: str) -> None:
+        super().__init__(f"{source}: {key}: {problem}")
+        self.source, self.key, self.problem = source, key, problem
+
+
+@dataclass(frozen=True)
+class BurstLoss:
+    """Gilbert-Elliott bursty loss: a two-state chain per receiver, stepped per message."""
+
+    p_good_to_bad: float = 0.01
+    p_bad_to_good: float = 0.25
+    loss_bad: float = 0.8
+    loss_good: float = 0.0
+
+    def problems(self) -> dict[str, str]:
+        return probability_problems(self, "p_good_to_bad", "p_bad_to_good", "loss_bad", "loss_good")
+
+
+@dataclass(frozen=True)
+class RadioConfig:
+    """The Car2Car broadcast medium (DESIGN.md 6.2); parsed and checked here, used by the radio.
+
+    Loss to a receiver at distance ``d`` is ``base_loss + (1 - base_loss) * distance_loss *
+    (d / range_m) ** distance_exponent`` inside the range and 1 outside it; delay is
+    Laplace(``delay_mean_s``, ``delay_diversity_s``) plus the message's serialisation time at
+    ``bit_rate_bps``.
+    """
+
+    range_m: float = 300.0
+    base_loss: float = 0.0
+    distance_loss: float = 0.2
+    distance_exponent: float = 2.0
+    delay_mean_s: float = 0.002
+    delay_diversity_s: float = 0.0005
+    bit_rate_bps: float = 6e6
+    beacon_hz: float = 10.0
+    burst: BurstLoss | None = None
+
+    def problems(self) -> dict[str, str]:
+        out = probability_problems(self, "base_loss", "distance_loss")
+        out |= positive_problems(self, "range_m", "distance_exponent", "bit_rate_bps", "beacon_hz")
+        out |= non_negative_problems(self, "delay_mean_s", "delay_diversity_s")
+        return out
+
+
+@dataclass(frozen=True)
+class MetricsConfig:
+    near_miss_s: float = 1.0
+    """Two vehicles of conflicting links in one conflict area less than this apart is a near miss."""
+
+    def problems(self) -> dict[str, str]:
+        return positive_problems(self, "near_miss_s")
+
+
+@dataclass(frozen=True)
+class ControllerConfig:
+    name: str
+    params: Any
+    """The controller's own frozen parameter dataclass, already validated."""
+
+
+@dataclass(frozen=True)
+class Flow:
+    id: str
+    route: tuple[str, ...]
+    veh_per_hour: float
+    begin: float
+    end: float
+
+
+@dataclass(frozen=True)
+class Demand:
+    """Either a routes file (``routes``) or inline flows; ``scale`` multiplies either."""
+
+    routes: Path | None
+    flows: tuple[Flow, ...]
+    scale: float = 1.0
+
+
+@dataclass(frozen=True)
+class Scenario:
+    name: str
+    source: str
+    """The file it came from (or how it was built), for messages."""
+    network: str | None
+    """Bundled network name, or None for a net file of the user's."""
+    net_file: Path | None
+    demand: Demand
+    duration: float
+    drain: float
+    step_length: float
+    seed: int
+    zone_m: float
+    time_to_teleport: float
+    controller: ControllerConfig
+    radio: RadioConfig = field(default_factory=RadioConfig)
+    metrics: MetricsConfig = field(default_factory=MetricsConfig)
+    description: str = ""
+
+    def net_path(self, variant: networks.Variant) -> Path:
+        """The net to run: the bundled variant a controller asks for, or the user's own net."""
+        if self.network is not None:
+            return networks.network(self.network).net_file(variant)
+        assert self.net_file is not None
+        return self.net_file
+
+    def with_overrides(
+        self,
+        *,
+        controller: str | None = None,
+        loss: float | None = None,
+        seed: int | None = None,
+        duration: float | None = None,
+    ) -> Scenario:
+        """This scenario with command-line overrides applied and validated."""
+        out = self
+        if controller is not None and controller != self.controller.name:
+            out = dataclasses.replace(out, controller=_controller(controller, {}, out.source))
+        if loss is not None:
+            radio = dataclasses.replace(out.radio, base_loss=float(loss))
+            _raise_problems(radio, out.source, "radio")
+            out = dataclasses.replace(out, radio=radio)
+        if seed is not None:
+            out = dataclasses.replace(out, seed=int(seed))
+        if duration is not None:
+            if duration <= 0:
+                raise ScenarioError(out.source, "duration", f"must be > 0, got {duration}")
+            out = dataclasses.replace(out, duration=float(duration))
+        return out
+
+
+def bundled_scenarios() -> dict[str, Path]:
+    return {path.stem: path for path in sorted(SCENARIO_DIR.glob("*.toml"))}
+
+
+def load_scenario(name_or_path: str | Path | None = None) -> Scenario:
+    """A scenario from a TOML file, or a bundled one by name (``None``: the bundled default)."""
+    target = DEFAULT_SCENARIO if name_or_path is None else str(name_or_path)
+    path = Path(target)
+    if not path.is_file():
+        bundled = bundled_scenarios()
+        if target not in bundled:
+            raise ScenarioError(
+                target, "scenario",
+                f"no such file and no bundled scenario of that name; bundled: {', '.join(bundled)}",
+            )
+        path = bundled[target]
+    try:
+        data = tomllib.loads(path.read_text())
+    except tomllib.TOMLDecodeError as err:
+        raise ScenarioError(str(path), "(syntax)", str(err)) from None
+    return scenario_from_mapping(data, source=str(path), base=path.parent, name=path.stem)
+
+
+def scenario_for_files(
+    net_file: str | Path, routes: str | Path, controller: str = "reservation", **values: Any
+) -> Scenario:
+    """A scenario for the user's own net and routes (``traffic run --net ... --routes ...``)."""
+    data: dict[str, Any] = {
+        "network": {"file": str(Path(net_file).resolve())},
+        "demand": {"routes": str(Path(routes).resolve())},
+        "controller": {"name": controller},
+    }
+    data.update(values)
+    return scenario_from_mapping(data, source="command line", base=Path.cwd(), name="custom")
+
+
+_TOP_KEYS = {
+    "name", "description", "duration", "drain", "step_length", "seed", "time_to_teleport",
+    "network", "demand", "zone", "radio", "controller", "metrics",
+}
+
+
+def scenario_from_mapping(
+    data: Mapping[str, Any], *, source: str, base: Path, name: str
+) -> Scenario:
+    """Validate a parsed TOML document; relative paths are relative to ``base``."""
+    _unknown(data, _TOP_KEYS, source, "")
+    network_name, net_file = _network(_table(data, "network", source), source, base)
+    duration = _number(data, "duration", source, 600.0, minimum=0.0, strict=True)
+    demand = _demand(_table(data, "demand", source), source, base, network_name, duration)
+    zone = _table(data, "zone", source, required=False)
+    _unknown(zone, {"length_m"}, source, "zone")
+    ctrl = _table(data, "controller", source)
+    _unknown(ctrl, {"name", "params"}, source, "controller")
+    if "name" not in ctrl:
+        raise ScenarioError(source, "controller.name", "missing")
+    params = ctrl.get("params", {})
+    if not isinstance(params, dict):
+        raise ScenarioError(source, "controller.params", "must be a table")
+    radio_table = dict(_table(data, "radio", source, required=False))
+    burst_table = radio_table.pop("burst", None)
+    burst = None
+    if burst_table is not None:
+        if not isinstance(burst_table, dict):
+            raise ScenarioError(source, "radio.burst", "must be a table")
+        burst = parse_table(BurstLoss, burst_table, source, "radio.burst")
+    radio = dataclasses.replace(
+        parse_table(RadioConfig, radio_table, source, "radio", skip=("burst",)), burst=burst
+    )
+    _raise_problems(radio, source, "radio")
+    step = _number(data, "step_length", source, 0.1, minimum=0.0, strict=True)
+    if step > 1.0:
+        raise ScenarioError(source, "step_length", f"must be at most 1 s, got {step}")
+    seed = data.get("seed", 1)
+    if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
+        raise ScenarioError(source, "seed", f"must be a non-negative integer, got {seed!r}")
+    desc = data.get("description", "")
+    if not isinstance(desc, str):
+        raise ScenarioError(source, "description", "must be a string")
+    scenario_name = data.get("name", name)
+    if not isinstance(scenario_name, str) or not scenario_name:
+        raise ScenarioError(source, "name", "must be a non-empty string")
+    return Scenario(
+        name=scenario_name,
+        source=source,
+        network=network_name,
+        net_file=net_file,
+        demand=demand,
+        duration=duration,
+        drain=_number(data, "drain", source, 300.0, minimum=0.0),
+        step_length=step,
+        seed=seed,
+        zone_m=_number(zone, "length_m", source, 150.0, minimum=0.0, strict=True, prefix="zone"),
+        time_to_teleport=_number(data, "time_to_teleport", source, -1.0, minimum=-1.0),
+        controller=_controller(str(ctrl["name"]), params, source),
+        radio=radio,
+        metrics=_checked(parse_table(MetricsConfig, _table(data, "metrics", source, required=False),
+                                     source, "metrics"), source, "metrics"),
+        description=desc,
+    )
+
+
+def parse_table(
+    cls: type, table: Mapping[str, Any], source: str, prefix: str, skip: tuple[str, ...] = ()
+) -> Any:
+    """Build the frozen dataclass ``cls`` from a TOML table: unknown keys and wrong types fail.
+
+    Fields keep their defaults when absent; ints are accepted for floats. Range checks are the
+    dataclass's own ``problems()``.
+    """
+    hints = typing.get_type_hints(cls)
+    fields = {f.name: f for f in dataclasses.fields(cls) if f.name not in skip}
+    _unknown(table, set(fields), source, prefix)
+    values: dict[str, Any] = {}
+    for key, value in table.items():
+        expected = hints[key]
+        values[key] = _coerce(value, expected, source, _join(prefix, key))
+    return cls(**values)
+
+
+def _checked(obj: Any, source: str, prefix: str) -> Any:
+    _raise_problems(obj, source, prefix)
+    return obj
+
+
+def _coerce(value: Any, expected: Any, source: str, key: str) -> Any:
+    origin = typing.get_origin(expected)
+    if origin in (typing.Union, types.UnionType):
+        options = [t for t in typing.get_args(expected) if t is not type(None)]
+        expected = options[0]
+    if expected is bool:
+        if not isinstance(value, bool):
+            raise ScenarioError(source, key, f"must be true or false, got {value!r}")
+        return value
+    if expected is float:
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            raise ScenarioError(source, key, f"must be a number, got {value!r}")
+        return float(value)
+    if expected is int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ScenarioError(source, key, f"must be an integer, got {value!r}")
+        return value
+    if expected is str:
+        if not isinstance(value, str):
+            raise ScenarioError(source, key, f"must be a string, got {value!r}")
+        return value
+    if isinstance(expected, type) and issubclass(expected, str):  # StrEnum
+        try:
+            return expected(value)
+        except ValueError:
+            choices = ", ".join(m.value for m in expected)  # type: ignore[attr-defined]
+            raise ScenarioError(source, key, f"must be one of {choices}, got {value!r}") from None
+    raise ScenarioError(source, key, f"cannot read a {expected} from TOML")
+
+
+def _raise_problems(obj: Any, source: str, prefix: str) -> None:
+    for key, problem in obj.problems().items():
+        raise ScenarioError(source, _join(prefix, key), problem)
+
+
+def _controller(name: str, params: Mapping[str, Any], source: str) -> ControllerConfig:
+    from traffic.controllers import CONTROLLERS
+
+    if name not in CONTROLLERS:
+        raise ScenarioError(
+            source, "controller.name", f"unknown controller {name!r}; known: {', '.join(CONTROLLERS)}"
+        )
+    cls = CONTROLLERS[name]
+    parsed = parse_table(cls.Params, params, source, "controller.params")
+    _raise_problems(parsed, source, "controller.params")
+    return ControllerConfig(name=name, params=parsed)
+
+
+def _network(table: Mapping[str, Any], source: str, base: Path) -> tuple[str | None, Path | None]:
+    _unknown(table, {"name", "file"}, source, "network")
+    if ("name" in table) == ("file" in table):
+        raise ScenarioError(source, "network", "give exactly one of name (bundled) or file")
+    if "name" in table:
+        name = table["name"]
+        if name not in networks.NETWORKS:
+            raise ScenarioError(
+                source, "network.name",
+                f"no bundled network {name!r}; bundled: {', '.join(sorted(networks.NETWORKS))}",
+            )
+        return name, None
+    path = _path(table["file"], base, source, "network.file")
+    if not path.name.endswith(".net.xml"):
+        raise ScenarioError(source, "network.file", f"expected a .net.xml file, got {path.name}")
+    return None, path
+
+
+def _demand(
+    table: Mapping[str, Any], source: str, base: Path, network_name: str | None, duration: float
+) -> Demand:
+    _unknown(table, {"routes", "flow", "scale"}, source, "demand")
+    scale = _number(table, "scale", source, 1.0, minimum=0.0, strict=True, prefix="demand")
+    has_routes, has_flows = "routes" in table, "flow" in table
+    if has_routes == has_flows:
+        raise ScenarioError(source, "demand", "give exactly one of routes (a file) or [[demand.flow]]")
+    if has_routes:
+        value = table["routes"]
+        if value == "default":
+            if network_name is None:
+                raise ScenarioError(source, "demand.routes",
+                                    "'default' needs a bundled network; name a routes file")
+            return Demand(networks.network(network_name).routes_file, (), scale)
+        return Demand(_path(value, base, source, "demand.routes"), (), scale)
+    flows = table["flow"]
+    if not isinstance(flows, list) or not flows:
+        raise ScenarioError(source, "demand.flow", "must be a non-empty array of tables")
+    parsed = []
+    for i, flow in enumerate(flows):
+        key = f"demand.flow[{i}]"
+        if not isinstance(flow, dict):
+            raise ScenarioError(source, key, "must be a table")
+        _unknown(flow, {"id", "route", "veh_per_hour", "begin", "end"}, source, key)
+        route = flow.get("route")
+        if isinstance(route, str):
+            route = route.split()
+        if not isinstance(route, list) or not route or not all(isinstance(e, str) for e in route):
+            raise ScenarioError(source, f"{key}.route", "must be a list of edge ids")
+        if "veh_per_hour" not in flow:
+            raise ScenarioError(source, f"{key}.veh_per_hour", "missing")
+        vph = _number(flow, "veh_per_hour", source, 0.0, minimum=0.0, strict=True, prefix=key)
+        begin = _number(flow, "begin", source, 0.0, minimum=0.0, prefix=key)
+        end = _number(flow, "end", source, duration, minimum=0.0, prefix=key)
+        if end <= begin:
+            raise ScenarioError(source, f"{key}.end", f"must be after begin ({begin}), got {end}")
+        flow_id = flow.get("id", f"f{i}")
+        if not isinstance(flow_id, str) or not flow_id:
+            raise ScenarioError(source, f"{key}.id", "must be a non-empty string")
+        parsed.append(Flow(flow_id, tuple(route), vph, begin, end))
+    ids = [f.id for f in parsed]
+    if len(set(ids)) != len(ids):
+        raise ScenarioError(source, "demand.flow", f"flow ids must be unique, got {ids}")
+    return Demand(None, tuple(parsed), scale)
+
+
+def _path(value: Any, base: Path, source: str, key: str) -> Path:
+    if not isinstance(value, str) or not value:
+        raise ScenarioError(source, key, f"must be a file path, got {value!r}")
+    path = Path(value)
+    path = path if path.is_absolute() else base / path
+    if not path.is_file():
+        raise ScenarioError(source, key, f"no such file: {path}")
+    return path
+
+
+def _table(data: Mapping[str, Any], key: str, source: str, required: bool = True) -> Mapping[str, Any]:
+    if key not in data:
+        if required:
+            raise ScenarioError(source, key, "missing table")
+        return {}
+    value = data[key]
+    if not isinstance(value, dict):
+        raise ScenarioError(source, key, "must be a table")
+    return value
+
+
+def _number(
+    data: Mapping[str, Any], key: str, source: str, default: float, *, minimum: float,
+    strict: bool = False, prefix: str = "",
+) -> float:
+    value = data.get(key, default)
+    name = _join(prefix, key)
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise ScenarioError(source, name, f"must be a number, got {value!r}")
+    if value < minimum or (strict and value == minimum):
+        bound = ">" if strict else ">="
+        raise ScenarioError(source, name, f"must be {bound} {minimum:g}, got {value}")
+    return float(value)
+
+
+def _unknown(data: Mapping[str, Any], known: set[str], source: str, prefix: str) -> None:
+    for key in data:
+        if key not in known:
+            raise ScenarioError(
+                source, _join(prefix, key), f"unknown key; expected one of {', '.join(sorted(known))}"
+            )
+
+
+def _join(prefix: str, key: str) -> str:
+    return f"{prefix}.{key}" if prefix else key
+
+
+def probability_problems(obj: Any, *names: str) -> dict[str, str]:
+    return {
+        n: f"must be in [0, 1], got {getattr(obj, n)}"
+        for n in names
+        if not 0.0 <= getattr(obj, n) <= 1.0
+    }
+
+
+def positive_problems(obj: Any, *names: str) -> dict[str, str]:
+    return {n: f"must be > 0, got {getattr(obj, n)}" for n in names if not getattr(obj, n) > 0.0}
+
+
+def non_negative_problems(obj: Any, *names: str) -> dict[str, str]:
+    return {n: f"must be >= 0, got {getattr(obj, n)}" for n in names if not getattr(obj, n) >= 0.0}
