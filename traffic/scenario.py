@@ -85,6 +85,8 @@ class RadioConfig:
         out = probability_problems(self, "base_loss", "distance_loss")
         out |= positive_problems(self, "range_m", "distance_exponent", "bit_rate_bps", "beacon_hz")
         out |= non_negative_problems(self, "delay_mean_s", "delay_diversity_s")
+        if self.burst is not None:
+            out |= {f"burst.{key}": problem for key, problem in self.burst.problems().items()}
         return out
 
 

@@ -1,0 +1,116 @@
+"""The occupancy-window model: entry profiles, windows, and the closed-loop speed rules."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from traffic.geometry import ConflictKind, ConflictSpan
+from traffic.occupancy import (
+    EntryPlan,
+    Kinematics,
+    Window,
+    earliest_entry,
+    speed_to_meet,
+    stopping_speed,
+)
+
+CAR = Kinematics(accel=2.6, decel=4.5, emergency_decel=9.0, max_speed=33.3, length=5.0, min_gap=2.5)
+
+
+def drive(distance: float, speed: float, command, step: float = 0.1, kin: Kinematics = CAR):
+    """Integrate like SUMO's Euler update: the commanded speed is reached within accel/decel."""
+    t, x, v = 0.0, 0.0, speed
+    while x < distance:
+        target = command(distance - x, v, t)
+        v = min(max(target, v - kin.decel * step, 0.0), v + kin.accel * step)
+        x += v * step
+        t += step
+        if t > 300:
+            raise AssertionError("never arrived")
+    return t, v
+
+
+def test_earliest_entry_at_constant_speed() -> None:
+    t, v = earliest_entry(100.0, 13.89, CAR, 13.89, 13.89)
+    assert t == pytest.approx(100.0 / 13.89)
+    assert v == pytest.approx(13.89)
+
+
+def test_earliest_entry_from_standstill_accelerates_then_cruises() -> None:
+    t, v = earliest_entry(100.0, 0.0, CAR, 13.89, 13.89)
+    ramp_t, ramp_d = 13.89 / 2.6, 13.89**2 / (2 * 2.6)
+    assert v == pytest.approx(13.89)
+    assert t == pytest.approx(ramp_t + (100.0 - ramp_d) / 13.89)
+
+
+def test_earliest_entry_brakes_for_a_slow_turn() -> None:
+    t, v = earliest_entry(100.0, 13.89, CAR, 13.89, 6.5)
+    brake_t = (13.89 - 6.5) / 4.5
+    brake_d = (13.89**2 - 6.5**2) / (2 * 4.5)
+    assert v == pytest.approx(6.5)
+    assert t == pytest.approx((100.0 - brake_d) / 13.89 + brake_t)
+
+
+def test_earliest_entry_too_close_to_reach_entry_speed() -> None:
+    t, v = earliest_entry(2.0, 0.0, CAR, 13.89, 13.89)
+    assert v == pytest.approx(math.sqrt(2 * 2.6 * 2.0))
+    assert t == pytest.approx(v / 2.6)
+
+
+def test_entry_plan_times_and_windows() -> None:
+    plan = EntryPlan("J:1", time=10.0, speed=4.0, cross_speed=12.0, accel=2.0)
+    # ramp 4 -> 12 m/s takes 4 s and 32 m
+    assert plan.time_at(0.0) == 10.0
+    assert plan.time_at(32.0) == pytest.approx(14.0)
+    assert plan.time_at(44.0) == pytest.approx(15.0)
+    assert plan.position_at(14.0) == pytest.approx(32.0)
+    assert plan.speed_at(12.0) == pytest.approx(8.0)
+    for s in (0.0, 5.0, 31.0, 40.0):
+        assert plan.position_at(plan.time_at(s)) == pytest.approx(s)
+    span = ConflictSpan("J:1x2", "J:1", "J:2", ConflictKind.CROSSING, enter=3.0, exit=7.0)
+    (window,) = plan.windows([span], length=5.0)
+    assert window.enter == pytest.approx(plan.time_at(3.0))
+    assert window.exit == pytest.approx(plan.time_at(12.0))
+    assert plan.clear_time(14.0, 5.0) == pytest.approx(plan.time_at(19.0))
+    with pytest.raises(ValueError):
+        EntryPlan("J:1", 0.0, -1.0, 10.0, 2.0)
+
+
+def test_window_separation_is_symmetric_and_respects_the_gap() -> None:
+    a, b = Window("x", 10.0, 11.0), Window("x", 12.0, 13.0)
+    assert a.separated(b, 1.0) and b.separated(a, 1.0)
+    assert not a.separated(b, 1.01) and not b.separated(a, 1.01)
+    assert not a.separated(Window("x", 10.5, 12.0), 0.0)
+
+
+@pytest.mark.parametrize(
+    ("distance", "speed", "delay", "entry"),
+    [(120.0, 13.89, 0.0, 13.89), (120.0, 13.89, 4.0, 13.89), (120.0, 13.89, 9.0, 8.0),
+     (80.0, 6.0, 2.0, 12.0), (60.0, 0.0, 3.0, 10.0), (120.0, 13.89, 20.0, 10.0)],
+)
+def test_speed_to_meet_arrives_on_time_with_the_planned_speed(
+    distance: float, speed: float, delay: float, entry: float
+) -> None:
+    earliest, _ = earliest_entry(distance, speed, CAR, 13.89, entry)
+    target = earliest + delay
+    t, v = drive(distance, speed, lambda d, v, t: speed_to_meet(d, target - t, entry, CAR, 13.89))
+    assert t == pytest.approx(target, abs=0.25)
+    assert v == pytest.approx(entry, abs=1.0)
+
+
+def test_speed_to_meet_drives_at_the_cap_when_late() -> None:
+    assert speed_to_meet(100.0, 1.0, 10.0, CAR, 13.89) == 13.89
+
+
+def test_stopping_speed_keeps_the_vehicle_before_the_line() -> None:
+    for start in (13.89, 8.0):
+        step, x, v, line = 0.1, 0.0, start, 60.0
+        for _ in range(600):
+            cmd = min(13.89, stopping_speed(line - x, CAR, step, margin=1.0))
+            v = min(max(cmd, v - CAR.decel * step, 0.0), v + CAR.accel * step)
+            x += v * step
+        assert line - 3.0 < x <= line - 0.95  # stopped close to, never past, the margin
+        assert v < 0.5
+    assert stopping_speed(0.5, CAR, 0.1, margin=1.0) == 0.0
