@@ -1,0 +1,166 @@
+"""Task allocation by A* over partial assignments (3.2.3, 3.2.4).
+
+Agents are assigned one at a time, in ascending id, to the entry points of the candidate plans
+(the plans of a plan type, or a single plan); a search node is a partial assignment. Nodes are
+expanded best first by the utility function's bound (:func:`alica.utility.evaluate_utility`),
+which is admissible, so the first complete assignment taken from the queue is optimal over all
+candidate plans: this is how a plan type's best plan is chosen. Nodes that cannot meet the minimum
+cardinalities with the agents left, or that a priority or summand forbids, are pruned.
+
+Ties are broken by plan order, then lexicographically by the entry-point indices of the agents in
+id order, so every agent computing the same allocation from the same beliefs gets the same answer.
+"""
+
+from __future__ import annotations
+
+import heapq
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+from alica.model import EntryPoint, Plan, Program, Role
+from alica.utility import AssignmentView, evaluate_utility
+
+if TYPE_CHECKING:
+    from alica.context import Context
+
+PriorityFn = Callable[[int, EntryPoint], float]
+
+
+@dataclass(frozen=True)
+class Allocation:
+    """The result of a task allocation: the plan, each agent's entry point, and the utility."""
+
+    plan: Plan
+    entries: tuple[tuple[int, str], ...]
+    utility: float
+    expanded: int = 0
+
+    def entry_of(self) -> dict[int, str]:
+        return dict(self.entries)
+
+    def agents_of(self, entry_point: str) -> tuple[int, ...]:
+        return tuple(a for a, e in self.entries if e == entry_point)
+
+
+def role_priorities(program: Program, roles: Mapping[int, Role]) -> PriorityFn:
+    """The priority of agent ``a`` for entry point ``ep``: its role's priority for the task (3.1.4)."""
+    cache: dict[tuple[int, str], float] = {}
+
+    def priority(agent: int, ep: EntryPoint) -> float:
+        key = (agent, ep.task.name)
+        p = cache.get(key)
+        if p is None:
+            role = roles.get(agent)
+            p = program.default_priority if role is None else program.priority(role, ep.task)
+            cache[key] = p
+        return p
+
+    return priority
+
+
+class _Candidate:
+    """Per-plan data of one search: entry points, free agents and the pre-assigned ones."""
+
+    __slots__ = ("plan", "eps", "free", "fixed", "fixed_counts")
+
+    def __init__(self, plan: Plan, free: tuple[int, ...], fixed: dict[int, EntryPoint]) -> None:
+        self.plan = plan
+        self.eps = plan.entry_points
+        self.free = free
+        self.fixed = fixed
+        counts = [0] * len(self.eps)
+        index = {ep.name: i for i, ep in enumerate(self.eps)}
+        for ep in fixed.values():
+            counts[index[ep.name]] += 1
+        self.fixed_counts = counts
+
+    def counts(self, partial: tuple[int, ...]) -> list[int]:
+        counts = list(self.fixed_counts)
+        for ei in partial:
+            counts[ei] += 1
+        return counts
+
+    def deficit(self, counts: list[int]) -> int:
+        return sum(max(0, ep.min - c) for ep, c in zip(self.eps, counts))
+
+    def over(self, counts: list[int]) -> bool:
+        return any(ep.max is not None and c > ep.max for ep, c in zip(self.eps, counts))
+
+
+def allocate(plans: Sequence[Plan], agents: Iterable[int], priority: PriorityFn, *,
+             fixed: Mapping[str, Mapping[int, str]] | None = None,
+             context: Context | None = None) -> Allocation | None:
+    """The best assignment of ``agents`` to one of ``plans``, or ``None`` if none is valid.
+
+    ``fixed`` pre-assigns agents per plan name (agent id to entry point name), for instance the
+    agents whose plan trees already show them in the plan, or silent agents kept in their task by
+    their validity time (9.5); entries naming unknown agents or entry points are ignored.
+    """
+    ordered = tuple(sorted(set(agents)))
+    candidates: list[_Candidate] = []
+    for plan in plans:
+        pre = (fixed or {}).get(plan.name, {})
+        fixed_eps = {a: plan.entry_point(e) for a, e in sorted(pre.items())
+                     if a in ordered and any(ep.name == e for ep in plan.entry_points)}
+        free = tuple(a for a in ordered if a not in fixed_eps)
+        candidates.append(_Candidate(plan, free, fixed_eps))
+    cache: dict[Any, Any] = {}
+    heap: list[tuple[float, int, tuple[int, ...]]] = []
+    for ci, cand in enumerate(candidates):
+        counts = cand.fixed_counts
+        if cand.over(counts) or cand.deficit(counts) > len(cand.free):
+            continue
+        bound = _bound(cand, (), counts, ordered, priority, context, cache)
+        if bound >= 0:
+            heap.append((-bound, ci, ()))
+    heapq.heapify(heap)
+    expanded = 0
+    while heap:
+        neg_bound, ci, partial = heapq.heappop(heap)
+        cand = candidates[ci]
+        if len(partial) == len(cand.free):
+            entries = {a: ep.name for a, ep in cand.fixed.items()}
+            entries.update((a, cand.eps[ei].name) for a, ei in zip(cand.free, partial))
+            return Allocation(cand.plan, tuple(sorted(entries.items())), -neg_bound, expanded)
+        expanded += 1
+        counts = cand.counts(partial)
+        left = len(cand.free) - len(partial) - 1
+        for ei, ep in enumerate(cand.eps):
+            if ep.max is not None and counts[ei] >= ep.max:
+                continue
+            counts[ei] += 1
+            feasible = cand.deficit(counts) <= left
+            if feasible:
+                child = partial + (ei,)
+                bound = _bound(cand, child, counts, ordered, priority, context, cache)
+                if bound >= 0:
+                    heapq.heappush(heap, (-bound, ci, child))
+            counts[ei] -= 1
+    return None
+
+
+def _bound(cand: _Candidate, partial: tuple[int, ...], counts: list[int], agents: tuple[int, ...],
+           priority: PriorityFn, context: Context | None, cache: dict[Any, Any]) -> float:
+    entry_of = dict(cand.fixed)
+    for a, ei in zip(cand.free, partial):
+        entry_of[a] = cand.eps[ei]
+    view = AssignmentView(
+        plan=cand.plan, agents=agents, entry_of=entry_of, unassigned=cand.free[len(partial):],
+        counts={ep.name: c for ep, c in zip(cand.eps, counts)}, priority=priority,
+        context=context, cache=cache)
+    return evaluate_utility(cand.plan, view)
+
+
+def assignment_utility(plan: Plan, entry_of: Mapping[int, str], priority: PriorityFn,
+                       context: Context | None = None) -> float:
+    """The utility (equation 3.1) of a complete assignment, ``-1`` if it is forbidden or invalid."""
+    agents = tuple(sorted(entry_of))
+    eps = {a: plan.entry_point(e) for a, e in entry_of.items()}
+    counts = {ep.name: 0 for ep in plan.entry_points}
+    for ep in eps.values():
+        counts[ep.name] += 1
+    if not all(ep.admits(counts[ep.name]) for ep in plan.entry_points):
+        return -1.0
+    view = AssignmentView(plan, agents, eps, (), counts, priority, context, {})
+    return evaluate_utility(plan, view)

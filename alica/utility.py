@@ -1,0 +1,219 @@
+"""Utility functions of plans: weighted summands with the priority summand (3.2.4) and auctions (9.6).
+
+A summand maps an assignment of agents to a plan's entry points to ``[0, 1]``; a negative value
+forbids the assignment. For the A* search of :mod:`alica.allocation` every summand is also its own
+heuristic: evaluated on a *partial* assignment it returns an upper bound of its value over every
+completion (admissible, ``U(n) <= H(n)``), and the exact value once the assignment is complete. The
+utility of a plan is then equation 3.1, ``U = w_0 pri + sum_i w_i f_i`` with the weights summing to
+one, and ``-1`` as soon as any part forbids the assignment.
+"""
+
+from __future__ import annotations
+
+import enum
+import heapq
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, Protocol
+
+from alica.model import EntryPoint, Plan
+
+if TYPE_CHECKING:
+    from alica.context import Context
+
+FORBIDDEN = -1.0
+"""The utility of an assignment that a priority or summand forbids (equations 3.1 and 9.1)."""
+
+
+class AssignmentView:
+    """A (partial) assignment of agents to the entry points of one plan, as summands see it.
+
+    ``agents`` are all agents to be assigned, in ascending id; ``entry_of`` maps the assigned ones
+    to their entry point; ``unassigned`` lists the others. ``cache`` is shared by all views of one
+    allocation so that a summand can compute its per-allocation data (say, a bid matrix) once.
+    """
+
+    __slots__ = ("plan", "agents", "entry_of", "unassigned", "counts", "priority", "context", "cache")
+
+    def __init__(self, plan: Plan, agents: tuple[int, ...], entry_of: Mapping[int, EntryPoint],
+                 unassigned: tuple[int, ...], counts: Mapping[str, int],
+                 priority: Callable[[int, EntryPoint], float], context: Context | None,
+                 cache: dict[Any, Any]) -> None:
+        self.plan = plan
+        self.agents = agents
+        self.entry_of = entry_of
+        self.unassigned = unassigned
+        self.counts = counts
+        self.priority = priority
+        self.context = context
+        self.cache = cache
+
+    @property
+    def complete(self) -> bool:
+        return not self.unassigned
+
+    def open_entry_points(self) -> list[EntryPoint]:
+        """Entry points that can still take an agent."""
+        return [ep for ep in self.plan.entry_points
+                if ep.max is None or self.counts.get(ep.name, 0) < ep.max]
+
+    def agents_of(self, entry_point: str) -> tuple[int, ...]:
+        return tuple(a for a in self.agents if a in self.entry_of and self.entry_of[a].name == entry_point)
+
+
+class Summand(Protocol):
+    """A utility summand ``f_i``: its upper bound on a partial assignment, exact when complete."""
+
+    def evaluate(self, view: AssignmentView) -> float:
+        """A value in ``[0, 1]`` (an upper bound while ``view`` is partial), or negative to forbid."""
+        ...
+
+
+def priority_bound(view: AssignmentView) -> float:
+    """The priority summand ``pri`` of equation 3.1 and its heuristic ``h_pri``.
+
+    ``pri`` is the mean role priority of the assigned agents for their tasks, ``-1`` if any is
+    negative. For an unassigned agent the bound counts its best priority over the entry points that
+    still have room; an agent for which every remaining task is forbidden makes the node infeasible.
+    """
+    n = len(view.agents)
+    if n == 0:
+        return 0.0
+    priority = view.priority
+    total = 0.0
+    for agent, ep in view.entry_of.items():
+        p = priority(agent, ep)
+        if p < 0:
+            return FORBIDDEN
+        total += p
+    if view.unassigned:
+        key = ("priority-order", view.plan.name)
+        order = view.cache.get(key)
+        if order is None:
+            order = view.cache[key] = {}
+        counts = view.counts
+        for agent in view.unassigned:
+            prefs = order.get(agent)
+            if prefs is None:   # the agent's entry points by descending priority, once per search
+                ranked = sorted(enumerate(view.plan.entry_points),
+                                key=lambda ie: (-priority(agent, ie[1]), ie[0]))
+                prefs = order[agent] = [(priority(agent, ep), ep) for _, ep in ranked]
+            best = FORBIDDEN
+            for p, ep in prefs:
+                if ep.max is None or counts.get(ep.name, 0) < ep.max:
+                    best = p
+                    break
+            if best < 0:
+                return FORBIDDEN
+            total += best
+    return total / n
+
+
+def evaluate_utility(plan: Plan, view: AssignmentView) -> float:
+    """Equation 3.1 on ``view``: ``-1`` if anything forbids it, else the weighted sum (or its bound)."""
+    u = plan.utility
+    pri = priority_bound(view)
+    if pri < 0:
+        return FORBIDDEN
+    total = u.priority_weight * pri
+    for ws in u.summands:
+        v = ws.summand.evaluate(view)
+        if v < 0:
+            return FORBIDDEN
+        total += ws.weight * v
+    return total
+
+
+class AuctionHeuristic(enum.Enum):
+    """The two heuristics of section 9.6 for the auction summand.
+
+    The dissertation's indices are inconsistent between the formulas and the prose (equation 9.2
+    takes column maxima but equation 9.3 sums them over agents). We implement the two readings its
+    prose describes, both admissible for any cardinalities:
+
+    - ``TASK_MAXIMA`` (equations 9.2-9.4): for every task the best bid of any still unassigned
+      agent (the column maximum of ``E``); the unassigned agents are bounded by the largest of these
+      values, each task counted as often as it has room left. It holds back the agents that bid
+      highest on tasks nobody else wants.
+    - ``AGENT_MAXIMA`` (equations 9.5-9.7): every unassigned agent is bounded by its own best bid
+      over the tasks with room left (the row maximum of ``E``), i.e. ``h = h_max - sum_i (e_{a_i} -
+      E_{a_i, tau_i})``. It is exact when every agent bids highest on the task it gets.
+    """
+
+    TASK_MAXIMA = "task-maxima"
+    AGENT_MAXIMA = "agent-maxima"
+
+
+Bids = Mapping[int, Mapping[str, float]]
+"""An auction matrix ``E``: agent id to task name to the agent's estimated utility for the task."""
+
+
+@dataclass(frozen=True)
+class AuctionSummand:
+    """The auction-based task allocation summand of equation 9.1.
+
+    ``bids(ctx)`` returns the current matrix ``E`` (typically the agents' bids replicated through a
+    PROViDE variable, see :class:`alica.provide_port.AuctionBoard`). The summand is ``-1`` if an
+    assigned agent bid ``<= 0`` on its task, ``0`` while an assigned agent has not bid on its task,
+    and otherwise the mean bid of the assigned agents.
+    """
+
+    bids: Callable[[Context | None], Bids]
+    heuristic: AuctionHeuristic = AuctionHeuristic.AGENT_MAXIMA
+
+    def evaluate(self, view: AssignmentView) -> float:
+        key = ("auction-bids", id(self))
+        matrix: Bids | None = view.cache.get(key)
+        if matrix is None:
+            matrix = self.bids(view.context)
+            view.cache[key] = matrix
+        n = len(view.agents)
+        if n == 0:
+            return 0.0
+        total = 0.0
+        unknown = False
+        for agent, ep in view.entry_of.items():
+            e = matrix.get(agent, {}).get(ep.task.name)
+            if e is None:
+                unknown = True
+            elif e <= 0:
+                return FORBIDDEN
+            else:
+                total += e
+        if view.unassigned:
+            bound = self._unassigned_bound(view, matrix)
+            if bound is None:
+                return FORBIDDEN
+            if bound < 0:
+                unknown = True
+            else:
+                total += bound
+        return 0.0 if unknown else total / n
+
+    def _unassigned_bound(self, view: AssignmentView, matrix: Bids) -> float | None:
+        """Bound on the bids of the unassigned agents: ``None`` if one can only get a forbidden
+        task, negative if one can get nothing better than an unknown bid (the summand is then 0)."""
+        open_eps = view.open_entry_points()
+        best_of: dict[int, float] = {}
+        for agent in view.unassigned:
+            row = matrix.get(agent, {})
+            positive = [row[ep.task.name] for ep in open_eps
+                        if ep.task.name in row and row[ep.task.name] > 0]
+            if positive:
+                best_of[agent] = max(positive)
+            elif any(ep.task.name not in row for ep in open_eps):
+                return -1.0
+            else:
+                return None
+        if self.heuristic is AuctionHeuristic.AGENT_MAXIMA:
+            return sum(best_of.values())
+        slots: list[float] = []
+        for ep in open_eps:
+            column = [matrix.get(a, {}).get(ep.task.name, 0.0) for a in view.unassigned]
+            top = max(column, default=0.0)
+            if top <= 0:
+                continue
+            room = len(view.unassigned) if ep.max is None else ep.max - view.counts.get(ep.name, 0)
+            slots.extend([top] * min(room, len(view.unassigned)))
+        return sum(heapq.nlargest(len(view.unassigned), slots))
+

@@ -1,0 +1,199 @@
+"""Plans written in Python, saved to JSON and loaded back; validation names file, element, field."""
+
+from __future__ import annotations
+
+import copy
+import json
+from pathlib import Path
+
+import pytest
+
+from alica import (Behaviour, Condition, EntryPoint, Library, Plan, PlanError, PlanType, Program, Role,
+                   State, StateKind, Synchronisation, Task, Transition, Utility, Variable,
+                   WeightedSummand, load_program, program_from_dict, program_to_dict, save_program)
+from alica.utility import AuctionSummand
+from alica_programs import Scripted, alternatives_program, lift_program, soccer_program
+
+
+def rich_program() -> tuple[Program, Library]:
+    """A program using every element kind, with plan and agent variables and constraints."""
+    lib = Library()
+    lib.behaviour(Scripted)
+
+    @lib.check
+    def go(ctx) -> bool:
+        return True
+
+    @lib.constraint
+    def spread(cctx):
+        return None
+
+    bids = lib.summand("bids", AuctionSummand(lambda ctx: {}))
+    t_a, t_b, t_top = Task("a"), Task("b"), Task("top")
+    move = Behaviour("Move", Scripted, frequency=10.0, precondition=Condition(go),
+                     runtime_condition=Condition(go), postcondition=Condition(go))
+    inner = Plan(
+        "Inner",
+        states=(State("S1", (move,)), State("S2", (move,)), State("Ok", kind=StateKind.SUCCESS),
+                State("Bad", kind=StateKind.FAILURE)),
+        entry_points=(EntryPoint("a", t_a, "S1", 1, 1, validity=30.0), EntryPoint("b", t_b, "S2", 0, None)),
+        transitions=(Transition("S1", "Ok", Condition(go), "t1"),
+                     Transition("S2", "Ok", Condition(go, spread, ("target",)), "t2"),
+                     Transition("S1", "Bad", Condition(go))),
+        synchronisations=(Synchronisation("both", ("t1", "t2")),),
+        utility=Utility(0.4, (WeightedSummand(0.6, bids),), threshold=0.2),
+        precondition=Condition(go),
+        runtime_condition=Condition(None, spread, ("target", "slots")),
+        variables=(Variable("target", -5.0, 5.0, ("x", "y")),
+                   Variable("slots", 0.0, 10.0, agent_scope="b")))
+    other = Plan("Other", (State("O", (move,)),), (EntryPoint("a2", t_a, "O", 1, None),))
+    kind = PlanType("Kind", (inner, other))
+    top = Plan("Top", (State("Run", (kind, move)),), (EntryPoint("top", t_top, "Run", 1, None),))
+    return Program(top, (Role("R1", {"a": 0.9, "b": -1.0}), Role("R2")), default_priority=0.1), lib
+
+
+@pytest.mark.parametrize("make", ["rich", "soccer", "lift", "alternatives"])
+def test_round_trip(make: str, tmp_path: Path) -> None:
+    if make == "rich":
+        program, lib = rich_program()
+    elif make == "soccer":
+        program, lib = soccer_program()
+    elif make == "lift":
+        lib = Library()
+        program = lift_program(lib)
+    else:
+        lib = Library()
+        lib.behaviour(Scripted)
+        program = alternatives_program()
+    path = tmp_path / "program.json"
+    save_program(program, path, lib)
+    loaded = load_program(path, lib)
+    assert loaded == program
+    assert program_to_dict(loaded, lib) == json.loads(path.read_text())
+
+
+def test_saving_unregistered_code_names_it() -> None:
+    program, _ = soccer_program()
+    with pytest.raises(PlanError) as err:
+        program_to_dict(program, Library())
+    fields = {(i.element, i.field) for i in err.value.issues}
+    assert ("behaviour 'Go'", "implementation") in fields
+    assert ("plan 'Play' / transition 'Attack->Scored'", "condition.check") in fields
+
+
+def _issues(data, lib, tmp_path: Path) -> set[tuple[str, str]]:
+    path = tmp_path / "bad.json"
+    path.write_text(json.dumps(data))
+    with pytest.raises(PlanError) as err:
+        load_program(path, lib)
+    assert err.value.source == str(path)
+    assert str(path) in str(err.value)
+    return {(i.element, i.field) for i in err.value.issues}
+
+
+@pytest.fixture
+def good():
+    program, lib = rich_program()
+    return program_to_dict(program, lib), lib
+
+
+def _plan(data, name):
+    return next(p for p in data["plans"] if p["name"] == name)
+
+
+def test_reference_and_cardinality_errors_are_all_reported(good, tmp_path: Path) -> None:
+    data, lib = good
+    inner = _plan(data, "Inner")
+    inner["entry_points"][0]["state"] = "Nowhere"
+    inner["entry_points"][1]["min"] = 3
+    inner["entry_points"][1]["max"] = 2
+    inner["transitions"][0]["target"] = "Missing"
+    inner["synchronisations"][0]["transitions"].append("t9")
+    inner["variables"][1]["agent_scope"] = "zz"
+    inner["transitions"][1]["condition"]["variables"] = ["nope"]
+    issues = _issues(data, lib, tmp_path)
+    assert {("plan 'Inner' / entry point 'a'", "state"),
+            ("plan 'Inner' / entry point 'b'", "max"),
+            ("plan 'Inner' / transition 't1'", "target"),
+            ("plan 'Inner' / synchronisation 'both'", "transitions"),
+            ("plan 'Inner' / variable 'slots'", "agent_scope"),
+            ("plan 'Inner' / transition 't2'", "condition.variables")} <= issues
+
+
+def test_unknown_names_and_types(good, tmp_path: Path) -> None:
+    data, lib = good
+    data["behaviours"][0]["implementation"] = "NoSuchClass"
+    data["roles"][0]["priorities"]["ghost"] = 0.5
+    top = _plan(data, "Top")
+    top["states"][0]["children"].append({"plan": "Phantom"})
+    top["entry_points"][0]["task"] = "unknown-task"
+    _plan(data, "Inner")["states"][0]["kind"] = "sideways"
+    _plan(data, "Inner")["utility"]["summands"][0]["summand"] = "nobody"
+    _plan(data, "Other")["entry_points"][0]["min"] = "one"
+    data["plans"][0]["colour"] = "blue"
+    issues = _issues(data, lib, tmp_path)
+    assert {("behaviour 'Move'", "implementation"),
+            ("role 'R1'", "priorities['ghost']"),
+            ("plan 'Top' / state 'Run'", "children[2].plan"),
+            ("plan 'Top' / entry point 'top'", "task"),
+            ("plan 'Inner' / state 'S1'", "kind"),
+            ("plan 'Inner'", "utility.summands[0].summand"),
+            ("plan 'Other' / entry point 'a2'", "min"),
+            ("program", "plans[0].colour")} <= issues
+
+
+def test_semantic_errors_after_decoding(good, tmp_path: Path) -> None:
+    data, lib = good
+    inner = _plan(data, "Inner")
+    inner["utility"]["priority_weight"] = 0.9              # weights now sum to 1.5
+    inner["transitions"].append({"name": "out", "source": "Ok", "target": "S1",
+                                 "condition": {"check": "go", "constraint": None, "variables": []}})
+    inner["variables"][0]["lo"] = 9.0                       # lo > hi
+    issues = _issues(data, lib, tmp_path)
+    assert {("plan 'Inner'", "utility"), ("plan 'Inner' / transition 'out'", "source"),
+            ("plan 'Inner' / variable 'target'", "lo/hi")} <= issues
+
+
+def test_cyclic_hierarchy_and_bad_files(good, tmp_path: Path) -> None:
+    data, lib = good
+    cyclic = copy.deepcopy(data)
+    _plan(cyclic, "Other")["states"][0]["children"].append({"plan": "Top"})
+    with pytest.raises(PlanError, match=r"the plan hierarchy is cyclic: (Top|Other|Inner)") as err:
+        program_from_dict(cyclic, lib, source="cyclic.json")
+    assert any(i.field == "states" and "cyclic" in i.message for i in err.value.issues)
+    path = tmp_path / "broken.json"
+    path.write_text('{"format": "alica-program", ')
+    with pytest.raises(PlanError, match="not valid JSON"):
+        load_program(path, lib)
+    with pytest.raises(PlanError, match="cannot read"):
+        load_program(tmp_path / "absent.json", lib)
+    wrong = dict(data, version=7)
+    assert ("program", "version") in _issues(wrong, lib, tmp_path)
+
+
+def test_python_construction_validates_too() -> None:
+    t = Task("t")
+    bad = Plan("P", (State("S"), State("S")), (EntryPoint("e", t, "Z", 2, 1),),
+               transitions=(Transition("S", "Q", Condition(lambda c: True)),))
+    with pytest.raises(PlanError) as err:
+        Program(bad, (Role("R", {"t": 2.0}),))
+    fields = {(i.element, i.field) for i in err.value.issues}
+    assert {("plan 'P'", "states"), ("plan 'P' / entry point 'e'", "state"),
+            ("plan 'P' / entry point 'e'", "max"), ("plan 'P' / transition 'S->Q'", "target"),
+            ("role 'R'", "priorities['t']")} <= fields
+
+
+def test_two_different_plans_with_one_name_are_rejected() -> None:
+    t = Task("t")
+    a = Plan("Same", (State("A"),), (EntryPoint("e", t, "A"),))
+    b = Plan("Same", (State("B"),), (EntryPoint("e", t, "B"),))
+    top = Plan("Top", (State("S", (a, b)),), (EntryPoint("top", Task("top"), "S", 1, None),))
+    with pytest.raises(PlanError, match="is used by another plan"):
+        Program(top, (Role("R"),))
+
+
+def test_loading_builds_nothing_runnable_from_an_invalid_file(good) -> None:
+    data, lib = good
+    _plan(data, "Inner")["entry_points"][0]["min"] = -1
+    with pytest.raises(PlanError):
+        program_from_dict(data, lib)
