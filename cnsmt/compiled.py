@@ -59,12 +59,12 @@ class Program:
     def __init__(self, variables: Sequence[Var]) -> None:
         self.variables = tuple(variables)
         self.nodes: list[Node] = [Node("var", (), i, 0) for i in range(len(self.variables))]
+        self._support: list[frozenset[int]] = [frozenset((i,)) for i in range(len(self.variables))]
         self._var_index = {id(v): i for i, v in enumerate(self.variables)}
         self._by_key: dict[tuple, int] = {}
         self._by_term: dict[int, int] = {}
         self._keep: list[Term] = []  # terms memoised by id must stay alive
         self._kernels: dict[tuple[int, ...], Kernel] = {}
-        self._support: dict[int, frozenset[int]] = {}
 
     @property
     def n_vars(self) -> int:
@@ -77,6 +77,7 @@ class Program:
         if found is not None:
             return found
         level = 1 + max((self.nodes[a].level for a in args), default=-1)
+        self._support.append(frozenset().union(*(self._support[a] for a in args)))
         self.nodes.append(Node(kind, args, param, level))
         self._by_key[key] = len(self.nodes) - 1
         return len(self.nodes) - 1
@@ -167,25 +168,7 @@ class Program:
 
     def support(self, node: int) -> frozenset[int]:
         """The variables (indices) a node depends on."""
-        memo = self._support
-        if node in memo:
-            return memo[node]
-        stack = [node]
-        while stack:
-            n = stack[-1]
-            if n in memo:
-                stack.pop()
-                continue
-            pending = [a for a in self.nodes[n].args if a not in memo]
-            if pending:
-                stack.extend(pending)
-                continue
-            stack.pop()
-            if self.nodes[n].kind == "var":
-                memo[n] = frozenset((n,))
-            else:
-                memo[n] = frozenset().union(*(memo[a] for a in self.nodes[n].args))
-        return memo[node]
+        return self._support[node]
 
     # kernels ------------------------------------------------------------------------------
     def kernel(self, roots: Sequence[int]) -> Kernel:

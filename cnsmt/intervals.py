@@ -97,11 +97,20 @@ class _Group:
 class IntervalPropagator:
     """Interval propagation for sets of asserted atom roots of one :class:`Program`."""
 
-    def __init__(self, program: Program, max_rounds: int = 8, threshold: float = 1e-3) -> None:
+    def __init__(self, program: Program, roots: list[int] | None = None, max_rounds: int = 8,
+                 threshold: float = 1e-3) -> None:
         self.program = program
+        self.roots = None if roots is None else tuple(sorted(set(roots)))
+        self._root_set = set(self.roots or ())
         self.max_rounds = max_rounds
         self.threshold = threshold
         self._plans: dict[tuple[int, ...], list[_Group]] = {}
+
+    def _all_roots(self, roots: list[int]) -> tuple[int, ...]:
+        """The plan key: the registered root set if it covers ``roots`` (one plan per problem)."""
+        if self.roots is not None and set(roots) <= self._root_set:
+            return self.roots
+        return tuple(sorted(set(roots)))
 
     def _plan(self, roots: tuple[int, ...]) -> list[_Group]:
         plan = self._plans.get(roots)
@@ -158,7 +167,7 @@ class IntervalPropagator:
         """One upward pass: the interval of every node of the roots' cone over the box."""
         L, H = self.initial(var_lo, var_hi)
         with np.errstate(all="ignore"):
-            for g in self._plan(tuple(sorted(set(roots)))):
+            for g in self._plan(self._all_roots(roots)):
                 lo, hi = self._forward(g, L, H)
                 L[g.nodes] = np.maximum(L[g.nodes], lo)
                 H[g.nodes] = np.minimum(H[g.nodes], hi)
@@ -171,8 +180,7 @@ class IntervalPropagator:
         Returns the narrowed ``(lo, hi)`` of the variables, or None when some interval became
         empty (the roots' bounds are jointly infeasible in the box).
         """
-        key = tuple(sorted(set(roots)))
-        plan = self._plan(key)
+        plan = self._plan(self._all_roots(roots))
         L, H = self.initial(var_lo, var_hi)
         r = np.array(roots, dtype=np.intp)
         nv = self.program.n_vars

@@ -87,7 +87,10 @@ class _Steps:
     def move(self, X: np.ndarray, grad: np.ndarray) -> None:
         """One ascent step of ``X`` (in place) along the signs of ``grad``."""
         c = self.config
-        s = np.sign(np.nan_to_num(grad)) * self.free
+        # the sign of the gradient, 0 where it is 0 or NaN (a NaN gradient must not move a seed)
+        s = (grad > 0).astype(float)
+        s -= grad < 0
+        s *= self.free
         turn = s * self.prev
         self.step = np.where(turn > 0, self.step * c.eta_plus, np.where(turn < 0, self.step * c.eta_minus, self.step))
         np.clip(self.step, self.smin, self.smax, out=self.step)
@@ -116,7 +119,7 @@ def rprop(objective: Objective, X: np.ndarray, lo: np.ndarray, hi: np.ndarray, f
             if feasible.any():
                 k = int(np.argmax(feasible))
                 return SearchResult(X[:, k].copy(), X[:, k].copy(), 1.0, n)
-            fitness = np.nan_to_num(fitness, nan=-np.inf)
+            fitness = np.fmax(fitness, -np.inf)  # NaN (an undefined point) ranks last
             k = int(np.argmax(fitness))
             if fitness[k] > best_fit + 1e-12 + 1e-9 * abs(best_fit if np.isfinite(best_fit) else 0.0):
                 best_fit, best_x, stall = float(fitness[k]), X[:, k].copy(), 0
@@ -142,7 +145,7 @@ def ascend_utility(objective: Objective, X: np.ndarray, lo: np.ndarray, hi: np.n
         for _ in range(n_steps):
             _, feasible, cgrad, V = objective.evaluate(X)
             budget.spend()
-            u = np.nan_to_num(np.where(feasible, block.utility(V), -np.inf), nan=-np.inf)
+            u = np.fmax(np.where(feasible, block.utility(V), -np.inf), -np.inf)
             k = int(np.argmax(u))
             if u[k] > best_u:
                 best_u, best_x = float(u[k]), X[:, k].copy()

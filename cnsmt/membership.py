@@ -64,15 +64,20 @@ class AtomTable:
 
 
 class LiteralBlock:
-    """Memberships of a fixed list of literals, plus an optional utility root, as one kernel."""
+    """Memberships of a list of literals, plus an optional utility, through the problem's kernel."""
 
-    def __init__(self, table: AtomTable, literals: Sequence[Literal], utility_root: int | None = None) -> None:
+    def __init__(self, table: AtomTable, literals: Sequence[Literal], utility_root: int | None = None,
+                 roots: Sequence[int] | None = None) -> None:
         self.table = table
         self.literals = tuple(literals)
-        roots = [table.root[lit.atom] for lit in self.literals]
+        # kernels are keyed by a root set, not by the literal set: by default one kernel over every
+        # atom (and the utility) serves every literal set, since generating code per set would
+        # cost more than the searches it serves; a caller moving only some variables passes the
+        # atoms touching them, a set that recurs
+        root_list = list(table.root) if roots is None else list(roots)
         if utility_root is not None:
-            roots.append(utility_root)
-        self.kernel: Kernel = table.program.kernel(roots)
+            root_list.append(utility_root)
+        self.kernel: Kernel = table.program.kernel(root_list)
         pos = {n: i for i, n in enumerate(self.kernel.roots)}
         self.root_pos = np.array([pos[table.root[lit.atom]] for lit in self.literals], dtype=np.intp)
         self.utility_pos = pos[utility_root] if utility_root is not None else None
@@ -121,8 +126,9 @@ class Objective:
 class Conjunction(Objective):
     """The sum-based conjunction (6.16-6.18) of a set of literals: the T-solver's query."""
 
-    def __init__(self, table: AtomTable, literals: Sequence[Literal], utility_root: int | None = None) -> None:
-        self.block = LiteralBlock(table, literals, utility_root)
+    def __init__(self, table: AtomTable, literals: Sequence[Literal], utility_root: int | None = None,
+                 roots: Sequence[int] | None = None) -> None:
+        self.block = LiteralBlock(table, literals, utility_root, roots)
 
     def evaluate(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         V, m, holds = self.block.memberships(X)
@@ -200,3 +206,30 @@ class FormulaFitness(Objective):
         np.add.at(lit_adj, self.lit_index, A[self.lit_nodes] * ~holds[self.lit_index])
         grad = self.block.gradient(lit_adj)
         return fitness, feasible, grad, V
+
+
+class ConjunctionWithClause(Objective):
+    """The T-solver query of a decision (see ``CNSMT``): the sum-based conjunction of the asserted
+    literals plus one open clause combined by ``max``, as in ``FormulaFitness`` but without its
+    general Boolean machinery (this runs at every decision)."""
+
+    def __init__(self, table: AtomTable, asserted: Sequence[Literal], clause: Sequence[Literal],
+                 roots: Sequence[int] | None = None) -> None:
+        self.block = LiteralBlock(table, list(asserted) + list(clause), roots=roots)
+        self.n_asserted = len(asserted)
+
+    def evaluate(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        V, m, holds = self.block.memberships(X)
+        k = self.n_asserted
+        violated = ~holds[:k]
+        fitness = np.where(violated, np.minimum(m[:k], 0.0), 0.0).sum(axis=0)
+        cm = np.fmax(m[k:], -np.inf)
+        clause_holds = holds[k:].any(axis=0)
+        best = np.argmax(cm, axis=0)
+        fitness += np.where(clause_holds, 0.0, np.minimum(cm[best, np.arange(X.shape[1])], 0.0))
+        feasible = ~violated.any(axis=0) & clause_holds
+        fitness[feasible] = 1.0
+        adj = np.zeros_like(m)
+        adj[:k] = violated
+        adj[k + best, np.arange(X.shape[1])] = ~clause_holds
+        return fitness, feasible, self.block.gradient(adj), V

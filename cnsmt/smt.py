@@ -31,7 +31,7 @@ from .cnf import NNFValuation
 from .intervals import IntervalPropagator
 from .localsearch import Budget, RpropConfig, ascend_utility, rprop
 from .lowering import Lowered, LoweringCache
-from .membership import Conjunction, Literal
+from .membership import Conjunction, ConjunctionWithClause, Literal
 from .problem import DEFAULT_EQ_TOLERANCE, Problem, Result, Status, check_budgets, verified
 from .sat import CDCL, Taint
 from .seeds import rank_by_support, seed_matrix
@@ -46,8 +46,8 @@ class CNSMT:
 
     name = "cnsmt"
 
-    def __init__(self, seed: int = 0, interval_propagation: bool = True, *, n_seeds: int = 8,
-                 restarts: int = 2, rprop: RpropConfig = RpropConfig(max_steps=150, patience=25),
+    def __init__(self, seed: int = 0, interval_propagation: bool = True, *, n_seeds: int = 8, clause_seeds: int = 32,
+                 restarts: int = 1, rprop: RpropConfig = RpropConfig(max_steps=150, patience=15),
                  eq_tolerance: float = DEFAULT_EQ_TOLERANCE, cache: bool = True,
                  utility_steps: int = 40, default_work_budget: int = DEFAULT_WORK_BUDGET) -> None:
         if n_seeds < 1 or restarts < 0 or utility_steps < 0:
@@ -57,6 +57,7 @@ class CNSMT:
         self.seed = seed
         self.interval_propagation = interval_propagation
         self.n_seeds = n_seeds
+        self.clause_seeds = max(clause_seeds, 1)
         self.restarts = restarts
         self.rprop = rprop
         self.eq_tolerance = eq_tolerance
@@ -96,14 +97,15 @@ class _Search:
         self.n_atoms = len(low.nnf.atoms)
         self.sat = CDCL(low.cnf.n_vars, seed=cfg.seed)
         self.valuation = NNFValuation(low.nnf)
-        self.ip = IntervalPropagator(low.program) if cfg.interval_propagation else None
+        self.ip = IntervalPropagator(low.program, low.table.root) if cfg.interval_propagation else None
         self.seeds = rank_by_support(seeds, low.hi - low.lo)
         self.x = self.seeds[0].copy() if self.seeds else self._random(low.lo, low.hi, 1)[:, 0]
         self.box = (low.lo.copy(), low.hi.copy())
-        self.objectives: dict[tuple[Literal, ...], Conjunction] = {}
+        self.objectives: dict[tuple, Conjunction] = {}
+        self.touching_cache: dict[bytes, tuple[tuple[int, ...], frozenset[int]]] = {}
         self.best: tuple[float, np.ndarray] | None = None
         self.counts = dict(ls_calls=0, ls_steps=0, theory_conflicts=0, ip_conflicts=0, ip_units=0,
-                           unsafe_deletions=0, solutions=0)
+                           unsafe_deletions=0, solutions=0, clause_searches=0)
         width = max((len(c) for c in low.cnf.clauses), default=1)
         self.clause_lits = np.full((len(low.cnf.clauses), width), 2 * low.cnf.n_vars, dtype=np.intp)
         for i, c in enumerate(low.cnf.clauses):
@@ -145,13 +147,29 @@ class _Search:
                 t = max(t, s.taint[r])
         return t
 
-    def _objective(self, lits: list[Literal]) -> Conjunction:
-        key = tuple(lits)
+    def _objective(self, lits: list[Literal], free: np.ndarray | None = None) -> Conjunction:
+        """The conjunction of ``lits``; restricted to the literals touching ``free`` variables
+        when only those move (the others keep holding at the model)."""
+        roots = None
+        if free is not None and not free.all():
+            roots, touching = self._touching(free)
+            lits = [lit for lit in lits if lit.atom in touching]
+        key = (tuple(lits), roots)
         obj = self.objectives.get(key)
         if obj is None:
-            obj = Conjunction(self.low.table, lits, self.low.utility_root)
+            obj = Conjunction(self.low.table, lits, self.low.utility_root, roots)
             self.objectives[key] = obj
         return obj
+
+    def _touching(self, free: np.ndarray) -> tuple[tuple[int, ...], frozenset[int]]:
+        """Root nodes and numbers of the atoms depending on some ``free`` variable."""
+        key = free.tobytes()
+        hit = self.touching_cache.get(key)
+        if hit is None:
+            atoms = frozenset(i for i, vs in enumerate(self.low.atom_vars) if free[vs].any())
+            hit = (tuple(sorted({self.low.table.root[i] for i in atoms})), atoms)
+            self.touching_cache[key] = hit
+        return hit
 
     # the loop -------------------------------------------------------------------------------
     def run(self) -> tuple[Status, np.ndarray | None, float | None]:
@@ -286,7 +304,6 @@ class _Search:
                 return blame, self._trail_taint()
             box = narrowed
         lo, hi = box
-        obj = self._objective(lits)
         x0 = np.clip(self.x, lo, hi)
         violated = [lit for lit in lits if not self._literal_holds(lit)]
         free = np.zeros(low.n_vars, dtype=bool)
@@ -307,7 +324,7 @@ class _Search:
                     X[:, 1 + j] = np.clip(s, lo, hi)
                 if k > 0 and attempts[k - 1].all():
                     X[:, 0] = rand[:, 0]  # a true restart: the model point already failed
-            res = rprop(obj, X, lo, hi, mask, self.cfg.rprop, self.budget)
+            res = rprop(self._objective(lits, mask), X, lo, hi, mask, self.cfg.rprop, self.budget)
             self.counts["ls_steps"] += res.steps
             if res.solution is not None:
                 self.x = res.solution
@@ -332,9 +349,12 @@ class _Search:
             model[2 * n_atoms : 2 * low.cnf.n_vars : 2] = gates
             model[2 * n_atoms + 1 : 2 * low.cnf.n_vars : 2] = ~gates
         true_now = (val == 1) | ((val == 0) & model)
-        open_clauses = np.flatnonzero(~true_now[self.clause_lits].any(axis=1))
-        best_lit = None
+        open_mask = ~true_now[self.clause_lits].any(axis=1)
+        open_clauses = np.flatnonzero(open_mask)
+        best_lit, best_clause = None, -1
         if len(open_clauses):
+            # how many open clauses each literal would close (a Jeroslow-Wang-like count)
+            counts = np.bincount(self.clause_lits[open_clauses].ravel(), minlength=len(true_now))
             act = sat.activity
             best_key = None
             for ci in open_clauses[:64]:
@@ -344,11 +364,15 @@ class _Search:
                     v = lit >> 1
                     if v < n_atoms:
                         lit_m = self.m[v] if not (lit & 1) else -self.m[v]
-                        key = (1, float(np.nan_to_num(lit_m, nan=-np.inf)), act[v])
+                        key = (1, int(counts[lit]), float(np.fmax(lit_m, -np.inf)), act[v])
                     else:
-                        key = (0, 0.0, act[v])
+                        key = (0, int(counts[lit]), 0.0, act[v])
                     if best_key is None or key > best_key:
-                        best_key, best_lit = key, lit
+                        best_key, best_lit, best_clause = key, lit, int(ci)
+        if best_lit is not None:
+            found = self._clause_search(best_clause, val, counts)
+            if found is not None:
+                best_lit = found
         if best_lit is None:
             v = sat.pick_branch_var()
             if v is None:  # everything assigned yet the model fails the formula: blame decisions
@@ -360,6 +384,41 @@ class _Search:
             truth = bool(model[2 * v])
             best_lit = 2 * v + (0 if truth else 1)
         sat.decide(best_lit)
+
+    def _clause_search(self, ci: int, val: np.ndarray, counts: np.ndarray) -> int | None:
+        """Local search for a point satisfying the asserted literals and the open clause ``ci``
+        (sum-based conjunction with the clause's ``max``), moving only the clause's variables.
+        On success the model moves there and the clause literal now true is returned: deciding it
+        costs the theory nothing. Lets the local search, not the order of literals, pick which
+        disjunct is reachable."""
+        low = self.low
+        clause = low.cnf.clauses[ci]
+        cand = [lit for lit in clause if val[lit] == 0]
+        if not cand or any((lit >> 1) >= self.n_atoms for lit in cand):
+            return None
+        top = max(counts[lit] for lit in cand)  # only literals closing the most open clauses
+        cand = [lit for lit in cand if counts[lit] == top]
+        free = np.zeros(low.n_vars, dtype=bool)
+        for lit in cand:
+            free[low.atom_vars[lit >> 1]] = True
+        roots, touching = self._touching(free)
+        asserted = [lit for lit in self._asserted() if lit.atom in touching]
+        obj = ConjunctionWithClause(low.table, asserted, [Literal(lit >> 1, not (lit & 1)) for lit in cand], roots)
+        lo, hi = self.box
+        S = self.cfg.clause_seeds
+        X = np.repeat(np.clip(self.x, lo, hi)[:, None], S, axis=1)
+        X[free, 1:] = self._random(lo, hi, S - 1)[free]
+        self.counts["clause_searches"] += 1
+        res = rprop(obj, X, lo, hi, free, self.cfg.rprop, self.budget)
+        self.counts["ls_steps"] += res.steps
+        if res.solution is None:
+            return None
+        self.x = res.solution
+        self._evaluate_model()
+        holding = [lit for lit in cand if self._literal_holds(Literal(lit >> 1, not (lit & 1)))]
+        if not holding:
+            return None
+        return max(holding, key=lambda lit: (self.m[lit >> 1] * (1 if not lit & 1 else -1), -lit))
 
     # solutions ----------------------------------------------------------------------------------
     def _solution(self, lits: list[Literal]) -> tuple[Status, np.ndarray | None, float | None] | None:

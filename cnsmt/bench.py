@@ -1,0 +1,176 @@
+"""Benchmarks of chapter 10: ``python -m cnsmt.bench PROBLEM --n N ... --instances K --solver S``.
+
+Problems: ``sat-sine`` (``--n`` are clause ratios m/n), ``allocation-3``, ``allocation-4``,
+``allocation-5``, ``chain``, ``optimize`` (30 ms budget, reports utility against the Hungarian
+optimum), plus ``junction`` (a vehicle's entry time and speed among ``n`` other vehicles, a few
+milliseconds' budget) and ``trivial`` (two variables: the per-call overhead; ``--n`` ignored).
+Solvers: ``cnsmt``, ``cnsmt-noip``, ``gsolver``, ``z3`` (qfnra-nlsat tactic) and ``z3-default``
+when the optional extra is installed.
+
+Times are wall-clock per ``solve`` call, lowering included; an unsolved instance counts with the
+time it took (normally the time-out), so medians are lower bounds when instances fail. With
+``--compare S2`` each instance is also solved by ``S2`` in the same process and ``ratio_median``
+is the median of ``time(S2) / time(S)``: above 1 means ``S`` is faster. ``false_solutions`` counts
+SAT answers whose assignment fails an independent exact re-evaluation.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Callable, Sequence
+
+import numpy as np
+
+from . import instances
+from .gsolver import GSolver
+from .problem import DEFAULT_EQ_TOLERANCE, Problem, Result, Solver, verified
+from .smt import CNSMT
+
+PROBLEMS = ("sat-sine", "allocation-3", "allocation-4", "allocation-5", "chain", "optimize", "junction", "trivial")
+SOLVERS = ("cnsmt", "cnsmt-noip", "gsolver", "z3", "z3-default")
+OPTIMIZE_BUDGET_S = 0.030
+JUNCTION_BUDGET_S = 0.005
+
+
+def make_solver(name: str, seed: int) -> Solver:
+    if name == "cnsmt":
+        return CNSMT(seed=seed, cache=False)
+    if name == "cnsmt-noip":
+        return CNSMT(seed=seed, interval_propagation=False, cache=False)
+    if name == "gsolver":
+        return GSolver(seed=seed, cache=False)
+    if name in ("z3", "z3-default"):
+        from .z3solver import Z3Solver
+
+        return Z3Solver(tactic="qfnra-nlsat" if name == "z3" else None)
+    raise ValueError(f"unknown solver {name!r}; choose from {', '.join(SOLVERS)}")
+
+
+def make_instance(problem: str, n: float, rng: np.random.Generator) -> tuple[Problem, float | None]:
+    """An instance and, for optimisation problems, its reference optimum."""
+    if problem == "sat-sine":
+        return instances.sat_sine(n, rng), None
+    if problem.startswith("allocation-"):
+        return instances.allocation(int(problem[-1]), int(n), rng), None
+    if problem == "chain":
+        return instances.chain(int(n), rng), None
+    if problem == "optimize":
+        return instances.optimize(int(n), rng)
+    if problem == "junction":
+        return instances.junction(int(n), rng)
+    if problem == "trivial":
+        return instances.trivial(rng), None
+    raise ValueError(f"unknown problem {problem!r}; choose from {', '.join(PROBLEMS)}")
+
+
+def budget_for(problem: str, timeout: float) -> float:
+    return {"optimize": OPTIMIZE_BUDGET_S, "junction": JUNCTION_BUDGET_S}.get(problem, timeout)
+
+
+def run(problem: str, ns: Sequence[float], k: int, solver: str, seed: int, timeout: float,
+        compare: str | None = None, progress: Callable[[str], None] | None = None) -> dict:
+    """Run the benchmark and return the JSON-ready report."""
+    key = "ratio" if problem == "sat-sine" else "n"
+    rows = []
+    for n in ns:
+        times, ratios, utilities, optima = [], [], [], []
+        solved = false = 0
+        for i in range(k):
+            rng = np.random.default_rng([seed, int(round(n * 1000)), i])
+            prob, optimum = make_instance(problem, n, rng)
+            res = _solve(make_solver(solver, seed + i), prob, budget_for(problem, timeout))
+            times.append(res.elapsed_s)
+            if res.sat:
+                assert res.assignment is not None
+                ok, _ = verified(prob, res.assignment, DEFAULT_EQ_TOLERANCE)
+                solved += ok
+                false += not ok
+                if res.utility is not None:
+                    utilities.append(res.utility)
+            if optimum is not None:
+                optima.append(optimum)
+            if compare is not None:
+                other = _solve(make_solver(compare, seed + i), prob, budget_for(problem, timeout))
+                ratios.append(other.elapsed_s / max(res.elapsed_s, 1e-9))
+            if progress:
+                progress(f"{problem} {key}={n:g} instance {i}: {res.status.value} in {res.elapsed_s * 1e3:.1f} ms")
+        row = {key: n if key == "ratio" else int(n), "instances": k, "solved": solved,
+               "median_ms": float(np.median(times) * 1e3), "p95_ms": float(np.percentile(times, 95) * 1e3),
+               "false_solutions": false, "ratio_median": float(np.median(ratios)) if ratios else None}
+        if problem in ("optimize", "junction"):
+            row["utility_mean"] = float(np.mean(utilities)) if utilities else None
+            row["optimum_mean"] = float(np.mean(optima)) if optima else None
+        rows.append(row)
+    return {"problem": problem, "solver": solver, "results": rows}
+
+
+def _solve(solver: Solver, problem: Problem, budget: float) -> Result:
+    return solver.solve(problem, time_budget=budget)
+
+
+def parse_ns(values: Sequence[str]) -> list[float]:
+    """``2 3 4``, or ranges ``2:10`` (inclusive) and ``1:10:0.5``."""
+    out: list[float] = []
+    for v in values:
+        parts = v.split(":")
+        try:
+            nums = [float(p) for p in parts]
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"--n value {v!r} is not a number or a range a:b[:step]") from None
+        if len(nums) == 1:
+            out.append(nums[0])
+        elif len(nums) in (2, 3):
+            step = nums[2] if len(nums) == 3 else 1.0
+            if step <= 0:
+                raise argparse.ArgumentTypeError(f"--n range {v!r} needs a positive step")
+            out += list(np.arange(nums[0], nums[1] + step / 2, step))
+        else:
+            raise argparse.ArgumentTypeError(f"--n value {v!r} is not a number or a range a:b[:step]")
+    return [float(x) for x in out]
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m cnsmt.bench", description=__doc__.split("\n\n")[0])
+    ap.add_argument("problem", choices=PROBLEMS)
+    ap.add_argument("--n", nargs="+", default=["2"], help="sizes (clause ratios for sat-sine); ranges a:b[:step]")
+    ap.add_argument("--instances", type=int, default=5)
+    ap.add_argument("--solver", default="cnsmt", choices=SOLVERS)
+    ap.add_argument("--compare", choices=SOLVERS, help="second solver timed on the same instances")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--timeout", type=float, default=10.0, help="seconds per instance (not optimize/junction)")
+    ap.add_argument("--json", action="store_true", help="print the report as JSON")
+    ap.add_argument("--quiet", action="store_true", help="no per-instance progress on stderr")
+    args = ap.parse_args(argv)
+    if args.instances < 1:
+        ap.error("--instances must be at least 1")
+    try:
+        ns = parse_ns(args.n)
+    except argparse.ArgumentTypeError as e:
+        ap.error(str(e))
+    progress = None if args.quiet else (lambda msg: print(msg, file=sys.stderr, flush=True))
+    try:
+        report = run(args.problem, ns, args.instances, args.solver, args.seed, args.timeout, args.compare, progress)
+    except ImportError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    except ValueError as e:  # e.g. z3 asked to solve a problem with sin
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    if args.json:
+        print(json.dumps(report, indent=2))
+    else:
+        key = "ratio" if args.problem == "sat-sine" else "n"
+        print(f"{report['problem']} with {report['solver']}" + (f" (ratio vs {args.compare})" if args.compare else ""))
+        for r in report["results"]:
+            extra = f"  ratio {r['ratio_median']:.2f}" if r["ratio_median"] is not None else ""
+            if "utility_mean" in r and r["utility_mean"] is not None:
+                extra += f"  utility {r['utility_mean']:.1f} (optimum {r['optimum_mean']:.1f})"
+            print(f"{key}={r[key]:<6g} solved {r['solved']}/{r['instances']}  median {r['median_ms']:.1f} ms  "
+                  f"p95 {r['p95_ms']:.1f} ms  false {r['false_solutions']}{extra}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
