@@ -1,0 +1,163 @@
+"""Synchronised transitions by three-way handshake: all participants transition, or none."""
+
+from __future__ import annotations
+
+import random
+
+import pytest
+
+from alica import (Behaviour, Condition, Engine, EntryPoint, Library, Plan, Program, Role, State,
+                   Synchronisation, Task, Transition)
+from alica.messages import SyncReady, SyncTalk
+from alica.sync import SyncModule
+from alica_memory_port import MemoryHub
+from alica_programs import Scripted, World, lift_program
+
+KEY = ("Rescue/Carry/Lift", "lift")
+
+
+def exchange(modules: dict[int, SyncModule], deliver: set[tuple[int, int]] | None = None) -> None:
+    """Every module's talks and readies reach the others (or only the links in ``deliver``)."""
+    out = {a: (m.talks(), m.readies()) for a, m in modules.items()}
+    for a, (talks, readies) in out.items():
+        for b, m in modules.items():
+            if b != a and (deliver is None or (a, b) in deliver):
+                m.on_talks(a, talks)
+                m.on_readies(a, readies)
+
+
+def test_handshake_completes_only_after_everyone_is_ready() -> None:
+    mods = {a: SyncModule(a, linger=5.0) for a in (1, 2)}
+    team = (1, 2)
+    assert not mods[1].step(KEY, team, True, team, 0.0)          # 1 talks
+    exchange(mods)
+    assert not mods[2].step(KEY, team, True, team, 0.1)          # 2 sees 1's talk: commits
+    assert mods[2].readies() and not mods[1].readies()
+    exchange(mods)
+    assert not mods[2].step(KEY, team, False, team, 0.2)         # committed: 2 does not retract
+    assert mods[2].active(KEY)
+    assert mods[1].step(KEY, team, True, team, 0.2)              # 1 commits, has 2's ready: go
+    assert not mods[2].step(KEY, team, True, team, 0.25)         # 2 still lacks 1's ready
+    exchange(mods)
+    assert mods[2].step(KEY, team, False, team, 0.3)             # now 2 goes, whatever its condition
+    assert not mods[2].step(KEY, team, True, team, 0.4)          # once
+
+
+def test_retraction_before_ready_aborts_the_committed_agent() -> None:
+    mods = {a: SyncModule(a, linger=5.0) for a in (1, 2, 3)}
+    team = (1, 2, 3)
+    for a in team:
+        mods[a].step(KEY, team, True, team, 0.0)
+    exchange(mods)
+    assert not mods[1].step(KEY, team, True, team, 0.1)          # 1 commits
+    assert mods[1].active(KEY)
+    assert not mods[3].step(KEY, team, False, team, 0.1)         # 3's condition fails: retracts
+    exchange(mods)
+    assert not mods[2].step(KEY, team, True, team, 0.2)          # 2 does not commit
+    assert not mods[1].step(KEY, team, True, team, 0.2)          # 1 sees the retraction: gives up
+    assert not mods[1].active(KEY) and mods[1].aborted == 1
+    assert mods[1].talks()[0].epoch == 2                         # and talks again in a new epoch
+    for _ in range(4):
+        exchange(mods)
+        fired = {a: mods[a].step(KEY, team, a != 3, team, 0.3) for a in team}
+        assert not any(fired.values())
+    for t in (0.4, 0.5, 0.6, 0.7):
+        exchange(mods)
+        fired = {a: mods[a].step(KEY, team, True, team, t) for a in team}
+        if any(fired.values()):
+            break
+    assert all(fired.values())
+
+
+def test_committed_agents_with_different_vectors_never_both_fire() -> None:
+    mods = {a: SyncModule(a, linger=5.0) for a in (1, 2, 3)}
+    for a in (1, 2, 3):
+        mods[a].step(KEY, (1, 2, 3), True, (1, 2, 3), 0.0)
+    exchange(mods)
+    # agent 1 does not count 3 as a participant; 2 does: their vectors differ
+    mods[1].step(KEY, (1, 2), True, (1, 2, 3), 0.1)
+    mods[2].step(KEY, (1, 2, 3), True, (1, 2, 3), 0.1)
+    exchange(mods)
+    assert not mods[1].step(KEY, (1, 2), True, (1, 2, 3), 0.2)
+    assert not mods[2].step(KEY, (1, 2, 3), True, (1, 2, 3), 0.2)
+    assert mods[1].aborted == 1                                   # 2's ready is for another vector
+
+
+def test_messages_say_talk_ready_and_retraction() -> None:
+    m = SyncModule(7, linger=1.0)
+    m.step(KEY, (7,), True, (7,), 0.0)
+    assert m.talks() == (SyncTalk(KEY[0], KEY[1], 1, True),)
+    assert m.readies() == (SyncReady(KEY[0], KEY[1], 1, ((7, 1),)),)
+    m2 = SyncModule(8, linger=1.0)
+    m2.step(KEY, (8, 9), True, (8, 9), 0.0)
+    m2.step(KEY, (8, 9), False, (8, 9), 0.1)
+    assert m2.talks() == (SyncTalk(KEY[0], KEY[1], 1, False),)
+    m2.leave(KEY, 0.2)
+    m2.sweep(1.3, lambda key, agent: True)
+    assert m2.talks() == ()
+
+
+def three_lifter_program(lib: Library) -> Program:
+    """Left (1 agent) and right (2 agents) lift together."""
+
+    @lib.check
+    def ready(ctx) -> bool:
+        return ctx.world.flag(f"ready{ctx.agent_id}")
+
+    left, right, team = Task("left"), Task("right"), Task("team")
+    wait = Behaviour("Wait", Scripted)
+    lift = Plan(
+        "Lift",
+        states=(State("WaitL", (wait,)), State("LiftL"), State("WaitR", (wait,)), State("LiftR")),
+        entry_points=(EntryPoint("left", left, "WaitL", 1, 1), EntryPoint("right", right, "WaitR", 2, 2)),
+        transitions=(Transition("WaitL", "LiftL", Condition(ready), "liftL"),
+                     Transition("WaitR", "LiftR", Condition(ready), "liftR")),
+        synchronisations=(Synchronisation("lift", ("liftL", "liftR")),))
+    master = Plan("Rescue", states=(State("Carry", (lift,)),),
+                  entry_points=(EntryPoint("team", team, "Carry", 1, None),))
+    return Program(master, (Role("Lifter"),))
+
+
+def lifted(engine: Engine) -> bool:
+    return engine.states().get("Rescue/Carry/Lift", "").startswith("Lift")
+
+
+def lift_run(agents: int, loss: float, seed: int) -> tuple[list[float | None], int]:
+    """Lifters whose conditions flicker for 5 s, then settle to true; returns each agent's lift
+    time (``None`` if it never lifted) and the number of abandoned commitments."""
+    rng = random.Random(seed * 97 + agents)
+    program = lift_program() if agents == 2 else three_lifter_program(Library())
+    hub = MemoryHub(seed=seed, loss=loss)
+    world = World()
+    engines = [Engine(program, i, "Lifter", hub.port(i), world=world) for i in range(1, agents + 1)]
+    lift_time: list[float | None] = [None] * agents
+    for k in range(150):
+        t = k * 0.1
+        for e in engines:
+            key = f"ready{e.agent_id}"
+            if 10 <= k < 60 and not lifted(e):
+                world.flags[key] = rng.random() < (0.8 if world.flag(key) else 0.25)
+            elif k >= 60:
+                world.flags[key] = True
+        for e in engines:
+            e.tick(t)
+        hub.resend()
+        for i, e in enumerate(engines):
+            if lift_time[i] is None and lifted(e):
+                lift_time[i] = t
+    return lift_time, sum(e.sync.aborted for e in engines)
+
+
+@pytest.mark.parametrize("agents", [2, 3])
+@pytest.mark.parametrize("loss", [0.0, 0.3, 0.6])
+@pytest.mark.parametrize("seed", range(12))
+def test_all_or_none_under_loss(agents: int, loss: float, seed: int) -> None:
+    times, _ = lift_run(agents, loss, seed)
+    assert all(t is not None for t in times) or all(t is None for t in times), times
+    assert all(t is not None for t in times), "with resends the handshake completes"
+    assert max(times) - min(times) <= 1.0           # together, up to the delivery of the readies
+
+
+def test_loss_exercises_abandoned_commitments() -> None:
+    aborts = sum(lift_run(3, 0.6, seed)[1] for seed in range(12))
+    assert aborts > 0
