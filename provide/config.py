@@ -1,0 +1,87 @@
+"""Configuration of one PROViDE node, with the dissertation's defaults where it gives them."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import Enum
+
+from .methods import Acceptance, Decision, Distribution
+from .names import check_scope
+
+
+class Mode(Enum):
+    """Event mode sends at once; cyclic mode sends only in the agent's TDMA slot (8.3, eq. 8.1)."""
+
+    EVENT = "event"
+    CYCLIC = "cyclic"
+
+
+@dataclass(frozen=True)
+class NodeConfig:
+    """Every tunable of a node. Times are seconds.
+
+    ``p_resend`` is the a-priori P(D_e <= t_r) of eq. 7.22 (0.75 in the experiments of 11.2);
+    ``retries`` the retry limit c_r (10 there); ``processing`` the offset c_p of eq. 7.16.
+    Before a link has delay samples, ``prior_delay``/``prior_diversity`` stand in for them.
+    """
+
+    id_bits: int = 16
+    max_packet: int = 65507
+    heartbeat_period: float = 0.5
+    p_resend: float = 0.75
+    processing: float = 0.0005
+    resend_min: float = 0.002
+    resend_max: float = 2.0
+    retries: int = 10
+    prior_delay: float = 0.010
+    prior_diversity: float = 0.002
+    delay_samples: int = 32
+    delay_window: float = 30.0
+    loss_decay: float = 0.05
+    prior_loss: float = 0.0
+    leave_threshold: float = 1e-3
+    min_missed: int = 3
+    max_missed: int = 40
+    clock_gain: float = 0.5
+    clock_slew: float = 0.5
+    max_echoes: int = 64
+    mode: Mode = Mode.EVENT
+    cycle: float = 0.030
+    scopes: tuple[str, ...] = ("/",)
+    default_distribution: Distribution = Distribution.MONOTONIC_UPDATES
+    default_acceptance: Acceptance = Acceptance.HAPPENED_AFTER
+    default_decision: Decision = Decision.OWN_PROPOSAL
+    max_notifications: int = 1000
+    seed: int = 0
+
+    def __post_init__(self) -> None:
+        problems = []
+        if not 1 <= self.id_bits <= 32:
+            problems.append(f"id_bits={self.id_bits} (1..32)")
+        if not 0.0 < self.p_resend < 1.0:
+            problems.append(f"p_resend={self.p_resend} (strictly between 0 and 1)")
+        if self.retries < 0:
+            problems.append(f"retries={self.retries} (>= 0)")
+        if self.heartbeat_period <= 0.0:
+            problems.append(f"heartbeat_period={self.heartbeat_period} (> 0)")
+        if not 0.0 < self.resend_min <= self.resend_max:
+            problems.append(f"resend_min={self.resend_min}, resend_max={self.resend_max} (0 < min <= max)")
+        if not 0.0 <= self.prior_loss < 1.0:
+            problems.append(f"prior_loss={self.prior_loss} (0 <= p < 1)")
+        if not 0.0 < self.leave_threshold < 1.0:
+            problems.append(f"leave_threshold={self.leave_threshold} (strictly between 0 and 1)")
+        if not 1 <= self.min_missed <= self.max_missed:
+            problems.append(f"min_missed={self.min_missed}, max_missed={self.max_missed}")
+        if not 0.0 < self.clock_gain <= 1.0:
+            problems.append(f"clock_gain={self.clock_gain} (0 < g <= 1)")
+        if self.cycle <= 0.0:
+            problems.append(f"cycle={self.cycle} (> 0)")
+        if self.max_packet < 512:
+            problems.append(f"max_packet={self.max_packet} (>= 512)")
+        for scope in self.scopes:
+            try:
+                check_scope(scope)
+            except ValueError as error:
+                problems.append(f"scopes: {error}")
+        if problems:
+            raise ValueError("invalid NodeConfig: " + "; ".join(problems))

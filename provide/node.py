@@ -1,0 +1,867 @@
+"""A PROViDE node: the negotiation protocol of one agent as a sans-I/O state machine (7.3, 8.3).
+
+The node consumes events — a datagram arrived, the clock reached a time, the application
+proposed — and produces effects: datagrams to send (:meth:`Node.take_outgoing`), the next time it
+wants to be woken (:meth:`Node.next_wakeup`), change notifications to subscribers and protocol
+events to listeners. It never reads a clock, sleeps or touches a socket; every time argument is
+the agent's local clock reading. Transports (the simulated medium, UDP) drive it.
+"""
+
+from __future__ import annotations
+
+import heapq
+import random
+from collections import Counter, deque
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+from enum import IntEnum
+from typing import Any
+
+import msgpack
+
+from . import tdma
+from .acceptance import COLLECTION, HAPPENED_AFTER, MOST_RECENT, Ordering, accept, builtin
+from .clock import SyncClock
+from .config import Mode, NodeConfig
+from .decision import DecisionMethod, DecisionView, decide
+from .events import (AgentJoined, AgentLeft, Change, ChangeCause, Distributed, Event,
+                     LeaveReason, RequestDone)
+from .link import Link
+from .methods import Acceptance, Decision, Distribution
+from .names import check_name, check_scope, scope_of, within
+from .proposal import EMPTY, Proposal, normalise
+from .store import Arrival, Subscriber, Variable, VariableSpec
+from .tasks import AckTask, CommandTask, RequestTask, Transmission
+from .team import Team
+from .wire import (Ack, Bye, Codec, Command, Dropped, Heartbeat, Message, MsgType, Read,
+                   Response, ShortAck, Write)
+
+#: Timers due within this margin of the wake-up time fire in it (float round trips of drivers).
+_EPSILON = 1e-9
+
+_TYPES: dict[type, MsgType] = {Heartbeat: MsgType.HEARTBEAT, Command: MsgType.COMMAND,
+                               Ack: MsgType.ACK, ShortAck: MsgType.SHORT_ACK, Read: MsgType.READ,
+                               Write: MsgType.WRITE, Response: MsgType.RESPONSE, Bye: MsgType.BYE}
+
+_ORDERINGS: dict[Acceptance, Ordering] = {Acceptance.HAPPENED_AFTER: HAPPENED_AFTER,
+                                          Acceptance.MOST_RECENT: MOST_RECENT,
+                                          Acceptance.COLLECTION: COLLECTION}
+
+
+class _Timer(IntEnum):
+    HEARTBEAT = 0
+    TEAM = 1
+    COMMAND = 2
+    ACK = 3
+    REQUEST = 4
+    EXPIRY = 5
+    SLOT = 6
+
+
+@dataclass(frozen=True, slots=True)
+class Outgoing:
+    """A datagram to send: ``dest`` None means broadcast to the team."""
+
+    dest: int | None
+    data: bytes
+    kind: MsgType
+
+
+@dataclass
+class NodeStats:
+    """Counters of one node. ``filtered`` counts valid packets the protocol ignored on purpose
+    (duplicates, outpaced proposals, own echoes); ``dropped`` counts invalid packets by reason."""
+
+    sent: Counter[MsgType] = field(default_factory=Counter)
+    sent_bytes: Counter[MsgType] = field(default_factory=Counter)
+    received: Counter[MsgType] = field(default_factory=Counter)
+    received_bytes: Counter[MsgType] = field(default_factory=Counter)
+    dropped: Counter[Any] = field(default_factory=Counter)
+    filtered: Counter[str] = field(default_factory=Counter)
+
+
+class Node:
+    """One agent's PROViDE instance. See the module docstring and docs/provide.md."""
+
+    def __init__(self, agent_id: int, config: NodeConfig | None = None, now: float = 0.0) -> None:
+        self.config = config or NodeConfig()
+        self.codec = Codec(self.config.id_bits, self.config.max_packet)
+        if not 1 <= agent_id <= self.codec.max_id:
+            raise ValueError(f"agent id {agent_id} outside 1..{self.codec.max_id} "
+                             f"(id_bits={self.config.id_bits})")
+        self.id = agent_id
+        self.stats = NodeStats()
+        self.lamport = 0
+        self.closed = False
+        self._now = now
+        self._clock = SyncClock(now, self.config.clock_slew)
+        self._rng = random.Random(self.config.seed * 1_000_003 + agent_id)
+        self._scopes = list(dict.fromkeys(check_scope(s) for s in self.config.scopes))
+        self._vars: dict[str, Variable] = {}
+        self._team = Team(self.config)
+        self._links: dict[int, Link] = {}
+        self._echoes: dict[int, tuple[float, float]] = {}
+        self._clock_diffs: dict[int, float] = {}
+        self._hb_seq = 0
+        self._commands: dict[tuple[str, int | None], CommandTask] = {}
+        self._command_ids: dict[int, tuple[str, int | None]] = {}
+        self._acks: dict[tuple[str, int], AckTask] = {}
+        self._ack_ids: dict[int, tuple[str, int]] = {}
+        self._requests: dict[int, RequestTask] = {}
+        self._served: dict[int, tuple[int, Proposal | None, str]] = {}
+        self._timers: list[tuple[float, int, _Timer, Any]] = []
+        self._timer_seq = 0
+        self._team_check: float | None = None
+        self._slot_at: float | None = None
+        self._outgoing: list[Outgoing] = []
+        self._held: list[Outgoing] = []
+        self._notifications: deque[tuple[list[Subscriber], Change]] = deque()
+        self._notifying = False
+        self._listeners: list[Callable[[Event], None]] = []
+        self._driver: Callable[[Node], None] | None = None
+        self._prior_resend = Link(self.config).resend_time
+        self._handlers: dict[type, Callable[[Any, float], None]] = {
+            Heartbeat: self._on_heartbeat, Command: self._on_command, Ack: self._on_ack,
+            ShortAck: self._on_short_ack, Read: self._on_request, Write: self._on_request,
+            Response: self._on_response}
+        self._schedule(now + self._rng.uniform(0.0, self.config.heartbeat_period), _Timer.HEARTBEAT, None)
+
+    # ------------------------------------------------------------------ application interface
+
+    def declare(self, name: str, distribution: Distribution | None = None,
+                acceptance: Acceptance | Ordering | None = None,
+                decision: Decision | DecisionMethod | None = None) -> None:
+        """Declare how variable ``name`` is negotiated (defaults from the config).
+
+        Remote proposals for undeclared variables are kept under the methods they carry; a
+        declaration later takes over. Declaring a variable twice with different methods is an
+        error, because every agent must apply the same strict ordering (7.4.1).
+        """
+        check_name(name)
+        c = self.config
+        ordering = acceptance if isinstance(acceptance, Ordering) else _ordering(
+            acceptance if acceptance is not None else c.default_acceptance, name)
+        spec = VariableSpec(distribution if distribution is not None else c.default_distribution,
+                            ordering, decision if decision is not None else c.default_decision)
+        var = self._vars.get(name)
+        if var is None:
+            self._vars[name] = Variable(name, spec, declared=True)
+        elif var.declared and var.spec != spec:
+            raise ValueError(f"variable {name} is already declared with {var.spec}")
+        else:
+            var.respecify(spec)
+            var.declared = True
+
+    def propose(self, name: str, value: Any, now: float, validity: float | None = None) -> None:
+        """Make ``value`` the own proposal for ``name`` and distribute it (EMPTY withdraws).
+
+        ``validity`` is an absolute synchronised time after which the proposal turns empty.
+        """
+        now = self._advance(now)
+        self._require_open()
+        var = self._declared(name)
+        value = normalise(value)
+        if value is not EMPTY:
+            size = len(msgpack.packb(value, use_bin_type=True))
+            if size > self.config.max_packet - 512:
+                raise ValueError(f"proposal for {name} is {size} bytes, too large for the packet "
+                                 f"limit of {self.config.max_packet}")
+        self._set_own(var, value, now, validity, ChangeCause.APPLICATION)
+
+    def decide(self, name: str, now: float) -> Any:
+        """The decided value of ``name``, or EMPTY when no value qualifies yet."""
+        var = self._vars.get(check_name(name))
+        if var is None:
+            return EMPTY
+        return decide(var.spec.decision, DecisionView(self.id, self._valid(var, now), self.team(now)))
+
+    def proposals(self, name: str, now: float) -> dict[int, Proposal]:
+        """The valid proposals of ``name`` by agent, the own one included."""
+        var = self._vars.get(check_name(name))
+        return {} if var is None else self._valid(var, now)
+
+    def own(self, name: str, now: float) -> Any:
+        proposal = self.proposals(name, now).get(self.id)
+        return EMPTY if proposal is None else proposal.value
+
+    def variables(self, scope: str = "/") -> list[str]:
+        """Names of the known variables inside ``scope``."""
+        scope = check_scope(scope)
+        return [n for n in self._vars if within(scope_of(n), scope)]
+
+    def subscribe(self, name: str, callback: Subscriber, agent: int | None = None) -> None:
+        """Call ``callback(change)`` when a proposal of ``name`` (or only ``agent``'s) changes.
+
+        Callbacks run before the acknowledgement for the triggering message is sent and may call
+        :meth:`propose`; the acknowledgement then carries the new own proposal (7.3.7).
+        """
+        var = self._declared(name)
+        if agent is None:
+            var.subscribers.append(callback)
+        else:
+            var.agent_subscribers.setdefault(agent, []).append(callback)
+
+    def unsubscribe(self, name: str, callback: Subscriber) -> None:
+        var = self._vars.get(name)
+        if var is None:
+            return
+        if callback in var.subscribers:
+            var.subscribers.remove(callback)
+        for callbacks in var.agent_subscribers.values():
+            if callback in callbacks:
+                callbacks.remove(callback)
+
+    def add_listener(self, callback: Callable[[Event], None]) -> None:
+        """Receive protocol events: agents joining and leaving, distributions ending, requests."""
+        self._listeners.append(callback)
+
+    def team(self, now: float) -> frozenset[int]:
+        """The agents currently estimated within communication range, this one included."""
+        alive = self._team.alive(max(now, self._now))
+        alive.add(self.id)
+        return frozenset(alive)
+
+    def sync_time(self, now: float) -> float:
+        """The synchronised clock (7.3.6) at local time ``now``; never runs backwards."""
+        return self._clock.now(max(now, self._now))
+
+    def enter_scope(self, scope: str) -> None:
+        scope = check_scope(scope)
+        if scope not in self._scopes:
+            self._scopes.append(scope)
+
+    def leave_scope(self, scope: str) -> None:
+        scope = check_scope(scope)
+        if scope in self._scopes:
+            self._scopes.remove(scope)
+
+    @property
+    def scopes(self) -> tuple[str, ...]:
+        return tuple(self._scopes)
+
+    def link(self, peer: int) -> Link:
+        """The network model of the link to ``peer`` (delay, loss, resend time)."""
+        return self._link(peer)
+
+    def consistency_probability(self, peer: int, elapsed: float,
+                                distribution: Distribution = Distribution.MONOTONIC_UPDATES) -> float:
+        """Probability that a proposal sent ``elapsed`` seconds ago is replicated at ``peer``
+        (eq. 7.25/7.26); fire-and-forget sends a single copy."""
+        resends = self.config.retries if distribution.acknowledged else 0
+        return self._link(peer).consistency(elapsed, resends)
+
+    def read(self, agent: int, name: str, now: float) -> int:
+        """Request ``agent``'s proposal for ``name`` (7.3.5); returns the request id, and a
+        :class:`RequestDone` event follows. The answer is also stored as a replica."""
+        return self._request(agent, name, now, write=False, value=None, validity=None)
+
+    def write(self, agent: int, name: str, value: Any, now: float, validity: float | None = None) -> int:
+        """Ask ``agent`` to set its own proposal for ``name`` to ``value`` (7.3.5)."""
+        return self._request(agent, name, now, write=True, value=normalise(value), validity=validity)
+
+    def forget(self, agent: int, now: float) -> None:
+        """The application observed that ``agent`` left (7.5.3): take it out of the team."""
+        self._leave(agent, self._advance(now), LeaveReason.FORGOTTEN)
+
+    def join(self, agent: int, now: float) -> None:
+        """The application knows ``agent`` is here (7.5.4): add it and restore consistency."""
+        now = self._advance(now)
+        if self._team.heard(agent, now, None, self._link(agent).loss):
+            self._joined(agent, now)
+
+    def leave(self, now: float) -> None:
+        """Announce disengagement to the team and stop (7.5.3)."""
+        now = self._advance(now)
+        if self.closed:
+            return
+        self._emit(None, Bye(self.id), force=True)
+        for task in list(self._commands.values()):
+            self._finish_command(task, now, superseded=True)
+        self._acks.clear()
+        self._ack_ids.clear()
+        self._requests.clear()
+        self._timers.clear()
+        self.closed = True
+
+    # ------------------------------------------------------------------ transport interface
+
+    def set_driver(self, callback: Callable[[Node], None] | None) -> None:
+        """``callback(node)`` is called whenever output is queued or an earlier wake-up is
+        scheduled, so a transport need not poll every node after every event."""
+        self._driver = callback
+
+    def take_outgoing(self) -> list[Outgoing]:
+        out, self._outgoing = self._outgoing, []
+        return out
+
+    def next_wakeup(self) -> float | None:
+        timers = self._timers
+        while timers and not self._live(timers[0]):
+            heapq.heappop(timers)
+        return timers[0][0] if timers else None
+
+    def wake(self, now: float) -> None:
+        """Fire every timer that is due at local time ``now``."""
+        now = self._advance(now)
+        timers = self._timers
+        while timers and timers[0][0] <= now + _EPSILON:
+            entry = heapq.heappop(timers)
+            if self._live(entry):
+                self._fire(entry, now)
+
+    def receive(self, data: bytes, now: float) -> None:
+        """Process one datagram; invalid packets are counted and dropped, never raised."""
+        now = self._advance(now)
+        if self.closed:
+            self.stats.filtered["closed"] += 1
+            return
+        message = self.codec.decode(data)
+        if isinstance(message, Dropped):
+            self.stats.dropped[message.reason] += 1
+            return
+        if message.sender == self.id:
+            self.stats.filtered["own"] += 1
+            return
+        kind = _TYPES[type(message)]
+        self.stats.received[kind] += 1
+        self.stats.received_bytes[kind] += len(data)
+        sender = message.sender
+        if isinstance(message, Bye):
+            self._leave(sender, now, LeaveReason.ANNOUNCED)
+            return
+        period = message.period if isinstance(message, Heartbeat) else None
+        joined = self._team.heard(sender, now, period, self._link(sender).loss)
+        self._handlers[type(message)](message, now)
+        if joined:
+            self._joined(sender, now)
+        elif period is not None:
+            self._schedule_team_check(now)
+
+    # ------------------------------------------------------------------ store and acceptance
+
+    def _declared(self, name: str) -> Variable:
+        var = self._vars.get(check_name(name))
+        if var is None or not var.declared:
+            self.declare(name)
+            var = self._vars[name]
+        return var
+
+    def _variable_for(self, name: str, proposal: Proposal | None) -> Variable:
+        var = self._vars.get(name)
+        if var is None:
+            c = self.config
+            if proposal is None:
+                spec = VariableSpec(c.default_distribution, _ordering(c.default_acceptance, name),
+                                    c.default_decision)
+            else:
+                spec = VariableSpec(proposal.distribution, builtin(proposal.acceptance), c.default_decision)
+            var = self._vars[name] = Variable(name, spec, declared=False)
+        return var
+
+    def _valid(self, var: Variable, now: float) -> dict[int, Proposal]:
+        sync = self.sync_time(now)
+        return {a: p for a, p in var.proposals.items() if p.valid_at(sync)}
+
+    def _set_own(self, var: Variable, value: Any, now: float, validity: float | None,
+                 cause: ChangeCause) -> None:
+        spec = var.spec
+        proposal = Proposal(self.id, value, self._tick(), self.sync_time(now), validity,
+                            spec.distribution, spec.ordering.code)
+        self._put(var, proposal, cause, now)
+        self._accept(var, now, sending=True)
+        if spec.distribution is not Distribution.LOCAL:
+            self._distribute(var, var.proposals[self.id], now)
+
+    def _put(self, var: Variable, proposal: Proposal, cause: ChangeCause, now: float) -> None:
+        old = var.put(proposal, self.sync_time(now))
+        if proposal.agent == self.id:
+            self._supersede(var.name, proposal.lamport, now)
+        if proposal.validity is not None:
+            local = self._clock.local_at(proposal.validity)
+            self._schedule(max(local, self._now), _Timer.EXPIRY, (var.name, proposal.agent, proposal.lamport))
+        self._notify(var, Change(var.name, proposal.agent, old, proposal, cause))
+
+    def _store_remote(self, var: Variable, proposal: Proposal, now: float, sending: bool) -> None:
+        self._put(var, proposal, ChangeCause.REMOTE, now)
+        self._accept(var, now, sending)
+
+    def _accept(self, var: Variable, now: float, sending: bool) -> None:
+        """The acceptance rule: after every store change, adopt the favourite if it outranks
+        the own proposal (7.2.3). ``sending`` says the caller is about to send the own proposal
+        (in an acknowledgement or a command); otherwise level 3 distributes an adopted proposal,
+        because monotonic accepts keeps accepted proposals consistent too (7.2.2)."""
+        if var.spec.distribution is Distribution.LOCAL:
+            return                       # local management: no acceptance (7.2.5)
+        sync = self.sync_time(now)
+        own = var.proposals.get(self.id)
+        best = accept(var.spec.ordering, own if own is not None and own.valid_at(sync) else None,
+                      var.favourite(sync))
+        if best is None:
+            return
+        spec = var.spec
+        adopted = Proposal(self.id, best.value, self._tick(), best.decision_time, best.validity,
+                           spec.distribution, spec.ordering.code)
+        self._put(var, adopted, ChangeCause.ACCEPTED, now)
+        if spec.distribution is Distribution.MONOTONIC_ACCEPTS and not sending:
+            self._distribute(var, adopted, now)
+
+    def _notify(self, var: Variable, change: Change) -> None:
+        subscribers = var.subscribers_for(change.agent)
+        if not subscribers:
+            return
+        self._notifications.append((subscribers, change))
+        if self._notifying:
+            return
+        self._notifying = True
+        try:
+            count = 0
+            while self._notifications:
+                callbacks, pending = self._notifications.popleft()
+                for callback in callbacks:
+                    callback(pending)
+                count += 1
+                if count > self.config.max_notifications:
+                    self._notifications.clear()
+                    raise RuntimeError(f"change subscriptions of {var.name} keep changing proposals "
+                                       f"(more than {self.config.max_notifications} notifications)")
+        finally:
+            self._notifying = False
+
+    # ------------------------------------------------------------------ distribution
+
+    def _supersede(self, name: str, lamport: int, now: float) -> None:
+        """A newer own proposal ends the tasks still distributing older ones: their copies would
+        only be filtered as outpaced and count as silence."""
+        for key, task in list(self._commands.items()):
+            if key[0] == name and task.proposal.lamport < lamport:
+                self._finish_command(task, now, superseded=True)
+
+    def _distribute(self, var: Variable, proposal: Proposal, now: float) -> None:
+        name = var.name
+        if proposal.distribution is Distribution.FIRE_AND_FORGET:
+            self._emit(None, Command(self.id, self._new_id(), name, proposal, (), False))
+            self._event(Distributed(name, proposal.lamport, frozenset(), frozenset(), now, now))
+            return
+        pending = self._team.alive(now)
+        self._start_command(CommandTask(name, proposal, None, Transmission(now, pending)), now)
+
+    def _start_command(self, task: CommandTask, now: float) -> None:
+        self._commands[(task.name, task.dest)] = task
+        self._transmit_command(task, now, awaiting=())
+        if not task.tx.pending:
+            self._finish_command(task, now)
+
+    def _transmit_command(self, task: CommandTask, now: float, awaiting: tuple[int, ...]) -> None:
+        msg_id = self._new_id()
+        task.tx.ids[msg_id] = now
+        self._command_ids[msg_id] = (task.name, task.dest)
+        update = task.dest is not None
+        self._emit(task.dest, Command(self.id, msg_id, task.name, task.proposal, awaiting, update))
+        task.tx.due = now + self._resend_time(task.tx.pending)
+        self._schedule(task.tx.due, _Timer.COMMAND, (task.name, task.dest))
+
+    def _finish_command(self, task: CommandTask, now: float, superseded: bool = False) -> None:
+        key = (task.name, task.dest)
+        if self._commands.get(key) is not task:
+            return
+        del self._commands[key]
+        for msg_id in task.tx.ids:
+            self._command_ids.pop(msg_id, None)
+        failed = task.tx.lost | (task.tx.pending if not superseded else set())
+        self._event(Distributed(task.name, task.proposal.lamport, frozenset(task.tx.answered),
+                                frozenset(failed), task.tx.started, now, superseded))
+
+    def _acknowledge(self, var: Variable, origin: int, acked_id: int, lamport: int,
+                     distribution: Distribution, update: bool, now: float) -> None:
+        """Answer a command with the own proposal (L2 notification rule); at level 3 the answer is
+        itself a task awaiting short acknowledgements (L3 notification rule)."""
+        dest = origin if update else None
+        if distribution is not Distribution.MONOTONIC_ACCEPTS:
+            self._send_ack(var, origin, acked_id, dest, (), confirm=False, now=now)
+            return
+        key = (var.name, origin)
+        task = self._acks.get(key)
+        if task is not None and task.lamport == lamport:
+            task.acked_id = acked_id
+            task.tx.pending.add(origin)
+            task.tx.answered.discard(origin)
+        else:
+            if task is not None:
+                self._drop_ack_task(task)
+            pending = {origin} if update else self._team.alive(now)
+            task = AckTask(var.name, origin, lamport, acked_id, dest, Transmission(now, pending))
+            self._acks[key] = task
+        first = not task.tx.ids
+        self._transmit_ack(task, now, awaiting=() if first else tuple(sorted(task.tx.pending)))
+
+    def _transmit_ack(self, task: AckTask, now: float, awaiting: tuple[int, ...]) -> None:
+        var = self._vars[task.name]
+        msg_id = self._send_ack(var, task.origin, task.acked_id, task.dest, awaiting, True, now)
+        task.tx.ids[msg_id] = now
+        self._ack_ids[msg_id] = (task.name, task.origin)
+        task.tx.due = now + self._resend_time(task.tx.pending)
+        self._schedule(task.tx.due, _Timer.ACK, (task.name, task.origin))
+
+    def _send_ack(self, var: Variable, origin: int, acked_id: int, dest: int | None,
+                  awaiting: tuple[int, ...], confirm: bool, now: float) -> int:
+        msg_id = self._new_id()
+        own = var.proposals.get(self.id)
+        if own is not None and not own.valid_at(self.sync_time(now)):
+            own = None
+        self._emit(dest, Ack(self.id, msg_id, var.name, origin, acked_id, own, awaiting, confirm))
+        return msg_id
+
+    def _drop_ack_task(self, task: AckTask) -> None:
+        if self._acks.get((task.name, task.origin)) is task:
+            del self._acks[(task.name, task.origin)]
+        for msg_id in task.tx.ids:
+            self._ack_ids.pop(msg_id, None)
+
+    def _resend_time(self, agents: Iterable[int]) -> float:
+        times = [self._link(a).resend_time for a in agents]
+        return max(times) if times else self._prior_resend
+
+    # ------------------------------------------------------------------ message handlers
+
+    def _on_heartbeat(self, m: Heartbeat, now: float) -> None:
+        link = self._link(m.sender)
+        link.heartbeat(now, m.seq)
+        echo = m.echo_for(self.id)
+        if echo is not None:
+            rtt = now - echo[0] - echo[1]
+            if rtt >= 0.0:
+                link.round_trip(now, rtt)
+        self._echoes[m.sender] = (m.local_time, now)
+        self._clock_diffs[m.sender] = m.sync_time + link.delay.mu - self._clock.target(now)
+
+    def _on_command(self, m: Command, now: float) -> None:
+        p = m.proposal
+        self._see(self.codec.lamport_of(m.msg_id), p.lamport)
+        var = self._variable_for(m.name, p)
+        arrival = var.arrival(p, m.msg_id)
+        if arrival is Arrival.OUTPACED or arrival is Arrival.DUPLICATE:
+            self.stats.filtered[arrival.value] += 1
+            return
+        must_answer = p.distribution.acknowledged and (m.update or not m.awaiting or self.id in m.awaiting)
+        if arrival is Arrival.NEW:
+            self._store_remote(var, p, now, sending=must_answer)
+        if must_answer:
+            self._acknowledge(var, m.sender, m.msg_id, p.lamport, p.distribution, m.update, now)
+
+    def _on_ack(self, m: Ack, now: float) -> None:
+        p = m.proposal
+        self._see(self.codec.lamport_of(m.msg_id), 0 if p is None else p.lamport)
+        var = self._variable_for(m.name, p)
+        if p is not None:
+            arrival = var.arrival(p, m.msg_id)
+            if arrival is Arrival.NEW:
+                self._store_remote(var, p, now, sending=False)
+            elif arrival is Arrival.OUTPACED:
+                self.stats.filtered[arrival.value] += 1
+        if m.origin == self.id:
+            key = self._command_ids.get(m.acked_id)
+            task = self._commands.get(key) if key is not None else None
+            if task is not None and (task.dest is None or task.dest == m.sender):
+                if task.tx.answer(m.sender):
+                    self._finish_command(task, now)
+        if m.confirm and (not m.awaiting or self.id in m.awaiting):
+            self._emit(m.sender, ShortAck(self.id, m.sender, m.msg_id))
+
+    def _on_short_ack(self, m: ShortAck, now: float) -> None:
+        if m.acker != self.id:
+            return
+        key = self._ack_ids.get(m.acked_id)
+        task = self._acks.get(key) if key is not None else None
+        if task is not None and task.tx.answer(m.sender):
+            self._drop_ack_task(task)
+
+    def _on_request(self, m: Read | Write, now: float) -> None:
+        self._see(self.codec.lamport_of(m.msg_id))
+        served = self._served.get(m.sender)
+        if served is not None and m.request < served[0]:
+            self.stats.filtered["outpaced"] += 1
+            return
+        if served is None or m.request > served[0]:
+            var = self._declared(m.name)
+            if isinstance(m, Write):
+                self._set_own(var, m.value, now, m.validity, ChangeCause.WRITTEN)
+            answer = self._valid(var, now).get(self.id)
+            served = (m.request, answer, m.name)
+            self._served[m.sender] = served
+        self._emit(m.sender, Response(self.id, self._new_id(), served[0], served[2], served[1]))
+
+    def _on_response(self, m: Response, now: float) -> None:
+        self._see(self.codec.lamport_of(m.msg_id), 0 if m.proposal is None else m.proposal.lamport)
+        task = self._requests.get(m.request)
+        if task is None or task.target != m.sender or task.name != m.name:
+            self.stats.filtered["duplicate"] += 1
+            return
+        del self._requests[m.request]
+        if m.proposal is not None:
+            var = self._variable_for(m.name, m.proposal)
+            if var.arrival(m.proposal, m.msg_id) is Arrival.NEW:
+                self._store_remote(var, m.proposal, now, sending=False)
+        self._event(RequestDone(m.request, m.sender, m.name, True, m.proposal))
+
+    def _request(self, agent: int, name: str, now: float, write: bool, value: Any,
+                 validity: float | None) -> int:
+        now = self._advance(now)
+        self._require_open()
+        check_name(name)
+        if agent == self.id:
+            raise ValueError("remote access to the own proposal; use propose() and proposals()")
+        request = self._tick()
+        task = RequestTask(request, agent, name, write, value, validity, Transmission(now, {agent}))
+        self._requests[request] = task
+        self._transmit_request(task, now)
+        return request
+
+    def _transmit_request(self, task: RequestTask, now: float) -> None:
+        msg_id = self._new_id()
+        task.tx.ids[msg_id] = now
+        if task.write:
+            message: Read | Write = Write(self.id, msg_id, task.request, task.name, task.value, task.validity)
+        else:
+            message = Read(self.id, msg_id, task.request, task.name)
+        self._emit(task.target, message)
+        task.tx.due = now + self._resend_time([task.target])
+        self._schedule(task.tx.due, _Timer.REQUEST, task.request)
+
+    # ------------------------------------------------------------------ team
+
+    def _link(self, peer: int) -> Link:
+        link = self._links.get(peer)
+        if link is None:
+            link = self._links[peer] = Link(self.config)
+        return link
+
+    def _joined(self, agent: int, now: float) -> None:
+        self._event(AgentJoined(agent, now))
+        self._engage(agent, now)
+        self._schedule_team_check(now)
+
+    def _engage(self, agent: int, now: float) -> None:
+        """Restore consistency with a newly seen agent (7.5.4): unicast updates for every own
+        proposal meeting the inconsistency conditions 7.37-7.40."""
+        sync = self.sync_time(now)
+        for var in list(self._vars.values()):
+            own = var.proposals.get(self.id)
+            if own is None or not own.valid_at(sync) or not own.distribution.acknowledged:
+                continue
+            if not any(within(scope_of(var.name), s) for s in self._scopes):
+                continue
+            replica = var.proposals.get(agent)
+            if replica is not None and (replica.lamport >= own.lamport or replica.value == own.value):
+                continue
+            if (var.name, agent) in self._commands:
+                continue
+            broadcast = self._commands.get((var.name, None))
+            if broadcast is not None and agent in broadcast.tx.pending:
+                continue
+            self._start_command(CommandTask(var.name, own, agent, Transmission(now, {agent})), now)
+
+    def _leave(self, agent: int, now: float, reason: LeaveReason) -> None:
+        if not self._team.remove(agent):
+            return
+        self._echoes.pop(agent, None)
+        self._clock_diffs.pop(agent, None)
+        for task in list(self._commands.values()):
+            if task.tx.drop(agent):
+                self._finish_command(task, now)
+        for ack in list(self._acks.values()):
+            if ack.tx.drop(agent):
+                self._drop_ack_task(ack)
+        self._event(AgentLeft(agent, now, reason))
+
+    def _schedule_team_check(self, now: float) -> None:
+        deadline = self._team.next_deadline()
+        if deadline is None:
+            self._team_check = None
+            return
+        when = max(deadline, now)
+        if self._team_check is None or when < self._team_check or self._team_check <= now:
+            self._team_check = when
+            self._schedule(when, _Timer.TEAM, None)
+
+    # ------------------------------------------------------------------ timers
+
+    def _schedule(self, when: float, kind: _Timer, key: Any) -> None:
+        self._timer_seq += 1
+        first = not self._timers or when < self._timers[0][0]
+        heapq.heappush(self._timers, (when, self._timer_seq, kind, key))
+        if first and self._driver is not None:
+            self._driver(self)
+
+    def _live(self, entry: tuple[float, int, _Timer, Any]) -> bool:
+        when, _, kind, key = entry
+        if kind is _Timer.COMMAND:
+            task = self._commands.get(key)
+            return task is not None and task.tx.due == when
+        if kind is _Timer.ACK:
+            ack = self._acks.get(key)
+            return ack is not None and ack.tx.due == when
+        if kind is _Timer.REQUEST:
+            request = self._requests.get(key)
+            return request is not None and request.tx.due == when
+        if kind is _Timer.TEAM:
+            return self._team_check == when
+        if kind is _Timer.SLOT:
+            return self._slot_at == when
+        return True
+
+    def _fire(self, entry: tuple[float, int, _Timer, Any], now: float) -> None:
+        _, _, kind, key = entry
+        if kind is _Timer.HEARTBEAT:
+            self._send_heartbeat(now)
+        elif kind is _Timer.TEAM:
+            self._team_check = None
+            for agent in self._team.overdue(now):
+                self._leave(agent, now, LeaveReason.TIMEOUT)
+            self._schedule_team_check(now)
+        elif kind is _Timer.COMMAND:
+            self._resend_command(self._commands[key], now)
+        elif kind is _Timer.ACK:
+            self._resend_ack(self._acks[key], now)
+        elif kind is _Timer.REQUEST:
+            self._resend_request(self._requests[key], now)
+        elif kind is _Timer.EXPIRY:
+            self._expire(key, now)
+        else:
+            self._slot_at = None
+            self._flush_held(now)
+
+    def _send_heartbeat(self, now: float) -> None:
+        """Heartbeat (7.5.1) with clock data (7.3.6) and echoes of the peers' last heartbeats,
+        from which each peer measures its round-trip time on its own clock."""
+        if self._clock_diffs:
+            diffs = list(self._clock_diffs.values())
+            self._clock.adjust(now, self.config.clock_gain * sum(diffs) / (len(diffs) + 1))
+            self._clock_diffs.clear()
+        peers = list(self._echoes)[: self.config.max_echoes]
+        sent = tuple(self._echoes[p][0] for p in peers)
+        hold = tuple(max(now - self._echoes[p][1], 0.0) for p in peers)
+        for peer in peers:
+            del self._echoes[peer]
+        self._hb_seq += 1
+        self._emit(None, Heartbeat(self.id, self._hb_seq, self.config.heartbeat_period, now,
+                                   self._clock.target(now), tuple(peers), sent, hold))
+        self._schedule(now + self.config.heartbeat_period, _Timer.HEARTBEAT, None)
+
+    def _resend_command(self, task: CommandTask, now: float) -> None:
+        if task.tx.resends >= self.config.retries:
+            silent = sorted(task.tx.pending)
+            task.tx.lost |= task.tx.pending
+            task.tx.pending.clear()
+            self._finish_command(task, now)
+            for agent in silent:
+                self._leave(agent, now, LeaveReason.RETRIES)
+            return
+        task.tx.resends += 1
+        self._transmit_command(task, now, awaiting=tuple(sorted(task.tx.pending)))
+
+    def _resend_ack(self, task: AckTask, now: float) -> None:
+        if task.tx.resends >= self.config.retries:
+            silent = sorted(task.tx.pending)
+            self._drop_ack_task(task)
+            for agent in silent:
+                self._leave(agent, now, LeaveReason.RETRIES)
+            return
+        task.tx.resends += 1
+        self._transmit_ack(task, now, awaiting=tuple(sorted(task.tx.pending)))
+
+    def _resend_request(self, task: RequestTask, now: float) -> None:
+        if task.tx.resends >= self.config.retries:
+            del self._requests[task.request]
+            self._event(RequestDone(task.request, task.target, task.name, False, None))
+            return
+        task.tx.resends += 1
+        self._transmit_request(task, now)
+
+    def _expire(self, key: tuple[str, int, int], now: float) -> None:
+        name, agent, lamport = key
+        var = self._vars.get(name)
+        proposal = var.proposals.get(agent) if var is not None else None
+        if proposal is None or proposal.lamport != lamport or proposal.validity is None:
+            return
+        sync = self.sync_time(now)
+        if proposal.valid_at(sync):
+            self._schedule(max(self._clock.local_at(proposal.validity), now + _EPSILON * 1e3),
+                           _Timer.EXPIRY, key)
+            return
+        self._notify(var, Change(name, agent, proposal, None, ChangeCause.EXPIRED))
+        self._accept(var, now, sending=False)
+
+    # ------------------------------------------------------------------ output
+
+    def _emit(self, dest: int | None, message: Message, force: bool = False) -> None:
+        data = self.codec.encode(message)
+        kind = _TYPES[type(message)]
+        self.stats.sent[kind] += 1
+        self.stats.sent_bytes[kind] += len(data)
+        out = Outgoing(dest, data, kind)
+        if self.config.mode is Mode.CYCLIC and not force and not self._in_slot(self._now):
+            self._held.append(out)
+            self._schedule_slot(self._now)
+            return
+        self._outgoing.append(out)
+        if len(self._outgoing) == 1 and self._driver is not None:
+            self._driver(self)
+
+    def _in_slot(self, now: float) -> bool:
+        return tdma.in_slot(self.id, self._team.members, self.config.cycle, self.sync_time(now))
+
+    def _schedule_slot(self, now: float) -> None:
+        if self._slot_at is not None:
+            return
+        sync = self.sync_time(now)
+        start = tdma.next_slot_start(self.id, self._team.members, self.config.cycle, sync)
+        # at least a microsecond ahead: float round-off or slewing may wake us just before it
+        self._slot_at = max(self._clock.local_at(start), now + 1e-6)
+        self._schedule(self._slot_at, _Timer.SLOT, None)
+
+    def _flush_held(self, now: float) -> None:
+        if not self._held:
+            return
+        if not self._in_slot(now):
+            self._schedule_slot(now)
+            return
+        self._outgoing.extend(self._held)
+        self._held.clear()
+        if self._driver is not None:
+            self._driver(self)
+
+    def _event(self, event: Event) -> None:
+        for listener in self._listeners:
+            listener(event)
+
+    # ------------------------------------------------------------------ helpers
+
+    def _advance(self, now: float) -> float:
+        if now > self._now:
+            self._now = now
+        return self._now
+
+    def _require_open(self) -> None:
+        if self.closed:
+            raise RuntimeError(f"node {self.id} has left the team")
+
+    def _tick(self) -> int:
+        self.lamport += 1
+        return self.lamport
+
+    def _see(self, *lamports: int) -> None:
+        """Lamport's rule: a higher received logical time overwrites the local one (7.2.1)."""
+        highest = max(lamports)
+        if highest > self.lamport:
+            self.lamport = highest
+
+    def _new_id(self) -> int:
+        return self.codec.message_id(self._tick(), self.id)
+
+
+def _ordering(acceptance: Acceptance, name: str) -> Ordering:
+    ordering = _ORDERINGS.get(acceptance)
+    if ordering is None:
+        raise ValueError(f"variable {name}: acceptance {acceptance.name} needs an Ordering object "
+                         f"(acceptance.priority(...) or Ordering.by(...))")
+    return ordering

@@ -1,0 +1,59 @@
+"""Team estimation from heartbeats (7.5.1): who is in communication range right now."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from .config import NodeConfig
+from .netmodel import missed_heartbeat_limit
+
+
+@dataclass(slots=True)
+class Member:
+    last_heard: float
+    period: float
+    deadline: float
+
+
+class Team:
+    """Agents heard from recently enough; each leaves after improbably many missed heartbeats.
+
+    The allowed number of consecutive misses adapts to the link's estimated loss: k misses in a
+    row must have probability below ``leave_threshold`` under P(L) before the agent is presumed
+    gone, so a lossy link does not make the team flicker. Deadlines are computed when an agent
+    is heard, so asking who is in range costs no more than a scan.
+    """
+
+    def __init__(self, config: NodeConfig) -> None:
+        self._config = config
+        self.members: dict[int, Member] = {}
+
+    def __contains__(self, agent: int) -> bool:
+        return agent in self.members
+
+    def heard(self, agent: int, now: float, period: float | None, loss: float) -> bool:
+        """Record a message from ``agent``; True if it was not in the team before."""
+        c = self._config
+        member = self.members.get(agent)
+        new = member is None
+        if member is None:
+            member = self.members[agent] = Member(now, period or c.heartbeat_period, now)
+        else:
+            member.last_heard = max(member.last_heard, now)
+            if period is not None:
+                member.period = period
+        k = missed_heartbeat_limit(loss, c.leave_threshold, c.min_missed, c.max_missed)
+        member.deadline = member.last_heard + (k + 0.5) * member.period
+        return new
+
+    def alive(self, now: float) -> set[int]:
+        return {a for a, m in self.members.items() if m.deadline > now}
+
+    def overdue(self, now: float) -> list[int]:
+        return [a for a, m in self.members.items() if m.deadline <= now]
+
+    def next_deadline(self) -> float | None:
+        return min((m.deadline for m in self.members.values()), default=None)
+
+    def remove(self, agent: int) -> bool:
+        return self.members.pop(agent, None) is not None

@@ -1,0 +1,393 @@
+"""The wire format: versioned msgpack arrays, every field validated on decode (8.3, 8.7).
+
+A packet is ``[version, type, sender, ...fields]``. Decoding never raises into the protocol: a
+packet that is oversized, not msgpack, truncated, of another version, of an unknown type, or has
+any field of the wrong type or range yields a :class:`Dropped` with the reason, which the node
+counts. Message identifiers follow 8.3: ``lamport << id_bits | sender``, unique per transmission.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from enum import Enum, IntEnum
+from typing import Any
+
+import msgpack
+
+from .methods import Acceptance, Distribution
+from .names import check_name
+from .proposal import EMPTY, Proposal
+
+VERSION = 1
+MAX_INT = 2**63 - 1
+_INT = {int}
+_FLOAT = {float}
+
+
+class MsgType(IntEnum):
+    HEARTBEAT = 1
+    COMMAND = 2
+    ACK = 3
+    SHORT_ACK = 4
+    READ = 5
+    WRITE = 6
+    RESPONSE = 7
+    BYE = 8
+
+
+_DISTRIBUTIONS = tuple(Distribution)
+_ACCEPTANCES = tuple(Acceptance)
+
+
+class DropReason(Enum):
+    OVERSIZED = "oversized"
+    MALFORMED = "malformed"
+    TRUNCATED = "truncated"
+    VERSION = "version"
+    UNKNOWN_TYPE = "unknown-type"
+    INVALID_FIELD = "invalid-field"
+
+
+@dataclass(frozen=True, slots=True)
+class Heartbeat:
+    """Presence, clock data, and echoes: peer ``echo_peers[i]``'s last heartbeat, sent at its
+    local time ``echo_sent[i]``, was held ``echo_hold[i]`` seconds before this one went out."""
+
+    sender: int
+    seq: int
+    period: float
+    local_time: float
+    sync_time: float
+    echo_peers: tuple[int, ...] = ()
+    echo_sent: tuple[float, ...] = ()
+    echo_hold: tuple[float, ...] = ()
+
+    def echo_for(self, agent: int) -> tuple[float, float] | None:
+        """(sent, hold) of the echo addressed to ``agent``, if any."""
+        try:
+            i = self.echo_peers.index(agent)
+        except ValueError:
+            return None
+        return self.echo_sent[i], self.echo_hold[i]
+
+
+@dataclass(frozen=True, slots=True)
+class Command:
+    """A proposal distribution; ``awaiting`` names who must acknowledge (empty: everyone)."""
+
+    sender: int
+    msg_id: int
+    name: str
+    proposal: Proposal
+    awaiting: tuple[int, ...]
+    update: bool
+
+
+@dataclass(frozen=True, slots=True)
+class Ack:
+    """Acknowledges command ``acked_id`` of ``origin`` and carries the sender's own proposal.
+
+    ``confirm`` asks the receivers listed in ``awaiting`` (empty: all) for short
+    acknowledgements, the third step of monotonic accepts.
+    """
+
+    sender: int
+    msg_id: int
+    name: str
+    origin: int
+    acked_id: int
+    proposal: Proposal | None
+    awaiting: tuple[int, ...]
+    confirm: bool
+
+
+@dataclass(frozen=True, slots=True)
+class ShortAck:
+    """Confirms the arrival of acknowledgement ``acked_id`` sent by ``acker`` (level 3)."""
+
+    sender: int
+    acker: int
+    acked_id: int
+
+
+@dataclass(frozen=True, slots=True)
+class Read:
+    sender: int
+    msg_id: int
+    request: int
+    name: str
+
+
+@dataclass(frozen=True, slots=True)
+class Write:
+    sender: int
+    msg_id: int
+    request: int
+    name: str
+    value: Any
+    validity: float | None
+
+
+@dataclass(frozen=True, slots=True)
+class Response:
+    """Answer to a read or write request, with the responder's resulting proposal."""
+
+    sender: int
+    msg_id: int
+    request: int
+    name: str
+    proposal: Proposal | None
+
+
+@dataclass(frozen=True, slots=True)
+class Bye:
+    """Announced disengagement (7.5.3)."""
+
+    sender: int
+
+
+Message = Heartbeat | Command | Ack | ShortAck | Read | Write | Response | Bye
+
+
+@dataclass(frozen=True, slots=True)
+class Dropped:
+    reason: DropReason
+    detail: str
+
+
+class _Invalid(Exception):
+    """A field failed validation; caught inside :meth:`Codec.decode` only."""
+
+
+def _int(value: Any, lo: int = 0, hi: int = MAX_INT) -> int:
+    if type(value) is not int or not lo <= value <= hi:
+        raise _Invalid(f"expected an integer in [{lo}, {hi}], got {value!r:.40}")
+    return value
+
+
+def _time(value: Any) -> float:
+    if type(value) is float:
+        if not math.isfinite(value):
+            raise _Invalid(f"time is not finite: {value}")
+        return value
+    if type(value) is int:
+        return float(value)
+    raise _Invalid(f"expected a time, got {value!r:.40}")
+
+
+def _nonnegative(value: Any) -> float:
+    result = _time(value)
+    if result < 0.0:
+        raise _Invalid(f"expected a non-negative duration, got {result}")
+    return result
+
+
+def _optional_time(value: Any) -> float | None:
+    return None if value is None else _time(value)
+
+
+def _list(value: Any, length: int | None = None) -> list[Any]:
+    if type(value) is not list or (length is not None and len(value) != length):
+        raise _Invalid(f"expected a list{'' if length is None else f' of {length}'}, got {value!r:.40}")
+    return value
+
+
+def _name(value: Any) -> str:
+    try:
+        return check_name(value)
+    except ValueError as error:
+        raise _Invalid(str(error)) from None
+
+
+def _bool(value: Any) -> bool:
+    if type(value) is not bool:
+        raise _Invalid(f"expected a boolean, got {value!r:.40}")
+    return value
+
+
+class Codec:
+    """Encodes and validates messages for one team's identifier layout and packet size limit."""
+
+    def __init__(self, id_bits: int = 16, max_packet: int = 65507, max_list: int = 1024) -> None:
+        self.id_bits = id_bits
+        self.max_id = (1 << id_bits) - 1
+        self.max_packet = max_packet
+        self.max_list = max_list
+        self.max_names = 4096
+        self._names: set[str] = set()
+
+    def message_id(self, lamport: int, sender: int) -> int:
+        return (lamport << self.id_bits) | sender
+
+    def lamport_of(self, msg_id: int) -> int:
+        return msg_id >> self.id_bits
+
+    # -- encoding ---------------------------------------------------------------------------
+
+    @staticmethod
+    def _proposal(p: Proposal | None) -> list[Any] | None:
+        if p is None:
+            return None
+        empty = p.value is EMPTY
+        return [p.lamport, empty, None if empty else p.value, p.decision_time, p.validity,
+                int(p.distribution), int(p.acceptance)]
+
+    def encode(self, m: Message) -> bytes:
+        if isinstance(m, Heartbeat):
+            body: list[Any] = [m.seq, float(m.period), float(m.local_time), float(m.sync_time),
+                               list(m.echo_peers), [float(x) for x in m.echo_sent],
+                               [float(x) for x in m.echo_hold]]
+            kind = MsgType.HEARTBEAT
+        elif isinstance(m, Command):
+            body = [m.msg_id, m.name, self._proposal(m.proposal), list(m.awaiting), m.update]
+            kind = MsgType.COMMAND
+        elif isinstance(m, Ack):
+            body = [m.msg_id, m.name, m.origin, m.acked_id, self._proposal(m.proposal),
+                    list(m.awaiting), m.confirm]
+            kind = MsgType.ACK
+        elif isinstance(m, ShortAck):
+            body = [m.acker, m.acked_id]
+            kind = MsgType.SHORT_ACK
+        elif isinstance(m, Read):
+            body = [m.msg_id, m.request, m.name]
+            kind = MsgType.READ
+        elif isinstance(m, Write):
+            empty = m.value is EMPTY
+            body = [m.msg_id, m.request, m.name, empty, None if empty else m.value, m.validity]
+            kind = MsgType.WRITE
+        elif isinstance(m, Response):
+            body = [m.msg_id, m.request, m.name, self._proposal(m.proposal)]
+            kind = MsgType.RESPONSE
+        elif isinstance(m, Bye):
+            body = []
+            kind = MsgType.BYE
+        else:
+            raise TypeError(f"not a PROViDE message: {m!r}")
+        data = msgpack.packb([VERSION, int(kind), m.sender, *body], use_bin_type=True)
+        if len(data) > self.max_packet:
+            raise ValueError(f"{kind.name.lower()} for sender {m.sender} is {len(data)} bytes, "
+                             f"over the packet limit of {self.max_packet}")
+        return data
+
+    # -- decoding ---------------------------------------------------------------------------
+
+    def decode(self, data: bytes) -> Message | Dropped:
+        """Decode and validate one packet; never raises."""
+        if len(data) > self.max_packet:
+            return Dropped(DropReason.OVERSIZED, f"{len(data)} bytes")
+        try:
+            raw = msgpack.unpackb(data, raw=False, strict_map_key=False, use_list=True)
+        except msgpack.ExtraData:
+            return Dropped(DropReason.MALFORMED, "trailing bytes after the packet")
+        except (ValueError, TypeError) as error:
+            text = str(error)
+            if "incomplete" in text or "exceeds max" in text:
+                return Dropped(DropReason.TRUNCATED, text)
+            return Dropped(DropReason.MALFORMED, text or type(error).__name__)
+        if type(raw) is not list or len(raw) < 3:
+            return Dropped(DropReason.MALFORMED, "not a message array")
+        if raw[0] != VERSION or type(raw[0]) is not int:
+            return Dropped(DropReason.VERSION, f"version {raw[0]!r:.20}")
+        try:
+            kind = MsgType(raw[1]) if type(raw[1]) is int else None
+        except ValueError:
+            kind = None
+        if kind is None:
+            return Dropped(DropReason.UNKNOWN_TYPE, f"type {raw[1]!r:.20}")
+        try:
+            return self._decode(kind, raw)
+        except _Invalid as error:
+            return Dropped(DropReason.INVALID_FIELD, f"{kind.name.lower()}: {error}")
+
+    def _sender(self, value: Any) -> int:
+        return _int(value, 1, self.max_id)
+
+    def _msg_id(self, value: Any, sender: int) -> int:
+        msg_id = _int(value)
+        if msg_id & self.max_id != sender:
+            raise _Invalid(f"message id {msg_id} does not carry sender {sender}")
+        return msg_id
+
+    def _agents(self, value: Any) -> tuple[int, ...]:
+        """A list of agent ids, checked with C-level passes (heartbeats list every peer)."""
+        items = _list(value)
+        if not items:
+            return ()
+        if (len(items) > self.max_list or set(map(type, items)) != _INT
+                or min(items) < 1 or max(items) > self.max_id):
+            raise _Invalid(f"bad agent list {items!r:.60}")
+        return tuple(items)
+
+    def _times(self, value: Any, length: int, nonnegative: bool) -> tuple[float, ...]:
+        items = _list(value, length)
+        if not items:
+            return ()
+        if set(map(type, items)) != _FLOAT or not all(map(math.isfinite, items)):
+            raise _Invalid(f"bad time list {items!r:.60}")
+        if nonnegative and min(items) < 0.0:
+            raise _Invalid(f"negative duration in {items!r:.60}")
+        return tuple(items)
+
+    def _decode_proposal(self, value: Any, agent: int) -> Proposal | None:
+        if value is None:
+            return None
+        f = _list(value, 7)
+        lamport = _int(f[0])
+        empty = _bool(f[1])
+        distribution = _DISTRIBUTIONS[_int(f[5], 0, len(_DISTRIBUTIONS) - 1)]
+        acceptance = _ACCEPTANCES[_int(f[6], 0, len(_ACCEPTANCES) - 1)]
+        return Proposal(agent, EMPTY if empty else f[2], lamport, _time(f[3]),
+                        _optional_time(f[4]), distribution, acceptance)
+
+    def _name(self, value: Any) -> str:
+        """Validate a variable name, remembering valid ones: names repeat in every message."""
+        if type(value) is str and value in self._names:
+            return value  # type: ignore[no-any-return]
+        name = _name(value)
+        if len(self._names) < self.max_names:
+            self._names.add(name)
+        return name
+
+    def _decode(self, kind: MsgType, raw: list[Any]) -> Message:
+        sender = self._sender(raw[2])
+        f = raw[3:]
+        if kind is MsgType.HEARTBEAT:
+            _list(f, 7)
+            period = _nonnegative(f[1])
+            if period == 0.0:
+                raise _Invalid("heartbeat period is zero")
+            peers = self._agents(f[4])
+            return Heartbeat(sender, _int(f[0]), period, _time(f[2]), _time(f[3]), peers,
+                             self._times(f[5], len(peers), False), self._times(f[6], len(peers), True))
+        if kind is MsgType.COMMAND:
+            _list(f, 5)
+            proposal = self._decode_proposal(f[2], sender)
+            if proposal is None:
+                raise _Invalid("command without a proposal")
+            return Command(sender, self._msg_id(f[0], sender), self._name(f[1]), proposal,
+                           self._agents(f[3]), _bool(f[4]))
+        if kind is MsgType.ACK:
+            _list(f, 7)
+            origin = self._sender(f[2])
+            return Ack(sender, self._msg_id(f[0], sender), self._name(f[1]), origin,
+                       self._msg_id(f[3], origin), self._decode_proposal(f[4], sender),
+                       self._agents(f[5]), _bool(f[6]))
+        if kind is MsgType.SHORT_ACK:
+            _list(f, 2)
+            acker = self._sender(f[0])
+            return ShortAck(sender, acker, self._msg_id(f[1], acker))
+        if kind is MsgType.READ:
+            _list(f, 3)
+            return Read(sender, self._msg_id(f[0], sender), _int(f[1]), self._name(f[2]))
+        if kind is MsgType.WRITE:
+            _list(f, 6)
+            empty = _bool(f[3])
+            return Write(sender, self._msg_id(f[0], sender), _int(f[1]), self._name(f[2]),
+                         EMPTY if empty else f[4], _optional_time(f[5]))
+        if kind is MsgType.RESPONSE:
+            _list(f, 4)
+            return Response(sender, self._msg_id(f[0], sender), _int(f[1]), self._name(f[2]),
+                            self._decode_proposal(f[3], sender))
+        _list(f, 0)
+        return Bye(sender)
