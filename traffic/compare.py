@@ -142,27 +142,37 @@ def plot(results: Sequence[tuple[GridRun, dict[str, Any]]], path: Path) -> bool:
     except ImportError:
         return False
     rows = aggregate(results)
-    losses = sorted({loss for _, loss, _, _ in rows if loss is not None}) or [0.0]
+    losses = sorted({loss for _, loss, _, _ in rows if loss is not None})
+    names = list(dict.fromkeys(c for c, _, _, _ in rows))
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
     for ax, key, label in (
         (axes[0], "mean_time_loss_s", "mean time loss [s]"),
         (axes[1], "collisions", "collisions (distinct pairs)"),
     ):
-        for controller in dict.fromkeys(c for c, _, _, _ in rows):
-            mine = sorted(
-                ((loss, m[key]) for c, loss, _, m in rows if c == controller and m[key] is not None),
-                key=lambda p: -1.0 if p[0] is None else p[0],
-            )
-            if not mine:
-                continue
-            if mine[0][0] is None:  # no radio: one value, drawn across every loss rate
-                ax.plot([losses[0], losses[-1]], [mine[0][1]] * 2, "--", label=controller)
-            else:
-                ax.plot([p[0] for p in mine], [p[1] for p in mine], "o-", label=controller)
-        ax.set_xlabel("base packet loss")
+        if len(losses) < 2:  # nothing varies with loss: one bar per controller (and loss)
+            bars = [(f"{c}" if loss is None else f"{c}\n{loss:g}", m[key] or 0.0)
+                    for c, loss, _, m in rows]
+            ax.bar(range(len(bars)), [v for _, v in bars],
+                   color=[f"C{names.index(c)}" for c, _, _, _ in rows])
+            ax.set_xticks(range(len(bars)), [b for b, _ in bars], rotation=30, ha="right",
+                          fontsize=8)
+        else:
+            for i, controller in enumerate(names):
+                mine = sorted(
+                    (loss, m[key]) for c, loss, _, m in rows
+                    if c == controller and loss is not None and m[key] is not None
+                )
+                flat = [m[key] for c, loss, _, m in rows if c == controller and loss is None]
+                if mine:
+                    ax.plot([p[0] for p in mine], [p[1] for p in mine], "o-", color=f"C{i}",
+                            label=controller)
+                elif flat and flat[0] is not None:  # no radio: the same at every loss rate
+                    ax.plot([losses[0], losses[-1]], [flat[0]] * 2, "--", color=f"C{i}",
+                            label=controller)
+            ax.set_xlabel("base packet loss")
+            ax.legend(fontsize=8)
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
-    axes[0].legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)

@@ -63,6 +63,9 @@ class ControlRecorder:
     decisions: dict[str, list[float]] = field(default_factory=lambda: defaultdict(list))
     stopped: set[tuple[str, str]] = field(default_factory=set)
     """(vehicle, junction) pairs where the vehicle stopped without a right to cross."""
+    unauthorised: set[tuple[str, str]] = field(default_factory=set)
+    """(vehicle, junction) pairs where the vehicle passed the stop line without a right to cross:
+    the safety invariant of the coordinated controllers says this never happens."""
 
     def message(self, sender: str, nbytes: int) -> None:
         """One message put on the medium by ``sender`` (a vehicle id, or infrastructure)."""
@@ -75,6 +78,9 @@ class ControlRecorder:
 
     def stopped_for_agreement(self, vehicle: str, junction: str) -> None:
         self.stopped.add((vehicle, junction))
+
+    def entered_without_right(self, vehicle: str, junction: str) -> None:
+        self.unauthorised.add((vehicle, junction))
 
 
 @dataclass(frozen=True, slots=True)
@@ -251,6 +257,8 @@ class RunRecord:
     recorder: ControlRecorder
     teleports: int
     not_inserted: int
+    wall_phases: dict[str, float] = field(default_factory=dict)
+    """Wall seconds spent in each part of the step loop (sumo, zones, controller, monitor)."""
 
 
 def _stats(values: list[float]) -> tuple[float | None, float | None, float | None]:
@@ -315,6 +323,7 @@ def summarise(run: RunRecord) -> tuple[dict[str, Any], dict[str, Any]]:
         "p95_decision_latency_s": _round(lat_p95),
         "max_decision_latency_s": _round(lat_max),
         "decisions": len(latencies),
+        "entered_without_right": sorted(map(list, run.recorder.unauthorised)),
         "messages": messages,
         "bytes": nbytes,
         "finished": len(finished),
@@ -324,6 +333,7 @@ def summarise(run: RunRecord) -> tuple[dict[str, Any], dict[str, Any]]:
         "duration_s": run.duration,
         "simulated_s": round(run.sim_time, 3),
         "wall_s": round(run.wall_time, 3),
+        "wall_phases_s": run.wall_phases,
     }
     return summary, details
 

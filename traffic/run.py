@@ -89,15 +89,20 @@ def run_scenario(
     end = scenario.duration + scenario.drain
     report = _Progress(scenario, end) if progress else None
     session.start()
+    clock = wallclock.perf_counter
+    phases = dict.fromkeys(("sumo", "zones", "controller", "monitor"), 0.0)
     try:
-        wall_start = wallclock.perf_counter()
+        wall_start = clock()
         while True:
+            t0 = clock()
             now = session.step()
+            t1 = clock()
+            events = zones.update(session.states, session.infos)
+            t2 = clock()
             for vid in session.departed:
                 if cls.speed_mode != SPEED_MODE_SUMO:
                     session.set_speed_mode(vid, cls.speed_mode)
                 controller.on_depart(now, vid)
-            events = zones.update(session.states, session.infos)
             for vid in session.arrived:
                 controller.on_arrive(now, vid)
             for vid, junction in events.left:
@@ -107,15 +112,21 @@ def run_scenario(
             for approach in events.relinked:
                 controller.on_link_change(now, approach)
             controller.step(Traffic(now, session.states, zones.current))
+            t3 = clock()
             monitor.update(now, _bodies(zones, session))
             collisions.update(session.collisions())
+            t4 = clock()
+            phases["sumo"] += t1 - t0
+            phases["zones"] += t2 - t1
+            phases["controller"] += t3 - t2
+            phases["monitor"] += t4 - t3
             if report is not None:
-                report.update(now, len(session.states), wallclock.perf_counter() - wall_start)
+                report.update(now, len(session.states), t4 - wall_start)
             if now >= end - 1e-9:
                 break
             if now >= scenario.duration and session.expected_vehicles() == 0:
                 break
-        wall = wallclock.perf_counter() - wall_start
+        wall = clock() - wall_start
         not_inserted = session.pending_vehicles()
         controller.close()
     finally:
@@ -137,6 +148,7 @@ def run_scenario(
         recorder=recorder,
         teleports=session.teleports,
         not_inserted=not_inserted,
+        wall_phases={k: round(v, 3) for k, v in phases.items()},
     )
     summary = write_outputs(out, record)
     (out / "run.json").write_text(json.dumps(_provenance(scenario, net_file), indent=2) + "\n")

@@ -14,7 +14,7 @@ vehicle at departure.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -207,15 +207,3 @@ class SumoSession:
         return VehicleInfo(
             vid, tuple(v.getRoute(vid)), v.getTypeID(vid), libsumo.simulation.getTime(), kin
         )
-
-    def __enter__(self) -> SumoSession:
-        self.start()
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self.close()
-
-
-def vehicle_positions(states: Mapping[str, VehicleState]) -> dict[str, tuple[float, float]]:
-    """Positions for a radio's range and distance-dependent loss."""
-    return {vid: (s.x, s.y) for vid, s in states.items()}

@@ -12,7 +12,7 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
-from traffic.geometry import Link, NetworkGeometry
+from traffic.geometry import ConflictSpan, Link, NetworkGeometry
 from traffic.session import VehicleInfo, VehicleState
 
 __all__ = ["Approach", "ZoneEvents", "ZoneTracker"]
@@ -43,6 +43,10 @@ class Approach:
     def position(self) -> float:
         """Arc length of the front along the link (negative before the stop line)."""
         return -self.distance
+
+    def distance_to(self, span: ConflictSpan) -> float:
+        """From the front to where the link enters a conflict area (negative once inside it)."""
+        return self.distance + span.enter
 
 
 @dataclass(frozen=True)

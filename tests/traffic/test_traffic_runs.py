@@ -39,6 +39,7 @@ def test_reservation_is_collision_free_and_everyone_finishes(tmp_path: Path, nam
     summary, details, out = run(tmp_path, name, "reservation", seed=seed, duration=60)
     assert summary["collisions"] == 0
     assert details["sumo_collisions"] == [] and details["area_overlaps"] == []
+    assert details["entered_without_right"] == []
     assert summary["vehicles"] > 20 and summary["unfinished"] == 0
     trips = read_tripinfo(out / "tripinfo.xml")
     assert len(trips) == summary["vehicles"] and all(t.finished for t in trips)

@@ -99,6 +99,10 @@ class Traffic:
         for queue in self._lanes.values():
             queue.sort(key=lambda a: (a.distance, a.vehicle))
 
+    def positions(self) -> dict[str, tuple[float, float]]:
+        """Every vehicle's position, for a radio's range and distance-dependent loss."""
+        return {vid: (st.x, st.y) for vid, st in self.states.items()}
+
     def zone(self, junction: str) -> list[Approach]:
         """Everyone in the junction's zone, nearest to (or furthest past) the stop line first."""
         return sorted(

@@ -93,7 +93,7 @@ class Reservation(Controller):
 
     @dataclass(frozen=True)
     class Params:
-        safety_gap_s: float = 0.8
+        safety_gap_s: float = 1.0
         """Minimum time between two conflicting vehicles' occupancies of one conflict area."""
         retry_s: float = 0.3
         """How long a refused vehicle waits before it asks again."""
@@ -151,12 +151,11 @@ class Reservation(Controller):
                 commands[vid] = speed if previous is None else min(previous, speed)
             else:
                 commands.setdefault(vid, None)
-            if (
-                booking.status is Status.WAITING
-                and not approach.inside
-                and approach.speed < STOPPED_SPEED
-            ):
-                ctx.recorder.stopped_for_agreement(vid, approach.junction)
+            if booking.status is Status.WAITING:
+                if approach.inside:
+                    ctx.recorder.entered_without_right(vid, approach.junction)
+                elif approach.speed < STOPPED_SPEED:
+                    ctx.recorder.stopped_for_agreement(vid, approach.junction)
         for vid in [v for v in self._commanded if v not in commands]:
             del self._commanded[vid]  # out of every zone: SUMO drives it again
             if vid in traffic.states:

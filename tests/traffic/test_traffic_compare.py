@@ -1,0 +1,52 @@
+"""The comparison grid, its table and its plot, on synthetic results (no SUMO)."""
+
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+
+from traffic.compare import GridRun, aggregate, format_table, grid, plot
+from traffic.metrics import SUMMARY_KEYS
+
+
+def summary(controller: str, loss: float, seed: int, time_loss: float, collisions: int) -> dict:
+    s = dict.fromkeys(SUMMARY_KEYS, 0.0)
+    s.update(scenario="x", controller=controller, loss=loss, seed=seed,
+             mean_time_loss_s=time_loss, collisions=collisions)
+    return s
+
+
+def results() -> list:
+    out = []
+    for seed in (1, 2):
+        out.append((GridRun("sumo-priority", None, seed), summary("sumo-priority", 0.0, seed, 60.0 + seed, 0)))
+        for loss in (0.0, 0.3):
+            out.append((GridRun("radio-ctl", loss, seed), summary("radio-ctl", loss, seed, 5.0 + 10 * loss, seed - 1)))
+    return out
+
+
+def test_grid_runs_radio_free_controllers_once_per_seed() -> None:
+    runs = grid(["sumo-priority", "reservation"], [0.0, 0.1, 0.5], [1, 2])
+    assert [(r.controller, r.loss, r.seed) for r in runs] == [
+        ("sumo-priority", None, 1), ("sumo-priority", None, 2),
+        ("reservation", None, 1), ("reservation", None, 2)]
+    assert runs[0].folder(Path("o")) == Path("o/sumo-priority/no-radio/seed1")
+
+
+def test_means_over_seeds_and_table() -> None:
+    rows = {(c, loss): (n, m) for c, loss, n, m in aggregate(results())}
+    assert rows[("sumo-priority", None)][0] == 2
+    assert rows[("sumo-priority", None)][1]["mean_time_loss_s"] == 61.5
+    assert rows[("radio-ctl", 0.3)][1]["mean_time_loss_s"] == 8.0
+    assert rows[("radio-ctl", 0.3)][1]["collisions"] == 0.5
+    lines = format_table(results()).splitlines()
+    assert lines[0].split()[:4] == ["controller", "loss", "runs", "coll"]
+    assert any(line.split()[:2] == ["radio-ctl", "0.3"] for line in lines)
+    assert any(line.split()[:2] == ["sumo-priority", "-"] for line in lines)
+
+
+def test_plot_when_matplotlib_is_there(tmp_path: Path) -> None:
+    have = importlib.util.find_spec("matplotlib") is not None
+    for name, rs in (("lines.png", results()), ("bars.png", results()[:1])):
+        assert plot(rs, tmp_path / name) is have
+        assert (tmp_path / name).is_file() is have

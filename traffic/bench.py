@@ -1,0 +1,112 @@
+"""Benchmarks of the traffic side (long runs; the tests only run tens of seconds).
+
+    python -m traffic.bench baseline [--seeds 5] [--duration 600] [--jobs 1] [--json]
+
+``baseline`` reproduces DESIGN.md 6.1 on the single 4-arm junction (the bundled ``cross``
+scenario: 600 veh/h per direction N-S, 400 veh/h per direction E-W, 600 s): SUMO's static and
+actuated traffic lights and its priority rule against the central ``reservation`` manager and no
+coordination, over several seeds. It reports means and spreads over the seeds, the reference
+figures beside them, and the real-time factor of each controller, with ``reservation``'s as a
+ratio to that of ``none`` measured in the same command (same vehicles, no control: the ratio is
+the cost of the controller), plus where ``reservation``'s wall time goes. Runs are sequential by default so the timings are not disturbed by each other.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+import tempfile
+from pathlib import Path
+from typing import Any
+
+from traffic.compare import GridRun, compare
+from traffic.scenario import load_scenario
+
+REFERENCE = {"sumo-tls-static": 17.7, "sumo-priority": 68.7}
+"""DESIGN.md 6.1: mean time loss (s) measured with SUMO 1.28 on this demand."""
+
+BASELINE_CONTROLLERS = ("sumo-tls-static", "sumo-tls-actuated", "sumo-priority", "reservation", "none")
+
+
+def _spread(values: list[float]) -> dict[str, float]:
+    return {
+        "mean": round(statistics.fmean(values), 3),
+        "min": round(min(values), 3),
+        "max": round(max(values), 3),
+        "stdev": round(statistics.stdev(values), 3) if len(values) > 1 else 0.0,
+    }
+
+
+def baseline(seeds: int, duration: float, jobs: int, out: Path) -> dict[str, Any]:
+    scenario = load_scenario("cross").with_overrides(duration=duration)
+    results = compare(
+        scenario, BASELINE_CONTROLLERS, [0.0], [scenario.seed + i for i in range(seeds)],
+        out, jobs, progress=True,
+    )
+    by_controller: dict[str, list[tuple[GridRun, dict[str, Any]]]] = {}
+    for run, summary in results:
+        by_controller.setdefault(run.controller, []).append((run, summary))
+    report: dict[str, Any] = {"scenario": "cross", "duration_s": duration, "seeds": seeds, "controllers": {}}
+    for name, runs in by_controller.items():
+        summaries = [s for _, s in runs]
+        entry: dict[str, Any] = {
+            key: _spread([float(s[key]) for s in summaries])
+            for key in ("mean_time_loss_s", "p95_time_loss_s", "mean_waiting_s", "collisions",
+                        "near_misses", "throughput_veh_h", "unfinished", "stopped_for_agreement",
+                        "messages_per_vehicle", "bytes_per_vehicle", "real_time_factor")
+        }  # fmt: skip
+        entry["vehicles"] = sum(s["vehicles"] for s in summaries)
+        if name in REFERENCE:
+            entry["reference_mean_time_loss_s"] = REFERENCE[name]
+        details = [json.loads((run.folder(out) / "details.json").read_text()) for run, _ in runs]
+        phases = {k: sum(d["wall_phases_s"][k] for d in details) for k in details[0]["wall_phases_s"]}
+        total = sum(phases.values())
+        entry["wall_share"] = {k: round(v / total, 3) for k, v in phases.items()} if total else {}
+        report["controllers"][name] = entry
+    rtf = {n: e["real_time_factor"]["mean"] for n, e in report["controllers"].items()}
+    report["rtf_ratio_reservation_to_none"] = round(rtf["reservation"] / rtf["none"], 3)
+    return report
+
+
+def _print(report: dict[str, Any]) -> None:
+    print(f"cross, {report['duration_s']:g} s of demand, {report['seeds']} seeds "
+          "(mean [min..max] over seeds)")
+    head = f"{'controller':18s} {'time loss s':>22s} {'ref':>5s} {'wait s':>7s} {'coll':>6s} " \
+           f"{'near':>6s} {'veh/h':>6s} {'stopped':>8s} {'msg/veh':>8s} {'rtf':>6s}"
+    print(head)
+    for name, e in report["controllers"].items():
+        tl = e["mean_time_loss_s"]
+        ref = e.get("reference_mean_time_loss_s")
+        print(f"{name:18s} {tl['mean']:7.2f} [{tl['min']:6.2f}..{tl['max']:6.2f}] "
+              f"{'' if ref is None else f'{ref:5.1f}':>5s} {e['mean_waiting_s']['mean']:7.2f} "
+              f"{e['collisions']['mean']:6.1f} {e['near_misses']['mean']:6.1f} "
+              f"{e['throughput_veh_h']['mean']:6.0f} {e['stopped_for_agreement']['mean']:8.1f} "
+              f"{e['messages_per_vehicle']['mean']:8.1f} {e['real_time_factor']['mean']:6.0f}")
+    print(f"real-time factor, reservation / none: {report['rtf_ratio_reservation_to_none']}")
+    print(f"reservation wall time: {report['controllers']['reservation']['wall_share']}")
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m traffic.bench", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = parser.add_subparsers(dest="bench", required=True)
+    base = sub.add_parser("baseline", help="DESIGN.md 6.1 on the single junction")
+    base.add_argument("--seeds", type=int, default=5)
+    base.add_argument("--duration", type=float, default=600.0)
+    base.add_argument("--jobs", type=int, default=1)
+    base.add_argument("--out", type=Path, help="keep the runs here (default: a temporary folder)")
+    base.add_argument("--json", action="store_true", help="print the report as JSON")
+    args = parser.parse_args(argv)
+    with tempfile.TemporaryDirectory() as tmp:
+        report = baseline(args.seeds, args.duration, args.jobs, args.out or Path(tmp))
+    if args.json:
+        print(json.dumps(report, indent=2))
+    else:
+        _print(report)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
