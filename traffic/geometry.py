@@ -152,7 +152,10 @@ class NetworkGeometry:
         path = Path(path)
         if not path.is_file():
             raise FileNotFoundError(f"{path}: no such net file")
-        net = sumolib.net.readNet(str(path), withInternal=True)
+        try:
+            net = sumolib.net.readNet(str(path), withInternal=True)
+        except Exception as err:  # sumolib raises whatever its XML parser raises
+            raise ValueError(f"{path}: not a readable SUMO net ({err})") from None
         lane_speeds = {
             lane.getID(): lane.getSpeed() for edge in net.getEdges() for lane in edge.getLanes()
         }
@@ -160,7 +163,15 @@ class NetworkGeometry:
         for node in sorted(net.getNodes(), key=lambda n: n.getID()):
             if node.getType() in ("internal", "dead_end") or not node.hasFoes():
                 continue
-            junctions[node.getID()] = _junction(net, node, conflict_width, resolution)
+            junction = _junction(net, node, conflict_width, resolution)
+            if not junction.links:
+                raise ValueError(
+                    f"{path}: junction {node.getID()!r} has foes but no internal lanes; "
+                    "build the net with internal links (netconvert's default, not "
+                    "--no-internal-links): without them there are no paths through junctions "
+                    "and SUMO cannot detect junction collisions"
+                )
+            junctions[node.getID()] = junction
         links = {link.id: link for j in junctions.values() for link in j.links}
         internal = {
             lane: (link.id, offset)

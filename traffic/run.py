@@ -35,7 +35,7 @@ from traffic.metrics import (
     read_tripinfo,
     write_outputs,
 )
-from traffic.scenario import Scenario
+from traffic.scenario import Scenario, ScenarioError
 from traffic.session import SPEED_MODE_SUMO, SessionConfig, SumoSession
 from traffic.zones import ZoneTracker
 
@@ -57,7 +57,10 @@ def run_scenario(
     out.mkdir(parents=True, exist_ok=True)
     cls = CONTROLLERS[scenario.controller.name]
     net_file = scenario.net_path(cls.variant)
-    geometry = NetworkGeometry.from_net_file(net_file)
+    try:
+        geometry = NetworkGeometry.from_net_file(net_file)
+    except ValueError as err:
+        raise ScenarioError(scenario.source, "network", str(err)) from None
     routes = write_routes(scenario, net_file, out / "routes.rou.xml")
     session = SumoSession(
         SessionConfig(

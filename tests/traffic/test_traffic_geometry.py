@@ -155,3 +155,20 @@ def test_lookups_for_a_running_simulation() -> None:
 def test_missing_net_file_is_named(tmp_path: Path) -> None:
     with pytest.raises(FileNotFoundError, match="nothing.net.xml"):
         NetworkGeometry.from_net_file(tmp_path / "nothing.net.xml")
+
+
+def test_net_without_internal_lanes_is_refused(tmp_path: Path) -> None:
+    text = skewed_crossing(tmp_path / "x.net.xml", 90.0).read_text()
+    lines = [line for line in text.splitlines()
+             if 'function="internal"' not in line and "via=" not in line and 'from=":C' not in line]
+    bare = tmp_path / "bare.net.xml"
+    bare.write_text("\n".join(lines).replace(' intLanes=":C_0_0 :C_1_0"', ' intLanes=""'))
+    with pytest.raises(ValueError, match="no internal lanes"):
+        NetworkGeometry.from_net_file(bare)
+
+
+def test_unreadable_net_is_named(tmp_path: Path) -> None:
+    broken = tmp_path / "broken.net.xml"
+    broken.write_text("<net><edge")
+    with pytest.raises(ValueError, match="broken.net.xml"):
+        NetworkGeometry.from_net_file(broken)

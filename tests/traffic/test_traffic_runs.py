@@ -110,3 +110,14 @@ def test_compare_runs_the_grid_in_processes(tmp_path: Path, capsys) -> None:
         ("none", "1", ""), ("none", "2", ""), ("reservation", "1", ""), ("reservation", "2", "")]
     assert all(r["collisions"] == "0" for r in rows if r["controller"] == "reservation")
     assert (out / "none" / "no-radio" / "seed2" / "summary.json").is_file()
+
+
+def test_python_dash_m_traffic_lists_what_is_bundled() -> None:
+    import subprocess
+    import sys
+
+    root = Path(__file__).resolve().parents[2]
+    done = subprocess.run([sys.executable, "-m", "traffic", "list"], cwd=root,
+                          capture_output=True, text=True, check=True, timeout=60)
+    for word in ("demo", "grid", "reservation", "sumo-tls-actuated", "none"):
+        assert word in done.stdout
