@@ -33,9 +33,12 @@ class SyncClock:
         if self._target >= self._applied:
             self._applied = self._target
         else:
-            self._applied = max(self._target, self._applied - self._slew * elapsed)
+            slewed = self._applied - self._slew * elapsed
+            self._applied = slewed if slewed > self._target else self._target
         self._last_local = local_now
-        self._last_sync = max(self._last_sync, local_now + self._applied)
+        sync = local_now + self._applied
+        if sync > self._last_sync:
+            self._last_sync = sync
         return self._last_sync
 
     def adjust(self, local_now: float, correction: float) -> None:

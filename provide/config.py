@@ -35,7 +35,7 @@ class NodeConfig:
     retries: int = 10
     prior_delay: float = 0.010
     prior_diversity: float = 0.002
-    delay_samples: int = 32
+    delay_samples: int = 300
     delay_window: float = 30.0
     loss_decay: float = 0.05
     prior_loss: float = 0.0

@@ -4,15 +4,11 @@ from __future__ import annotations
 
 from .config import NodeConfig
 from .netmodel import (DelayEstimate, DelayEstimator, LossEstimator, consistency_probability,
-                       resend_time)
+                       missed_heartbeat_limit, resend_time)
 
 
 class Link:
-    """Network model of one peer link, fed by heartbeat sequence numbers and echoes.
-
-    The resend time is recomputed only when a new delay sample arrives, because the Lambert W
-    evaluation is the expensive part and resend times are read on every transmission.
-    """
+    """Network model of one peer link, fed by heartbeat sequence numbers and echoes."""
 
     def __init__(self, config: NodeConfig) -> None:
         self._config = config
@@ -20,13 +16,25 @@ class Link:
         self._delay = DelayEstimator(prior, config.delay_samples, config.delay_window)
         self._loss = LossEstimator(config.loss_decay, config.prior_loss)
         self._last_seq: int | None = None
-        self.resend_time = self._compute_resend_time()
+        self._resend_time: float | None = None
+        self.missed_limit = self._limit()
 
-    def _compute_resend_time(self) -> float:
+    def _limit(self) -> int:
+        """Consecutive missed heartbeats before the peer leaves the team (7.5.1): the smallest k
+        whose probability P(L)^k under the estimated loss is below ``leave_threshold``."""
         c = self._config
-        d = self._delay.estimate
-        t_r = resend_time(c.p_resend, 2.0 * d.mu + c.processing, d.b)
-        return min(max(t_r, c.resend_min), c.resend_max)
+        return missed_heartbeat_limit(self._loss.loss, c.leave_threshold, c.min_missed, c.max_missed)
+
+    @property
+    def resend_time(self) -> float:
+        """t_r of eq. 7.22 for this link, clamped to the configured bounds; recomputed only
+        after new delay samples, because the Lambert W evaluation is the expensive part."""
+        if self._resend_time is None:
+            c = self._config
+            d = self._delay.estimate
+            t_r = resend_time(c.p_resend, 2.0 * d.mu + c.processing, d.b)
+            self._resend_time = min(max(t_r, c.resend_min), c.resend_max)
+        return self._resend_time
 
     def heartbeat(self, now: float, seq: int) -> None:
         """Count a heartbeat and the ones its sequence number shows were lost (eq. 7.24)."""
@@ -37,10 +45,11 @@ class Link:
         else:
             return
         self._last_seq = seq
+        self.missed_limit = self._limit()
 
     def round_trip(self, now: float, rtt: float) -> None:
         self._delay.add(now, rtt)
-        self.resend_time = self._compute_resend_time()
+        self._resend_time = None
 
     @property
     def delay(self) -> DelayEstimate:

@@ -75,26 +75,23 @@ class DelayEstimator:
         self._prior = prior
         self._window = window
         self._samples: deque[tuple[float, float]] = deque(maxlen=max_samples)
-        self._estimate = prior
+        self._estimate: DelayEstimate | None = prior
 
     def add(self, now: float, round_trip: float) -> None:
-        self._samples.append((now, max(round_trip, 0.0)))
-        self._refresh(now)
-
-    def _refresh(self, now: float) -> None:
         samples = self._samples
-        while samples and now - samples[0][0] > self._window:
+        samples.append((now, max(round_trip, 0.0)))
+        while now - samples[0][0] > self._window:
             samples.popleft()
-        if not samples:
-            self._estimate = self._prior
-            return
-        values = [rtt for _, rtt in samples]
-        mean = sum(values) / len(values)
-        spread = sum(abs(v - mean) for v in values) / len(values)
-        self._estimate = DelayEstimate(mu=mean / 2.0, b=spread / 1.5, samples=len(values))
+        self._estimate = None
 
     @property
     def estimate(self) -> DelayEstimate:
+        """Computed when asked for (samples arrive with every heartbeat, questions are rarer)."""
+        if self._estimate is None:
+            values = [rtt for _, rtt in self._samples]
+            mean = sum(values) / len(values)
+            spread = sum(abs(v - mean) for v in values) / len(values)
+            self._estimate = DelayEstimate(mu=mean / 2.0, b=spread / 1.5, samples=len(values))
         return self._estimate
 
 

@@ -236,6 +236,22 @@ class Node:
             self._scopes.remove(scope)
 
     @property
+    def busy(self) -> bool:
+        """True while any distribution, acknowledgement or remote-access task is running."""
+        return bool(self._commands or self._acks or self._requests)
+
+    def tasks(self) -> list[str]:
+        """One line per running task, for monitors and debugging (8.8 ``tasks``)."""
+        lines = [f"command {t.name} lamport {t.proposal.lamport} to "
+                 f"{'all' if t.dest is None else t.dest} pending {sorted(t.tx.pending)} "
+                 f"resends {t.tx.resends}" for t in self._commands.values()]
+        lines += [f"ack {t.name} of {t.origin} pending {sorted(t.tx.pending)} resends {t.tx.resends}"
+                  for t in self._acks.values()]
+        lines += [f"{'write' if t.write else 'read'} {t.name} at {t.target} resends {t.tx.resends}"
+                  for t in self._requests.values()]
+        return lines
+
+    @property
     def scopes(self) -> tuple[str, ...]:
         return tuple(self._scopes)
 
@@ -266,7 +282,7 @@ class Node:
     def join(self, agent: int, now: float) -> None:
         """The application knows ``agent`` is here (7.5.4): add it and restore consistency."""
         now = self._advance(now)
-        if self._team.heard(agent, now, None, self._link(agent).loss):
+        if self._team.heard(agent, now, None, self._link(agent).missed_limit):
             self._joined(agent, now)
 
     def leave(self, now: float) -> None:
@@ -330,12 +346,10 @@ class Node:
             self._leave(sender, now, LeaveReason.ANNOUNCED)
             return
         period = message.period if isinstance(message, Heartbeat) else None
-        joined = self._team.heard(sender, now, period, self._link(sender).loss)
+        joined = self._team.heard(sender, now, period, self._link(sender).missed_limit)
         self._handlers[type(message)](message, now)
         if joined:
             self._joined(sender, now)
-        elif period is not None:
-            self._schedule_team_check(now)
 
     # ------------------------------------------------------------------ store and acceptance
 
@@ -715,7 +729,7 @@ class Node:
             self._send_heartbeat(now)
         elif kind is _Timer.TEAM:
             self._team_check = None
-            for agent in self._team.overdue(now):
+            for agent in self._team.overdue(now + _EPSILON):
                 self._leave(agent, now, LeaveReason.TIMEOUT)
             self._schedule_team_check(now)
         elif kind is _Timer.COMMAND:
@@ -851,9 +865,9 @@ class Node:
 
     def _see(self, *lamports: int) -> None:
         """Lamport's rule: a higher received logical time overwrites the local one (7.2.1)."""
-        highest = max(lamports)
-        if highest > self.lamport:
-            self.lamport = highest
+        for lamport in lamports:
+            if lamport > self.lamport:
+                self.lamport = lamport
 
     def _new_id(self) -> int:
         return self.codec.message_id(self._tick(), self.id)

@@ -158,6 +158,7 @@ class SimNetwork:
         self._seq = 0
         self._wake_at: dict[int, float] = {}
         self._dirty: dict[int, None] = {}
+        self._decoded: dict[tuple[int, int, int], dict[bytes, object]] = {}
 
     @property
     def agents(self) -> list[int]:
@@ -176,6 +177,9 @@ class SimNetwork:
         self.counters.setdefault(node.id, AgentCounters())
         if position is not None:
             self.positions[node.id] = position
+        codec = node.codec
+        layout = (codec.id_bits, codec.max_packet, codec.max_list)
+        node.codec.share_decoded(self._decoded.setdefault(layout, {}))
         node.set_driver(self._mark)
         self._mark(node)
         self._flush()

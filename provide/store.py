@@ -101,4 +101,5 @@ class Variable:
         return 0 if proposal is None else proposal.lamport
 
     def subscribers_for(self, agent: int) -> list[Subscriber]:
-        return self.subscribers + self.agent_subscribers.get(agent, [])
+        specific = self.agent_subscribers.get(agent)
+        return self.subscribers + specific if specific else self.subscribers

@@ -5,7 +5,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from .config import NodeConfig
-from .netmodel import missed_heartbeat_limit
 
 
 @dataclass(slots=True)
@@ -18,10 +17,9 @@ class Member:
 class Team:
     """Agents heard from recently enough; each leaves after improbably many missed heartbeats.
 
-    The allowed number of consecutive misses adapts to the link's estimated loss: k misses in a
-    row must have probability below ``leave_threshold`` under P(L) before the agent is presumed
-    gone, so a lossy link does not make the team flicker. Deadlines are computed when an agent
-    is heard, so asking who is in range costs no more than a scan.
+    The allowed number of consecutive misses adapts to the link's estimated loss (see
+    :attr:`provide.link.Link.missed_limit`), so a lossy link does not make the team flicker.
+    Deadlines are computed when an agent is heard, so asking who is in range is a scan.
     """
 
     def __init__(self, config: NodeConfig) -> None:
@@ -31,19 +29,21 @@ class Team:
     def __contains__(self, agent: int) -> bool:
         return agent in self.members
 
-    def heard(self, agent: int, now: float, period: float | None, loss: float) -> bool:
-        """Record a message from ``agent``; True if it was not in the team before."""
-        c = self._config
+    def heard(self, agent: int, now: float, period: float | None, missed_limit: int) -> bool:
+        """Record a message from ``agent``; True if it was not in the team before.
+
+        ``missed_limit`` is the link's current limit of consecutive missed heartbeats.
+        """
         member = self.members.get(agent)
         new = member is None
         if member is None:
-            member = self.members[agent] = Member(now, period or c.heartbeat_period, now)
+            member = self.members[agent] = Member(now, period or self._config.heartbeat_period, now)
         else:
-            member.last_heard = max(member.last_heard, now)
+            if now > member.last_heard:
+                member.last_heard = now
             if period is not None:
                 member.period = period
-        k = missed_heartbeat_limit(loss, c.leave_threshold, c.min_missed, c.max_missed)
-        member.deadline = member.last_heard + (k + 0.5) * member.period
+        member.deadline = member.last_heard + (missed_limit + 0.5) * member.period
         return new
 
     def alive(self, now: float) -> set[int]:

@@ -216,6 +216,8 @@ class Codec:
         self.max_list = max_list
         self.max_names = 4096
         self._names: set[str] = set()
+        self._cache: dict[bytes, Message | Dropped] | None = None
+        self._cache_size = 0
 
     def message_id(self, lamport: int, sender: int) -> int:
         return (lamport << self.id_bits) | sender
@@ -272,8 +274,30 @@ class Codec:
 
     # -- decoding ---------------------------------------------------------------------------
 
+    def share_decoded(self, cache: dict[bytes, Message | Dropped], size: int = 4096) -> None:
+        """Share decoding results with other codecs of the same layout.
+
+        A simulated broadcast hands the same datagram to every receiver; decoding and validating
+        it once is exact, because decoding is a pure function of the bytes. Decoded values are
+        then shared between receivers, so applications must treat proposal values as immutable
+        (they are replicas).
+        """
+        self._cache = cache
+        self._cache_size = size
+
     def decode(self, data: bytes) -> Message | Dropped:
         """Decode and validate one packet; never raises."""
+        cache = self._cache
+        if cache is None:
+            return self._decode_packet(data)
+        result = cache.get(data)
+        if result is None:
+            if len(cache) >= self._cache_size:
+                cache.clear()
+            result = cache[data] = self._decode_packet(data)
+        return result
+
+    def _decode_packet(self, data: bytes) -> Message | Dropped:
         if len(data) > self.max_packet:
             return Dropped(DropReason.OVERSIZED, f"{len(data)} bytes")
         try:

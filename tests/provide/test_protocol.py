@@ -357,3 +357,18 @@ def test_declaring_twice_with_other_methods_is_an_error(team_of):
     with pytest.raises(ValueError, match="too large"):
         team.propose(1, NAME, "x" * 70000)
     assert team[1].variables("/team") == [NAME]
+
+
+def test_a_timer_woken_a_hair_before_its_deadline_does_not_spin(team_of):
+    """Regression: drivers convert times back and forth; a wake-up 1e-10 s early must still
+    fire the team timeout instead of rescheduling it at the same instant forever."""
+    team = team_of(2, config=NodeConfig(heartbeat_period=0.1))
+    team.run(1.0)
+    team.net.remove(2)
+    node = team[1]
+    node.take_outgoing()
+    deadline = node._team.members[2].deadline
+    while (wake := node.next_wakeup()) is not None and wake < deadline - 1e-6:
+        node.wake(wake)
+    node.wake(deadline - 1e-10)
+    assert 2 not in node.team(deadline)

@@ -1,0 +1,340 @@
+"""Benchmarks of the dissertation's chapter 11 on the simulated medium.
+
+``python -m provide.bench replication|bandwidth|consistency|throughput [options] [--json]``
+
+Every run is seeded and uses virtual time, so its figures (except the wall-clock throughput)
+are exactly reproducible. See docs/benchmarks.md for the measured figures.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import statistics
+import sys
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from .config import NodeConfig
+from .events import ChangeCause, Distributed
+from .methods import Decision, Distribution
+from .node import Node
+from .proposal import EMPTY
+from .sim import SimNetwork, UniformChannel
+from .wire import MsgType
+
+DISTRIBUTIONS = {
+    "fire-and-forget": Distribution.FIRE_AND_FORGET,
+    "monotonic-updates": Distribution.MONOTONIC_UPDATES,
+    "monotonic-accepts": Distribution.MONOTONIC_ACCEPTS,
+}
+#: Figure 11.3's loss rates.
+FIGURE_11_3_LOSS = (0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.67, 0.7, 0.8)
+#: Outside every bench variable's scope, so engagement never re-sends old trials.
+_BENCH_SCOPE = ("/live",)
+
+
+@dataclass(frozen=True)
+class Link:
+    loss: float
+    delay: float
+    diversity: float
+
+
+def _team(n: int, link: Link, seed: int, config: NodeConfig) -> tuple[SimNetwork, list[Node]]:
+    net = SimNetwork(seed=seed, channel=UniformChannel(link.loss, link.delay, link.diversity))
+    nodes = [Node(i, config) for i in range(1, n + 1)]
+    for node in nodes:
+        net.add(node)
+    return net, nodes
+
+
+def _config(args: argparse.Namespace, **extra: Any) -> NodeConfig:
+    return NodeConfig(heartbeat_period=args.heartbeat_ms / 1000.0, retries=args.retries,
+                      p_resend=args.p_resend, prior_delay=args.delay_ms / 1000.0,
+                      prior_diversity=args.diversity_ms / 1000.0, scopes=_BENCH_SCOPE, **extra)
+
+
+def _link(args: argparse.Namespace, loss: float) -> Link:
+    return Link(loss, args.delay_ms / 1000.0, args.diversity_ms / 1000.0)
+
+
+# ---------------------------------------------------------------------------------- replication
+
+def replication(args: argparse.Namespace, loss: float) -> dict[str, Any]:
+    """Figure 11.3: one master distributes a new value to the others, trial after trial, and
+    succeeds when every other agent acknowledged it within the retry limit."""
+    distribution = DISTRIBUTIONS[args.distribution]
+    net, nodes = _team(args.agents, _link(args, loss), args.seed, _config(args))
+    master = nodes[0]
+    others = frozenset(n.id for n in nodes[1:])
+    outcomes: list[Distributed] = []
+    master.add_listener(lambda e: outcomes.append(e) if isinstance(e, Distributed) else None)
+    warm_up = 5.0
+    for i in range(args.trials):
+        name = f"/bench/x{i}"
+        for node in nodes:
+            node.declare(name, distribution)
+        net.at(warm_up + i * args.interval,
+               lambda name=name, i=i: master.propose(name, i, net.local_time(master.id)))
+    net.run_until(warm_up + args.trials * args.interval + 30.0)
+    times = [1000.0 * (e.finished - e.started) for e in outcomes if e.acknowledged == others]
+    return {
+        "loss": loss,
+        "success_rate": len(times) / args.trials,
+        "median_agreement_ms": statistics.median(times) if times else None,
+        "mean_agreement_ms": statistics.fmean(times) if times else None,
+        "trials": args.trials,
+    }
+
+
+# ---------------------------------------------------------------------------------- bandwidth
+
+_PROTOCOL = (MsgType.COMMAND, MsgType.ACK, MsgType.SHORT_ACK)
+
+
+def bandwidth(args: argparse.Namespace, loss: float) -> dict[str, Any]:
+    """Figures 11.5-11.8 and eq. 11.1/11.2: bytes sent per distribution of an empty proposal,
+    heartbeats excluded. Each trial runs on a fresh team, so message sizes are identical across
+    trials and the zero-loss figure can be compared with the formulas exactly."""
+    distribution = DISTRIBUTIONS[args.distribution]
+    n = args.agents
+    totals: list[int] = []
+    sizes: dict[MsgType, int] = {}
+    succeeded = 0
+    for trial in range(args.trials):
+        net, nodes = _team(n, _link(args, loss), args.seed * 100_003 + trial, _config(args))
+        for node in nodes:
+            node.declare("/bench/x", distribution)
+        outcomes: list[Distributed] = []
+        nodes[0].add_listener(lambda e: outcomes.append(e) if isinstance(e, Distributed) else None)
+        warm_up = 3.0
+        net.run_until(warm_up)
+        before = {k: sum(c.sent_bytes[k] for c in net.counters.values()) for k in _PROTOCOL}
+        nodes[0].propose("/bench/x", EMPTY, net.local_time(1))
+        while any(node.busy for node in nodes) and net.now < warm_up + 60.0:
+            net.run_for(0.25)
+        totals.append(sum(sum(c.sent_bytes[k] for c in net.counters.values()) - before[k]
+                          for k in _PROTOCOL))
+        succeeded += any(e.acknowledged == frozenset(range(2, n + 1)) for e in outcomes)
+        if trial == 0:
+            for k in _PROTOCOL:
+                count = sum(c.sent[k] for c in net.counters.values())
+                if count:
+                    sizes[k] = sum(c.sent_bytes[k] for c in net.counters.values()) // count
+    measured = statistics.fmean(totals)
+    formula = None
+    if loss == 0.0:
+        c_cmd, c_ack, c_sack = (sizes.get(k, 0) for k in _PROTOCOL)
+        if distribution is Distribution.MONOTONIC_ACCEPTS:
+            formula = c_cmd + (n - 1) * c_ack + (n - 1) ** 2 * c_sack          # eq. 11.1
+        elif distribution is Distribution.MONOTONIC_UPDATES:
+            formula = c_cmd + (n - 1) * c_ack                                    # eq. 11.2
+        else:
+            formula = c_cmd
+    return {
+        "loss": loss,
+        "agents": n,
+        "distribution": args.distribution,
+        "bytes_measured": measured,
+        "bytes_formula": formula,
+        "message_sizes": {k.name.lower(): v for k, v in sizes.items()},
+        "success_rate": None if distribution is Distribution.FIRE_AND_FORGET else succeeded / args.trials,
+        "trials": args.trials,
+    }
+
+
+# ---------------------------------------------------------------------------------- consistency
+
+def consistency(args: argparse.Namespace, loss: float) -> dict[str, Any]:
+    """Figure 11.9: the master's estimated probability of consistency (eq. 7.26) against the
+    measured distribution of how long a proposal stays unreplicated at the slave."""
+    distribution = DISTRIBUTIONS[args.distribution]
+    net, (master, slave) = _team(2, _link(args, loss), args.seed, _config(args))
+    for node in (master, slave):
+        node.declare("/bench/x", distribution, decision=Decision.OWN_PROPOSAL)
+    sent_at: dict[int, float] = {}
+    durations: dict[int, float] = {}
+
+    def arrived(change: Any) -> None:
+        if change.agent == master.id and change.cause is ChangeCause.REMOTE and change.new is not None:
+            k = change.new.value
+            if k not in durations:
+                durations[k] = net.now - sent_at[k]
+
+    slave.subscribe("/bench/x", arrived)
+    period = 1.0 / args.rate_hz
+    warm_up = 30.0
+
+    def send(k: int) -> Callable[[], None]:
+        def run() -> None:
+            sent_at[k] = net.now
+            master.propose("/bench/x", k, net.local_time(master.id))
+        return run
+
+    for k in range(args.samples):
+        net.at(warm_up + k * period, send(k))
+    net.run_until(warm_up + args.samples * period + 5.0)
+    measured = sorted(durations.get(k, math.inf) for k in range(args.samples))
+    grid = [i * 0.0005 for i in range(1 + int(args.horizon_ms / 0.5))]
+    worst = 0.0
+    curve = []
+    position = 0
+    for t in grid:
+        while position < len(measured) and measured[position] <= t:
+            position += 1
+        real = position / len(measured)
+        estimate = master.consistency_probability(slave.id, t, distribution)
+        worst = max(worst, abs(real - estimate))
+        curve.append((round(1000 * t, 3), real, estimate))
+    link = master.link(slave.id)
+    return {
+        "loss": loss,
+        "max_abs_error": worst,
+        "estimated_loss": link.loss,
+        "estimated_delay_ms": 1000 * link.delay.mu,
+        "estimated_diversity_ms": 1000 * link.delay.b,
+        "resend_time_ms": 1000 * link.resend_time,
+        "samples": args.samples,
+        "curve": curve[:: max(1, len(curve) // 40)] if args.curve else None,
+    }
+
+
+# ---------------------------------------------------------------------------------- throughput
+
+def throughput(args: argparse.Namespace, loss: float) -> dict[str, Any]:
+    """Deliveries processed per wall second by the medium plus the nodes: ``agents`` agents in
+    range, heartbeats, and each agent re-proposing its own variable at ``rate_hz`` (as vehicles
+    re-plan their slots), distributed with the chosen method."""
+    distribution = DISTRIBUTIONS[args.distribution]
+    net, nodes = _team(args.agents, _link(args, loss), args.seed, _config(args))
+    for node in nodes:
+        node.declare(f"/bench/a{node.id}", distribution)
+    period = 1.0 / args.rate_hz
+    for k, node in enumerate(nodes):
+        counter = iter(range(10**9))
+        net.every(period, lambda node=node, counter=counter: node.propose(
+            f"/bench/a{node.id}", next(counter), net.local_time(node.id)),
+            start=1.0 + k * period / len(nodes))
+    net.run_until(1.0)
+    start_deliveries = net.deliveries
+    started = time.perf_counter()
+    if args.profile:
+        import cProfile
+        import pstats
+        profiler = cProfile.Profile()
+        profiler.runcall(net.run_until, 1.0 + args.duration)
+        pstats.Stats(profiler, stream=sys.stderr).sort_stats("tottime").print_stats(20)
+    else:
+        net.run_until(1.0 + args.duration)
+    wall = time.perf_counter() - started
+    deliveries = net.deliveries - start_deliveries
+    return {
+        "loss": loss,
+        "agents": args.agents,
+        "deliveries": deliveries,
+        "wall_s": wall,
+        "deliveries_per_s": deliveries / wall,
+        "simulated_s": args.duration,
+        "real_time_factor": args.duration / wall,
+    }
+
+
+# ---------------------------------------------------------------------------------- command line
+
+BENCHES: dict[str, tuple[Callable[[argparse.Namespace, float], dict[str, Any]], dict[str, Any]]] = {
+    "replication": (replication, dict(agents=3, loss=",".join(map(str, FIGURE_11_3_LOSS)),
+                                      distribution="monotonic-accepts", trials=1000)),
+    "bandwidth": (bandwidth, dict(agents=3, loss="0,0.1,0.2,0.3,0.4,0.5,0.6,0.7",
+                                  distribution="monotonic-updates", trials=200, diversity_ms=0.0)),
+    "consistency": (consistency, dict(agents=2, loss="0.4", distribution="monotonic-updates",
+                                      trials=1, p_resend=0.9)),
+    "throughput": (throughput, dict(agents=50, loss="0.1", distribution="monotonic-updates",
+                                    trials=1, heartbeat_ms=500.0, rate_hz=0.2)),
+}
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="python -m provide.bench", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = parser.add_subparsers(dest="bench", required=True)
+    for name, (function, defaults) in BENCHES.items():
+        p = sub.add_parser(name, help=(function.__doc__ or "").split("\n")[0])
+        p.add_argument("--agents", type=int)
+        p.add_argument("--loss", help="a loss rate or a comma-separated list (a sweep)")
+        p.add_argument("--delay-ms", type=float, default=10.0)
+        p.add_argument("--diversity-ms", type=float, default=1.0, help="Laplace diversity b")
+        p.add_argument("--distribution", choices=sorted(DISTRIBUTIONS))
+        p.add_argument("--retries", type=int, default=10)
+        p.add_argument("--p-resend", type=float, default=0.75, help="P(D_e <= t_r) of eq. 7.22")
+        p.add_argument("--heartbeat-ms", type=float, default=100.0)
+        p.add_argument("--trials", type=int)
+        p.add_argument("--interval", type=float, default=1.0, help="seconds between replication trials")
+        p.add_argument("--rate-hz", type=float, default=2.0)
+        p.add_argument("--samples", type=int, default=10000)
+        p.add_argument("--horizon-ms", type=float, default=250.0)
+        p.add_argument("--duration", type=float, default=10.0, help="simulated seconds (throughput)")
+        p.add_argument("--curve", action="store_true", help="include the CDF curves (consistency)")
+        p.add_argument("--profile", action="store_true", help="profile to stderr (throughput)")
+        p.add_argument("--seed", type=int, default=1)
+        p.add_argument("--json", action="store_true", help="print JSON")
+        p.set_defaults(**defaults)
+    return parser
+
+
+def _losses(text: str) -> list[float]:
+    try:
+        values = [float(x) for x in text.split(",") if x.strip()]
+    except ValueError:
+        raise SystemExit(f"--loss: not a number or list of numbers: {text!r}") from None
+    if not values or any(not 0.0 <= v < 1.0 for v in values):
+        raise SystemExit(f"--loss: every rate must lie in [0, 1), got {text!r}")
+    return values
+
+
+def _check(args: argparse.Namespace) -> None:
+    problems = []
+    if args.agents < 2:
+        problems.append(f"--agents must be at least 2, got {args.agents}")
+    if args.trials < 1 or args.samples < 1:
+        problems.append("--trials and --samples must be positive")
+    if not 0.0 < args.p_resend < 1.0:
+        problems.append(f"--p-resend must lie strictly between 0 and 1, got {args.p_resend}")
+    if args.delay_ms < 0 or args.diversity_ms < 0 or args.heartbeat_ms <= 0 or args.rate_hz <= 0:
+        problems.append("--delay-ms and --diversity-ms must be >= 0, --heartbeat-ms and --rate-hz > 0")
+    if problems:
+        raise SystemExit("; ".join(problems))
+
+
+def _table(rows: Sequence[dict[str, Any]]) -> str:
+    keys = [k for k, v in rows[0].items() if not isinstance(v, (list, dict))]
+    lines = ["  ".join(f"{k:>20}" for k in keys)]
+    for row in rows:
+        cells = []
+        for k in keys:
+            value = row.get(k)
+            text = "-" if value is None else f"{value:.4g}" if isinstance(value, float) else str(value)
+            cells.append(f"{text:>20}")
+        lines.append("  ".join(cells))
+    return "\n".join(lines)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    _check(args)
+    function, _ = BENCHES[args.bench]
+    rows = [function(args, loss) for loss in _losses(args.loss)]
+    if args.json:
+        print(json.dumps(rows[0] if len(rows) == 1 else rows, indent=2))
+    else:
+        print(f"{args.bench}: {args.agents} agents, {args.distribution}, delay {args.delay_ms} ms "
+              f"(diversity {args.diversity_ms} ms), retries {args.retries}, P(De<=tr) {args.p_resend}")
+        print(_table(rows))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
