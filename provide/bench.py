@@ -326,13 +326,18 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     _check(args)
     function, _ = BENCHES[args.bench]
-    rows = [function(args, loss) for loss in _losses(args.loss)]
-    if args.json:
-        print(json.dumps(rows[0] if len(rows) == 1 else rows, indent=2))
-    else:
+    losses = _losses(args.loss)
+    if not args.json:
         print(f"{args.bench}: {args.agents} agents, {args.distribution}, delay {args.delay_ms} ms "
               f"(diversity {args.diversity_ms} ms), retries {args.retries}, P(De<=tr) {args.p_resend}")
-        print(_table(rows))
+    rows = []
+    for loss in losses:
+        rows.append(function(args, loss))
+        if not args.json:
+            lines = _table(rows).splitlines()
+            print("\n".join(lines if len(rows) == 1 else lines[-1:]), flush=True)
+    if args.json:
+        print(json.dumps(rows[0] if len(rows) == 1 else rows, indent=2))
     return 0
 
 
