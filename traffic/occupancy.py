@@ -20,6 +20,9 @@ Before the line, three rules drive the vehicle (they are what a controller calls
 * :func:`stopping_speed` — without a right to cross, the highest speed from which the vehicle can
   still stop before the line after one step of reaction (the stopping-distance rule).
 
+:func:`commanded_speed` combines them into the speed a controller commands each step, and
+:func:`behind_plan` tells when a vehicle can no longer make its planned entry (and can still stop).
+
 Used by the central ``reservation`` controller and meant to be reused unchanged by negotiated
 controllers (``provide-slots``), so that both plan with the same physics.
 """
@@ -36,6 +39,8 @@ __all__ = [
     "EntryPlan",
     "Kinematics",
     "Window",
+    "behind_plan",
+    "commanded_speed",
     "earliest_entry",
     "speed_to_meet",
     "stopping_speed",
@@ -200,3 +205,45 @@ def stopping_speed(distance: float, kin: Kinematics, step: float, margin: float 
         return 0.0
     b = kin.decel
     return b * (-step + math.sqrt(step * step + 2.0 * room / b))
+
+
+def commanded_speed(
+    now: float,
+    distance: float,
+    plan: EntryPlan | None,
+    kin: Kinematics,
+    lane_speed: float,
+    step: float,
+    margin: float,
+) -> float | None:
+    """The speed to command a vehicle ``distance`` before a junction's stop line (``<= 0``: past it).
+
+    With a plan: meet its entry time and speed, then hold its crossing speed through the junction.
+    Without one: keep the stopping distance to the line, ``margin`` before it. None means no
+    constraint (the stopping distance does not bind yet, or the vehicle is inside without a plan).
+    ``lane_speed`` is the vehicle's speed on its approach lane.
+    """
+    if distance <= 0.0:
+        return plan.cross_speed if plan is not None else None
+    if plan is None:
+        v = stopping_speed(distance, kin, step, margin)
+        return v if v < lane_speed else None
+    return speed_to_meet(distance, plan.time - now, plan.speed, kin, lane_speed)
+
+
+def behind_plan(
+    now: float,
+    distance: float,
+    speed: float,
+    plan: EntryPlan,
+    kin: Kinematics,
+    lane_speed: float,
+    link_speed: float,
+    tolerance: float,
+    margin: float,
+) -> bool:
+    """Whether the vehicle can no longer enter within ``tolerance`` of its plan but can still stop
+    ``margin`` before the line (so giving the plan up is safe)."""
+    dt, _ = earliest_entry(distance, speed, kin, lane_speed, link_speed)
+    can_stop = kin.stopping_distance(speed) + margin < distance
+    return can_stop and now + dt > plan.time + tolerance

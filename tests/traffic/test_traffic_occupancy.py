@@ -11,6 +11,8 @@ from traffic.occupancy import (
     EntryPlan,
     Kinematics,
     Window,
+    behind_plan,
+    commanded_speed,
     earliest_entry,
     speed_to_meet,
     stopping_speed,
@@ -114,3 +116,58 @@ def test_stopping_speed_keeps_the_vehicle_before_the_line() -> None:
         assert line - 3.0 < x <= line - 0.95  # stopped close to, never past, the margin
         assert v < 0.5
     assert stopping_speed(0.5, CAR, 0.1, margin=1.0) == 0.0
+
+
+def test_commanded_speed_follows_the_rules() -> None:
+    plan = EntryPlan("J:1", time=10.0, speed=8.0, cross_speed=12.0, accel=2.6)
+    # inside the junction: the plan's crossing speed, or nothing without a plan
+    assert commanded_speed(9.0, -2.0, plan, CAR, 13.89, 0.1, 1.0) == 12.0
+    assert commanded_speed(9.0, -2.0, None, CAR, 13.89, 0.1, 1.0) is None
+    # far away without a plan: no constraint; close: the stopping speed
+    assert commanded_speed(0.0, 140.0, None, CAR, 13.89, 0.1, 1.0) is None
+    assert commanded_speed(0.0, 10.0, None, CAR, 13.89, 0.1, 1.0) == stopping_speed(10.0, CAR, 0.1, 1.0)
+    # with a plan: the speed that meets it
+    assert commanded_speed(0.0, 100.0, plan, CAR, 13.89, 0.1, 1.0) == speed_to_meet(100.0, 10.0, 8.0, CAR, 13.89)
+
+
+def test_behind_plan_only_while_the_vehicle_can_still_stop() -> None:
+    plan = EntryPlan("J:1", time=5.0, speed=13.89, cross_speed=13.89, accel=2.6)
+    # 100 m at 13.89 m/s needs 7.2 s: late by 2.2 s, and it can still stop
+    assert behind_plan(0.0, 100.0, 13.89, plan, CAR, 13.89, 13.89, 0.4, 1.0)
+    # on time
+    assert not behind_plan(0.0, 60.0, 13.89, plan, CAR, 13.89, 13.89, 0.4, 1.0)
+    # late, but too close to stop: it must go on with its plan
+    late = EntryPlan("J:1", time=0.5, speed=13.89, cross_speed=13.89, accel=2.6)
+    assert not behind_plan(0.0, 15.0, 13.89, late, CAR, 13.89, 13.89, 0.4, 1.0)
+
+
+def test_speed_commander_sends_only_changes_and_hands_back() -> None:
+    from traffic.controllers.speeds import SpeedCommander
+
+    class Fake:
+        def __init__(self) -> None:
+            self.calls: list[tuple[str, float]] = []
+
+        def set_speed(self, vehicle: str, speed: float) -> None:
+            self.calls.append((vehicle, speed))
+
+        def slow_down(self, vehicle: str, speed: float, duration: float) -> None:
+            raise AssertionError
+
+        def set_speed_mode(self, vehicle: str, mode: int) -> None:
+            raise AssertionError
+
+    fake = Fake()
+    speeds = SpeedCommander(fake)
+    speeds.want("a", 5.0)
+    speeds.want("a", 3.0)  # two junctions: the lower wins
+    speeds.want("b", None)
+    speeds.apply({"a", "b"})
+    speeds.want("a", 3.0)
+    speeds.apply({"a", "b"})  # unchanged: no call
+    speeds.want("a", None)
+    speeds.apply({"a", "b"})  # no constraint any more: back to SUMO
+    speeds.want("b", 4.0)
+    speeds.apply({"b"})
+    speeds.apply(set())  # b vanished: nothing to hand back
+    assert fake.calls == [("a", 3.0), ("a", -1.0), ("b", 4.0)]

@@ -26,14 +26,8 @@ import msgpack
 
 from traffic.controllers.base import ControlContext, Controller, Traffic
 from traffic.geometry import Link
-from traffic.occupancy import (
-    EntryPlan,
-    Kinematics,
-    Window,
-    earliest_entry,
-    speed_to_meet,
-    stopping_speed,
-)
+from traffic.controllers.speeds import SpeedCommander
+from traffic.occupancy import EntryPlan, Window, behind_plan, commanded_speed, earliest_entry
 from traffic.scenario import non_negative_problems, positive_problems
 from traffic.session import SPEED_MODE_OWN_RIGHT_OF_WAY
 from traffic.zones import Approach
@@ -111,7 +105,7 @@ class Reservation(Controller):
         super().__init__(params, context)
         self.book = ReservationBook(params.safety_gap_s)
         self.bookings: dict[tuple[str, str], Booking] = {}
-        self._commanded: dict[str, float] = {}
+        self.speeds = SpeedCommander(context.commands)
 
     # events ---------------------------------------------------------------------------------
 
@@ -141,27 +135,16 @@ class Reservation(Controller):
             booking = self.bookings[(approach.vehicle, approach.junction)]
             if booking.status is Status.WAITING and not approach.inside:
                 self._maybe_request(now, approach, booking, traffic)
-        commands: dict[str, float | None] = {}
         for approach in order:
             booking = self.bookings[(approach.vehicle, approach.junction)]
-            speed = self._speed_for(now, approach, booking)
             vid = approach.vehicle
-            if speed is not None:
-                previous = commands.get(vid)
-                commands[vid] = speed if previous is None else min(previous, speed)
-            else:
-                commands.setdefault(vid, None)
+            self.speeds.want(vid, self._speed_for(now, approach, booking))
             if booking.status is Status.WAITING:
                 if approach.inside:
                     ctx.recorder.entered_without_right(vid, approach.junction)
                 elif approach.speed < STOPPED_SPEED:
                     ctx.recorder.stopped_for_agreement(vid, approach.junction)
-        for vid in [v for v in self._commanded if v not in commands]:
-            del self._commanded[vid]  # out of every zone: SUMO drives it again
-            if vid in traffic.states:
-                ctx.commands.set_speed(vid, -1.0)
-        for vid, speed in commands.items():
-            self._command(vid, speed)
+        self.speeds.apply(traffic.states)
 
     def _maybe_request(
         self, now: float, approach: Approach, booking: Booking, traffic: Traffic
@@ -214,43 +197,20 @@ class Reservation(Controller):
 
     def _speed_for(self, now: float, approach: Approach, booking: Booking) -> float | None:
         """The speed this booking asks of its vehicle now (None: no constraint)."""
-        ctx = self.context
+        ctx, p = self.context, self.params
         kin = ctx.kinematics(approach.vehicle)
-        plan = booking.plan
-        if approach.inside:
-            return plan.cross_speed if plan is not None else None
-        lane_speed = kin.limit(ctx.geometry.lane_speeds[approach.lane])
-        if plan is not None and self._late(now, approach, plan, kin, lane_speed):
-            self._cancel(booking)
-            plan = None
-        if plan is None:
-            v = stopping_speed(approach.distance, kin, ctx.step_length, self.params.stop_margin_m)
-            return v if v < lane_speed else None
-        return speed_to_meet(approach.distance, plan.time - now, plan.speed, kin, lane_speed)
-
-    def _late(
-        self, now: float, approach: Approach, plan: EntryPlan, kin: Kinematics, lane_speed: float
-    ) -> bool:
-        link_speed = kin.limit(approach.link.speed_limit) if approach.link else lane_speed
-        dt, _ = earliest_entry(approach.distance, approach.speed, kin, lane_speed, link_speed)
-        can_stop = (
-            kin.stopping_distance(approach.speed) + self.params.stop_margin_m < approach.distance
-        )
-        return now + dt > plan.time + self.params.late_tolerance_s and can_stop
+        lane = approach.link.from_lane if approach.inside and approach.link else approach.lane
+        lane_speed = kin.limit(ctx.geometry.lane_speeds[lane])
+        if booking.plan is not None and not approach.inside and approach.link is not None:
+            link_speed = kin.limit(approach.link.speed_limit)
+            if behind_plan(now, approach.distance, approach.speed, booking.plan, kin, lane_speed,
+                           link_speed, p.late_tolerance_s, p.stop_margin_m):
+                self._cancel(booking)
+        return commanded_speed(now, approach.distance, booking.plan, kin, lane_speed,
+                               ctx.step_length, p.stop_margin_m)
 
     def _cancel(self, booking: Booking) -> None:
         if booking.plan is not None:
             spans = self.context.geometry.spans(booking.plan.link)
             self.book.release(booking.vehicle, tuple(s.area for s in spans))
         booking.status, booking.plan = Status.WAITING, None
-
-    def _command(self, vehicle: str, speed: float | None) -> None:
-        previous = self._commanded.get(vehicle)
-        if speed is None:
-            if previous is not None:
-                self.context.commands.set_speed(vehicle, -1.0)
-                del self._commanded[vehicle]
-            return
-        if previous is None or abs(previous - speed) > 1e-3:
-            self.context.commands.set_speed(vehicle, speed)
-            self._commanded[vehicle] = speed
