@@ -121,3 +121,18 @@ def test_python_dash_m_traffic_lists_what_is_bundled() -> None:
                           capture_output=True, text=True, check=True, timeout=60)
     for word in ("demo", "grid", "reservation", "sumo-tls-actuated", "none"):
         assert word in done.stdout
+
+
+def test_progress_line_only_for_runs_longer_than_a_few_seconds() -> None:
+    from traffic.run import PROGRESS_AFTER_S, _Progress
+
+    out: list[str] = []
+    progress = _Progress(load_scenario("demo"), 180.0, write=out.append)
+    progress.update(10.0, 5, PROGRESS_AFTER_S / 2)
+    progress.done()
+    assert out == []  # a short run prints nothing
+    progress.update(60.0, 12, PROGRESS_AFTER_S + 0.5)
+    progress.update(61.0, 12, PROGRESS_AFTER_S + 0.7)  # less than a second later: no new line
+    progress.done()
+    assert len(out) == 2 and out[0].startswith("\rdemo / reservation / seed 1: t =")
+    assert "180 s" in out[0] and out[1] == "\n"

@@ -167,3 +167,20 @@ def test_overrides_are_validated() -> None:
         cross.with_overrides(loss=2.0)
     with pytest.raises(ScenarioError, match="unknown controller"):
         cross.with_overrides(controller="nope")
+
+
+def test_own_net_and_routes_relative_to_the_scenario_file(tmp_path: Path) -> None:
+    import shutil
+
+    spec = networks.network("tee")
+    (tmp_path / "nets").mkdir()
+    shutil.copy(spec.net_file(), tmp_path / "nets" / "mine.net.xml")
+    shutil.copy(spec.routes_file, tmp_path / "nets" / "mine.rou.xml")
+    text = GOOD.replace('name = "cross"\n[demand]', 'file = "nets/mine.net.xml"\n[demand]')
+    text = text.replace('routes = "default"', 'routes = "nets/mine.rou.xml"')
+    s = load_scenario(write(tmp_path, text))
+    assert s.network is None and s.net_file == tmp_path / "nets" / "mine.net.xml"
+    # every controller runs the user's own net as it is
+    assert {s.net_path(v) for v in networks.Variant} == {tmp_path / "nets" / "mine.net.xml"}
+    with pytest.raises(ScenarioError, match="needs a bundled network"):
+        load_scenario(write(tmp_path, text.replace('"nets/mine.rou.xml"', '"default"')))
