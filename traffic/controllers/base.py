@@ -2,10 +2,10 @@
 
 The run loop (:mod:`traffic.run`) owns the SUMO session and calls a controller's hooks in a fixed
 order after every simulation step: :meth:`Controller.on_depart` for new vehicles (after their speed
-mode is set to the controller's :attr:`Controller.speed_mode`), :meth:`Controller.on_zone_leave`,
-:meth:`Controller.on_zone_enter`, :meth:`Controller.on_link_change`, then :meth:`Controller.step`
-with the whole :class:`Traffic` picture, and :meth:`Controller.on_arrive` for vehicles that
-finished. Commands given in a hook act in the next simulation step.
+mode is set to the controller's :attr:`Controller.speed_mode`), :meth:`Controller.on_arrive` for
+vehicles that finished, :meth:`Controller.on_zone_leave`, :meth:`Controller.on_zone_enter`,
+:meth:`Controller.on_link_change`, then :meth:`Controller.step` with the whole :class:`Traffic`
+picture. Commands given in a hook act in the next simulation step.
 
 A controller gets a :class:`ControlContext` when it is built: the junction geometry, the vehicles'
 commands, their kinematics and routes, a seeded random generator, the radio parameters and a
