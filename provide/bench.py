@@ -115,6 +115,7 @@ def bandwidth(args: argparse.Namespace, loss: float) -> dict[str, Any]:
         net.run_until(warm_up)
         before = {k: sum(c.sent_bytes[k] for c in net.counters.values()) for k in _PROTOCOL}
         nodes[0].propose("/bench/x", EMPTY, net.local_time(1))
+        net.run_for(0.25)
         while any(node.busy for node in nodes) and net.now < warm_up + 60.0:
             net.run_for(0.25)
         totals.append(sum(sum(c.sent_bytes[k] for c in net.counters.values()) - before[k]

@@ -19,7 +19,8 @@ def test_replication_keys_and_zero_loss_success(capsys):
     assert 20.0 <= out["median_agreement_ms"] < 30.0          # two 10 ms hops
 
 
-@pytest.mark.parametrize("distribution, n", [("monotonic-updates", 4), ("monotonic-accepts", 3)])
+@pytest.mark.parametrize("distribution, n", [("fire-and-forget", 3), ("monotonic-updates", 4),
+                                             ("monotonic-accepts", 3)])
 def test_bandwidth_equals_eq_11_1_and_11_2_at_zero_loss(capsys, distribution, n):
     out = run(capsys, "bandwidth", "--trials", "3", "--loss", "0", "--agents", str(n),
               "--distribution", distribution)
