@@ -17,11 +17,13 @@ from .proposal import EMPTY, Proposal
 
 @dataclass(frozen=True, slots=True)
 class DecisionView:
-    """What a decision method may look at: valid proposals by agent, the team, who asks."""
+    """What a decision method may look at: valid proposals by agent, the team, who asks, and
+    which agents acknowledged the asking agent's current own proposal (levels 2 and 3)."""
 
     agent: int
     proposals: Mapping[int, Proposal]
     team: frozenset[int]
+    acknowledged: frozenset[int] = frozenset()
 
     @property
     def own(self) -> Proposal | None:

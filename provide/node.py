@@ -173,7 +173,8 @@ class Node:
         var = self._vars.get(check_name(name))
         if var is None:
             return EMPTY
-        return decide(var.spec.decision, DecisionView(self.id, self._valid(var, now), self.team(now)))
+        return decide(var.spec.decision, DecisionView(self.id, self._valid(var, now), self.team(now),
+                                                      frozenset(var.acknowledged)))
 
     def proposals(self, name: str, now: float) -> dict[int, Proposal]:
         """The valid proposals of ``name`` by agent, the own one included."""
@@ -389,6 +390,7 @@ class Node:
     def _put(self, var: Variable, proposal: Proposal, cause: ChangeCause, now: float) -> None:
         old = var.put(proposal, self.sync_time(now))
         if proposal.agent == self.id:
+            var.acknowledged.clear()
             self._supersede(var.name, proposal.lamport, now)
         if proposal.validity is not None:
             local = self._clock.local_at(proposal.validity)
@@ -576,6 +578,9 @@ class Node:
             key = self._command_ids.get(m.acked_id)
             task = self._commands.get(key) if key is not None else None
             if task is not None and (task.dest is None or task.dest == m.sender):
+                own = var.proposals.get(self.id)
+                if own is not None and own.lamport == task.proposal.lamport:
+                    var.acknowledged.add(m.sender)
                 if task.tx.answer(m.sender):
                     self._finish_command(task, now)
         if m.confirm and (not m.awaiting or self.id in m.awaiting):

@@ -47,6 +47,8 @@ class Variable:
     proposals: dict[int, Proposal] = field(default_factory=dict)
     subscribers: list[Subscriber] = field(default_factory=list)
     agent_subscribers: dict[int, list[Subscriber]] = field(default_factory=dict)
+    acknowledged: set[int] = field(default_factory=set)
+    """Agents that acknowledged the current own proposal; emptied when it changes."""
     _seen: dict[int, _Seen] = field(default_factory=dict)
     _favourite: Proposal | None = None
 

@@ -372,3 +372,24 @@ def test_a_timer_woken_a_hair_before_its_deadline_does_not_spin(team_of):
         node.wake(wake)
     node.wake(deadline - 1e-10)
     assert 2 not in node.team(deadline)
+
+
+def test_decisions_see_who_acknowledged_the_current_own_proposal(team_of):
+    """Weak agreement in the sense of 7.2.4: act only once every agent in range confirmed."""
+    team = team_of(3, loss=0.3, seed=12)
+
+    def confirmed(view):
+        others = view.team - {view.agent}
+        own = view.own
+        return own.value if own is not None and others <= view.acknowledged else EMPTY
+
+    team.declare_all(NAME, Distribution.MONOTONIC_UPDATES, Acceptance.COLLECTION, confirmed)
+    team.run(2.0)
+    team.propose(1, NAME, "plan A")
+    assert team.decide(1, NAME) is EMPTY               # nobody has confirmed yet
+    team.run(4.0)
+    assert team.decide(1, NAME) == "plan A"
+    team.propose(1, NAME, "plan B")                    # a new own proposal needs new confirmations
+    assert team.decide(1, NAME) is EMPTY
+    team.run(6.0)
+    assert team.decide(1, NAME) == "plan B"
