@@ -7,8 +7,10 @@ which is admissible, so the first complete assignment taken from the queue is op
 candidate plans: this is how a plan type's best plan is chosen. Nodes that cannot meet the minimum
 cardinalities with the agents left, or that a priority or summand forbids, are pruned.
 
-Ties are broken by plan order, then lexicographically by the entry-point indices of the agents in
-id order, so every agent computing the same allocation from the same beliefs gets the same answer.
+Among nodes of equal bound the deeper one is expanded first (so that ties among equally good
+assignments do not turn the search breadth-first), then by plan order, then lexicographically by
+the entry-point indices of the agents in id order. The order is total, so every agent computing
+the same allocation from the same beliefs gets the same answer.
 """
 
 from __future__ import annotations
@@ -106,18 +108,18 @@ def allocate(plans: Sequence[Plan], agents: Iterable[int], priority: PriorityFn,
         free = tuple(a for a in ordered if a not in fixed_eps)
         candidates.append(_Candidate(plan, free, fixed_eps))
     cache: dict[Any, Any] = {}
-    heap: list[tuple[float, int, tuple[int, ...]]] = []
+    heap: list[tuple[float, int, int, tuple[int, ...]]] = []
     for ci, cand in enumerate(candidates):
         counts = cand.fixed_counts
         if cand.over(counts) or cand.deficit(counts) > len(cand.free):
             continue
         bound = _bound(cand, (), counts, ordered, priority, context, cache)
         if bound >= 0:
-            heap.append((-bound, ci, ()))
+            heap.append((-bound, 0, ci, ()))
     heapq.heapify(heap)
     expanded = 0
     while heap:
-        neg_bound, ci, partial = heapq.heappop(heap)
+        neg_bound, _, ci, partial = heapq.heappop(heap)
         cand = candidates[ci]
         if len(partial) == len(cand.free):
             entries = {a: ep.name for a, ep in cand.fixed.items()}
@@ -135,7 +137,7 @@ def allocate(plans: Sequence[Plan], agents: Iterable[int], priority: PriorityFn,
                 child = partial + (ei,)
                 bound = _bound(cand, child, counts, ordered, priority, context, cache)
                 if bound >= 0:
-                    heapq.heappush(heap, (-bound, ci, child))
+                    heapq.heappush(heap, (-bound, -len(child), ci, child))
             counts[ei] -= 1
     return None
 

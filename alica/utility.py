@@ -69,54 +69,113 @@ class Summand(Protocol):
         ...
 
 
-def priority_bound(view: AssignmentView) -> float:
-    """The priority summand ``pri`` of equation 3.1 and its heuristic ``h_pri``.
+class AgentSummand:
+    """A summand that is a sum of per-agent contributions, ``f = sum_a c(a, ep_a)``.
 
-    ``pri`` is the mean role priority of the assigned agents for their tasks, ``-1`` if any is
-    negative. For an unassigned agent the bound counts its best priority over the entry points that
-    still have room; an agent for which every remaining task is forbidden makes the node infeasible.
+    Subclasses implement :meth:`contribution` (non-negative, and summing to at most 1 over any
+    assignment). The search does not bound such summands one by one: it folds all of them and the
+    priority summand into one table of what each agent would add on each entry point and bounds
+    that jointly (see :func:`evaluate_utility`), which keeps it tight when, say, the priorities
+    favour one agent for a task and a distance summand another.
     """
+
+    def contribution(self, agent: int, entry_point: EntryPoint, context: Context | None) -> float:
+        raise NotImplementedError
+
+    def evaluate(self, view: AssignmentView) -> float:
+        total = sum(self.contribution(a, ep, view.context) for a, ep in view.entry_of.items())
+        open_eps = view.open_entry_points()
+        for agent in view.unassigned:
+            total += max((self.contribution(agent, ep, view.context) for ep in open_eps), default=0.0)
+        return total
+
+
+def _joint_table(plan: Plan, view: AssignmentView) -> tuple[Any, ...]:
+    """Per search: ``W[a][e] = w_0 pri(a, e) / n + sum_i w_i c_i(a, e)`` over the priority and the
+    agent summands (``None`` where a negative priority forbids), with every agent's entry points
+    and every entry point's agents sorted by descending ``W``."""
+    key = ("joint", plan.name)
+    joint = view.cache.get(key)
+    if joint is not None:
+        return joint
     n = len(view.agents)
-    if n == 0:
+    eps = plan.entry_points
+    w0 = plan.utility.priority_weight
+    additive = [(ws.weight, ws.summand) for ws in plan.utility.summands
+                if isinstance(ws.summand, AgentSummand)]
+    table: dict[int, list[float | None]] = {}
+    for agent in view.agents:
+        row: list[float | None] = []
+        for ep in eps:
+            p = view.priority(agent, ep)
+            if p < 0:
+                row.append(None)
+                continue
+            row.append(w0 * p / n + sum(w * s.contribution(agent, ep, view.context) for w, s in additive))
+        table[agent] = row
+    rows = {a: sorted(((v, i) for i, v in enumerate(row) if v is not None), key=lambda t: (-t[0], t[1]))
+            for a, row in table.items()}
+    columns = [sorted(((row[i], a) for a, row in table.items() if row[i] is not None),
+                      key=lambda t: (-t[0], t[1])) for i in range(len(eps))]
+    joint = view.cache[key] = (table, rows, columns, {ep.name: i for i, ep in enumerate(eps)})
+    return joint
+
+
+def joint_bound(plan: Plan, view: AssignmentView) -> float:
+    """The priority summand ``pri`` of equation 3.1 together with the agent summands, weighted.
+
+    Assigned agents count exactly (``-1`` if a negative priority forbids one). The unassigned
+    agents are bounded twice and the smaller bound is taken: by each agent's best entry point with
+    room left, and by filling each entry point's remaining room with the best values any unassigned
+    agent has for it (as many as there are unassigned agents). The second bound sees that only so
+    many agents fit a popular task, which keeps the search near-linear where many agents share a
+    role. Too few permitted places for the unassigned agents make the node infeasible.
+    """
+    if not view.agents:
         return 0.0
-    priority = view.priority
+    table, rows, columns, index = _joint_table(plan, view)
     total = 0.0
     for agent, ep in view.entry_of.items():
-        p = priority(agent, ep)
-        if p < 0:
+        v = table[agent][index[ep.name]]
+        if v is None:
             return FORBIDDEN
-        total += p
-    if view.unassigned:
-        key = ("priority-order", view.plan.name)
-        order = view.cache.get(key)
-        if order is None:
-            order = view.cache[key] = {}
-        counts = view.counts
-        for agent in view.unassigned:
-            prefs = order.get(agent)
-            if prefs is None:   # the agent's entry points by descending priority, once per search
-                ranked = sorted(enumerate(view.plan.entry_points),
-                                key=lambda ie: (-priority(agent, ie[1]), ie[0]))
-                prefs = order[agent] = [(priority(agent, ep), ep) for _, ep in ranked]
-            best = FORBIDDEN
-            for p, ep in prefs:
-                if ep.max is None or counts.get(ep.name, 0) < ep.max:
-                    best = p
-                    break
-            if best < 0:
-                return FORBIDDEN
-            total += best
-    return total / n
+        total += v
+    unassigned = view.unassigned
+    if not unassigned:
+        return total
+    counts = view.counts
+    eps = plan.entry_points
+    room = [len(unassigned) if ep.max is None else min(len(unassigned), ep.max - counts.get(ep.name, 0))
+            for ep in eps]
+    row_total = 0.0
+    for agent in unassigned:
+        best = next((v for v, i in rows[agent] if room[i] > 0), None)
+        if best is None:
+            return FORBIDDEN
+        row_total += best
+    free = set(unassigned)
+    slots: list[float] = []
+    for i, column in enumerate(columns):
+        left = room[i]
+        for v, agent in column:
+            if left <= 0:
+                break
+            if agent in free:
+                slots.append(v)
+                left -= 1
+    if len(slots) < len(free):
+        return FORBIDDEN
+    return total + min(row_total, sum(heapq.nlargest(len(free), slots)))
 
 
 def evaluate_utility(plan: Plan, view: AssignmentView) -> float:
     """Equation 3.1 on ``view``: ``-1`` if anything forbids it, else the weighted sum (or its bound)."""
-    u = plan.utility
-    pri = priority_bound(view)
-    if pri < 0:
+    total = joint_bound(plan, view)
+    if total < 0:
         return FORBIDDEN
-    total = u.priority_weight * pri
-    for ws in u.summands:
+    for ws in plan.utility.summands:
+        if isinstance(ws.summand, AgentSummand):
+            continue
         v = ws.summand.evaluate(view)
         if v < 0:
             return FORBIDDEN

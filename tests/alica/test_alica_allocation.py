@@ -10,7 +10,7 @@ import pytest
 
 from alica import (AuctionHeuristic, AuctionSummand, EntryPoint, Plan, Program, Role, State, Task,
                    Utility, WeightedSummand, allocate, assignment_utility, role_priorities)
-from alica.utility import AssignmentView, FORBIDDEN, evaluate_utility
+from alica.utility import AgentSummand, AssignmentView, FORBIDDEN, evaluate_utility
 
 
 @dataclass(frozen=True)
@@ -26,6 +26,16 @@ class TableSummand:
         open_eps = view.open_entry_points()
         total += sum(max(self.table[a][ep.task.name] for ep in open_eps) for a in view.unassigned)
         return total / n
+
+
+class TableAgentSummand(AgentSummand):
+    """The table summand as per-agent contributions, bounded jointly with the priorities."""
+
+    def __init__(self, table: dict) -> None:
+        self.table = table
+
+    def contribution(self, agent, entry_point, context) -> float:
+        return self.table[agent][entry_point.task.name] / len(self.table)
 
 
 @dataclass(frozen=True)
@@ -72,7 +82,8 @@ def random_problem(rng: random.Random, n_agents: int):
     bids = {a: {t.name: round(rng.uniform(-0.2, 1.0), 3) for t in tasks if rng.random() < 0.9}
             for a in agents}
     summand_sets = [
-        (), (TableSummand(table),), (BalanceSummand(),),
+        (), (TableSummand(table),), (BalanceSummand(),), (TableAgentSummand(table),),
+        (TableAgentSummand(table), BalanceSummand()),
         (AuctionSummand(lambda ctx: bids, AuctionHeuristic.AGENT_MAXIMA),),
         (AuctionSummand(lambda ctx: bids, AuctionHeuristic.TASK_MAXIMA), TableSummand(table)),
     ]
