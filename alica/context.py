@@ -19,7 +19,7 @@ from alica.running_plan import RunningPlan
 
 if TYPE_CHECKING:
     from alica.engine import Engine
-    from alica.queries import QueryResult
+    from alica.queries import Negotiation, QueryResult
 
 
 class Context:
@@ -86,10 +86,11 @@ class Context:
         """Solve for ``variables`` of the current plan: see :meth:`alica.engine.Engine.query`."""
         return self.engine.query(self, variables, **options)
 
-    def negotiated(self, name: str) -> Any:
-        """The value negotiated for the PROViDE-query ``name``, or ``None`` until one is decided:
-        see :meth:`alica.engine.Engine.negotiated`."""
-        return self.engine.negotiated(self, name)
+    def provide_query(self, name: str, variables: Sequence[str], negotiation: Negotiation | None = None,
+                      **options: Any) -> QueryResult | None:
+        """The value negotiated for ``variables`` as ``name``, or ``None`` until one is decided:
+        see :meth:`alica.engine.Engine.provide_query`."""
+        return self.engine.provide_query(self, name, variables, negotiation, **options)
 
 
 class ConstraintContext:
@@ -120,10 +121,12 @@ class ConstraintContext:
         try:
             return self._plan_vars[name]
         except KeyError:
-            raise KeyError(f"{name!r} is not a plan variable of this plan") from None
+            raise KeyError(f"{name!r} is not a plan variable of this query: list it in the "
+                           "variables of the condition whose constraint uses it") from None
 
     def agent_vars(self, name: str) -> Mapping[int, Any]:
         try:
             return self._agent_vars[name]
         except KeyError:
-            raise KeyError(f"{name!r} is not an agent variable of this plan") from None
+            raise KeyError(f"{name!r} is not an agent variable of this query: list it in the "
+                           "variables of the condition whose constraint uses it") from None

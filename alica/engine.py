@@ -24,18 +24,23 @@ from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
+from cnsmt import Solver
+
 from alica.allocation import Allocation, allocate, assignment_utility, role_priorities
 from alica.authority import AuthorityOrder, ChangeReason, CycleDetector
 from alica.behaviour import Status
 from alica.context import Context
 from alica.messages import (AuthorityInfo, MessageKind, PlanTree, PlanTreeEntry, Received,
                             RoleSwitch)
-from alica.model import Behaviour, Condition, Plan, PlanType, Program, Role, Synchronisation, Transition
+from alica.model import (Behaviour, Condition, Plan, PlanType, Program, Role, StateKind,
+                         Synchronisation, Transition)
 from alica.port import Port
+from alica.queries import Negotiation, NegotiationMemo, QueryResult, provide_query, run_query
 from alica.rules import RULES, Rule
 from alica.running_plan import NodeStatus, RunningPlan, child_context
 from alica.sync import SyncModule
 from alica.team import TeamObserver, exclusion_count
+from alica.varsync import VariableSync
 
 _EPS = 1e-9
 
@@ -47,6 +52,8 @@ class EngineConfig:
     - ``max_rule_applications``: rule applications per tick before the engine stops and runs the
       behaviours anyway (the remaining changes happen next tick).
     - ``plan_tree_period``: how often the plan tree is broadcast (ALICA uses about 10 Hz, 3.3).
+    - ``allocation_patience``: how long after entering a state an impossible allocation of its
+      plans is retried before the plan fails (teammates entering too may not have reported yet).
     - ``burst_mean``, ``exclusion_probability``: ``lambda`` and ``p_down`` of equation 3.2; an agent
       is excluded after ``exclusion_count(...)`` missed plan trees, unless ``agent_timeout`` sets the
       timeout in seconds directly.
@@ -58,10 +65,13 @@ class EngineConfig:
       up to ``authority_max_duration`` (ALICA's cycle manager backs off the same way).
     - ``authority_order``: who wins an authority election.
     - ``sync_linger``: how long a synchronisation keeps publishing after this agent left it.
+    - ``success_linger``: how long the plan tree keeps reporting a plan this agent left from a
+      success state, so that teammates still in it count the task as done (task success rule).
     """
 
     max_rule_applications: int = 100
     plan_tree_period: float = 0.1
+    allocation_patience: float = 0.5
     burst_mean: float = 10.0
     exclusion_probability: float = 1e-3
     agent_timeout: float | None = None
@@ -72,13 +82,15 @@ class EngineConfig:
     authority_max_duration: float = 30.0
     authority_order: AuthorityOrder = AuthorityOrder.LOWEST_ID
     sync_linger: float = 10.0
+    success_linger: float = 3.0
 
     def __post_init__(self) -> None:
         positive = {"plan_tree_period": self.plan_tree_period, "burst_mean": self.burst_mean,
+                    "allocation_patience": self.allocation_patience,
                     "adaptation_period": self.adaptation_period, "cycle_window": self.cycle_window,
                     "authority_duration": self.authority_duration,
                     "authority_max_duration": self.authority_max_duration,
-                    "sync_linger": self.sync_linger}
+                    "sync_linger": self.sync_linger, "success_linger": self.success_linger}
         if self.agent_timeout is not None:
             positive["agent_timeout"] = self.agent_timeout
         for name, value in positive.items():
@@ -123,7 +135,8 @@ class Engine:
     """
 
     def __init__(self, program: Program, agent_id: int, role: Role | str, port: Port, *,
-                 world: Any = None, config: EngineConfig | None = None) -> None:
+                 world: Any = None, config: EngineConfig | None = None,
+                 solver: Solver | None = None) -> None:
         if isinstance(agent_id, bool) or not isinstance(agent_id, int):
             raise TypeError(f"agent_id must be an int, got {agent_id!r}")
         name = role.name if isinstance(role, Role) else role
@@ -138,6 +151,9 @@ class Engine:
         self.config = config or EngineConfig()
         self.team = TeamObserver(agent_id, name, self.config.timeout)
         self.sync = SyncModule(agent_id, self.config.sync_linger)
+        self.varsync = VariableSync(agent_id)
+        self.negotiations = NegotiationMemo()
+        self.solver = solver
         self.stats = EngineStats()
         self.root: RunningPlan | None = None
         self._now = -math.inf
@@ -153,6 +169,7 @@ class Engine:
         self._authority_in: dict[str, dict[int, AuthorityInfo]] = {}
         self._authority_out: tuple[AuthorityInfo, ...] = ()
         self._conflicts: dict[str, int] = {}
+        self._finished: dict[str, tuple[PlanTreeEntry, float]] = {}
         self._sync_eps: dict[tuple[str, str], frozenset[str]] = {}
         self._handlers: dict[MessageKind, Callable[[Received, float], None]] = {
             MessageKind.PLAN_TREE: self._on_plan_tree,
@@ -252,7 +269,7 @@ class Engine:
             self._authority_in.setdefault(info.context, {})[r.sender] = info
 
     def _on_solution(self, r: Received, now: float) -> None:
-        """Solver results of teammates; consumed by the variable queries (see :mod:`alica.queries`)."""
+        self.varsync.on_results(r.sender, r.payload)  # type: ignore[arg-type]
 
     # =========================================================================================
     # sensing: teammates' plan trees into the assignments
@@ -271,12 +288,17 @@ class Engine:
         ``agents`` is ``None``: the team or the plans changed) or just those of ``agents`` (they
         re-sent unchanged trees, which still counts when they contradict this agent's belief)."""
         available = set(self.available(node))
+        plan = node.plan
         if agents is None:
             for agent in [a for a in node.entry_of if a not in available]:
-                del node.entry_of[agent]
-                node.state_of.pop(agent, None)
+                entry = self.team.entry(agent, node.context)
+                if (entry is not None and entry.succeeded and entry.plan == plan.name
+                        and plan.has_state(entry.state)):
+                    node.state_of[agent] = entry.state      # it finished its task and moved on
+                if not node.finished(agent):
+                    del node.entry_of[agent]
+                    node.state_of.pop(agent, None)
             agents = available
-        plan = node.plan
         # while an authority's assignment holds (our own or one we obey), teammates' contrary
         # claims are not folded in: they are expected to adopt it
         locked = now < node.overriding_until or now < node.frozen_until
@@ -322,11 +344,19 @@ class Engine:
         self._refresh_authority_out(now)
 
     def _own_allocation(self, node: RunningPlan, now: float) -> Allocation | None:
-        """The best allocation of ``node``'s agents by this agent's beliefs (silent agents kept)."""
+        """The best allocation of ``node``'s agents by this agent's beliefs; silent agents (9.5)
+        and agents that finished their task keep their entry points."""
         parent = node.parent if node.parent is not None else node
-        silent = {a: e for a, e in node.entry_of.items() if self.team.is_silent(a)}
-        return self._allocate([node.plan], self.available(node), parent, now,
-                              fixed={node.plan.name: silent})
+        kept = {a: e for a, e in node.entry_of.items()
+                if self.team.is_silent(a) or node.finished(a)}
+        return self._allocate([node.plan], self._agents_of(node), parent, now,
+                              fixed={node.plan.name: kept})
+
+    def _agents_of(self, node: RunningPlan) -> list[int]:
+        """The agents an allocation of ``node`` covers: those available, and those that already
+        finished their task in it."""
+        finished = [a for a in node.entry_of if node.finished(a)]
+        return sorted(set(self.available(node)) | set(finished))
 
     def _refresh_authority_out(self, now: float) -> None:
         out = tuple(AuthorityInfo(n.context, n.plan.name, tuple(sorted(n.entry_of.items())))
@@ -403,6 +433,11 @@ class Engine:
                 sync = plan.synchronisation_of(t.name)
                 if sync is not None:
                     self.sync.leave((node.context, sync.name), now)
+            if node.state.kind is StateKind.SUCCESS and node.entry_point is not None:
+                # task success rule: teammates still in the plan must learn the task was done
+                entry = PlanTreeEntry(node.context, plan.name, node.entry_point.name,
+                                      node.state.name, True, None)
+                self._finished[node.context] = (entry, now + self.config.success_linger)
         for child in node.children:
             self._deactivate(child, now)
         node.children = []
@@ -497,7 +532,7 @@ class Engine:
         exceeds the current one by more than the plan's threshold."""
         if now < node.frozen_until or now < node.overriding_until:
             return False
-        available = self.available(node)
+        available = self._agents_of(node)
         forced = set(available) != set(node.entry_of) or not node.assignment_valid()
         if not forced and now - node.last_adaptation < self.config.adaptation_period - _EPS:
             return False
@@ -725,7 +760,11 @@ class Engine:
             ep = node.entry_point
             validity = None if ep.validity is None else max(0.0, ep.validity - (now - node.task_since))
             entries.append(PlanTreeEntry(node.context, node.plan.name, ep.name, node.state.name,
-                                         node.state.kind.value == "success", validity))
+                                         node.state.kind is StateKind.SUCCESS, validity))
+        live = {e.context for e in entries}
+        for context in [c for c, (_, until) in self._finished.items() if until <= now or c in live]:
+            del self._finished[context]
+        entries.extend(entry for _, (entry, _) in sorted(self._finished.items()))
         return tuple(entries)
 
     def _publish(self, now: float) -> None:
@@ -746,6 +785,9 @@ class Engine:
             self.sync.changed = False
             self.port.publish(MessageKind.SYNC_TALK, self.sync.talks(), now)
             self.port.publish(MessageKind.SYNC_READY, self.sync.readies(), now)
+        if self.varsync.changed:
+            self.varsync.changed = False
+            self.port.publish(MessageKind.SOLUTION, self.varsync.outgoing(), now)
         self._refresh_authority_out(now)
 
     # =========================================================================================
@@ -760,6 +802,28 @@ class Engine:
         self.team.own_role = name
         self._role_dirty = True
         self._sense_needed = True
+
+    def query(self, ctx: Context, variables: Sequence[str], *, solver: Solver | None = None,
+              time_budget: float | None = None, work_budget: int | None = None) -> QueryResult:
+        """Solve for ``variables`` of ``ctx``'s plan over its active constraints (3.4, 9.1).
+
+        Uses ``solver`` or the engine's; with ``time_budget=None`` the solver runs on its work
+        budget and the answer is a function of the problem and the shared seeds (deterministic).
+        """
+        return run_query(self, ctx, variables, solver=solver, time_budget=time_budget,
+                         work_budget=work_budget)
+
+    def provide_query(self, ctx: Context, name: str, variables: Sequence[str],
+                      negotiation: Negotiation | None = None, *, solver: Solver | None = None,
+                      time_budget: float | None = None, work_budget: int | None = None,
+                      recheck: float = 0.5) -> QueryResult | None:
+        """The value negotiated as ``name`` for ``variables`` through a PROViDE variable with the
+        methods of ``negotiation``, or ``None`` until one is decided (9.4). Proposes a solver
+        solution when this agent has no acceptable proposal yet; see
+        :func:`alica.queries.provide_query` for ``recheck``."""
+        return provide_query(self, ctx, name, variables, negotiation or Negotiation(),
+                             solver=solver, time_budget=time_budget, work_budget=work_budget,
+                             recheck=recheck)
 
     def states(self) -> dict[str, str]:
         """Context to state name of every running plan (for inspection and tests)."""

@@ -14,7 +14,7 @@ one from the same sender. Malformed data never reaches the engine: the port drop
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Protocol
+from typing import Any, Protocol, runtime_checkable
 
 from alica.messages import MessageKind, Payload, Received
 
@@ -28,4 +28,26 @@ class Port(Protocol):
 
     def poll(self, now: float) -> Sequence[Received]:
         """Payloads from other agents that arrived since the last poll, oldest first."""
+        ...
+
+
+@runtime_checkable
+class NegotiationPort(Port, Protocol):
+    """A port that also negotiates values through shared variables (PROViDE queries, 9.4)."""
+
+    def negotiation(self, context: str, name: str, methods: Any) -> str:
+        """Declare (once) the variable negotiating ``name`` in plan ``context`` with ``methods``
+        (an :class:`alica.queries.Negotiation`) and return its key."""
+        ...
+
+    def propose(self, key: str, value: Any, now: float) -> None:
+        """Make ``value`` this agent's proposal for the negotiated variable ``key``."""
+        ...
+
+    def proposals(self, key: str, now: float) -> dict[int, Any]:
+        """Every agent's current proposal value for ``key``, this agent's included."""
+        ...
+
+    def decided(self, key: str, now: float) -> Any:
+        """The value the decision method yields for ``key``, or ``None`` while there is none."""
         ...

@@ -90,12 +90,17 @@ def top_fail_rule(engine: Engine, node: RunningPlan, now: float) -> bool:
 
 def allocation_rule(engine: Engine, node: RunningPlan, now: float) -> bool:
     """Allocate the agents in the current state to the plans and behaviours it hosts; if that is
-    impossible, the plan fails (allocation failure rule)."""
+    impossible, the plan fails (allocation failure rule) — once ``allocation_patience`` has passed
+    since the state was entered, since teammates that entered it too may not have reported yet."""
     if not node.allocation_needed or not _plan_running(node):
         return False
+    if engine.allocate_children(node, now):
+        node.allocation_needed = False
+        return True
+    if now - node.state_since < engine.config.allocation_patience:
+        return False
     node.allocation_needed = False
-    if not engine.allocate_children(node, now):
-        engine.fail(node)
+    engine.fail(node)
     return True
 
 

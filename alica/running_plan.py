@@ -90,6 +90,12 @@ class RunningPlan:
     def agents_of(self, entry_point: str) -> tuple[int, ...]:
         return tuple(sorted(a for a, e in self.entry_of.items() if e == entry_point))
 
+    def finished(self, agent: int) -> bool:
+        """Whether ``agent`` is believed to be in a success state of this plan (its task is done:
+        it keeps its place in the assignment, even after it moved on)."""
+        state = self.state_of.get(agent)
+        return state is not None and self.plan.state(state).kind is StateKind.SUCCESS
+
     def assignment_valid(self) -> bool:
         """Every entry point's cardinality holds for the believed assignment."""
         counts = {ep.name: 0 for ep in self.plan.entry_points}

@@ -103,6 +103,9 @@ def _claim(owners: dict[str, object], name: str, element: object, kind: str,
     if not name:
         issues.append(PlanIssue(f"{kind} ''", "name", "is empty"))
         return
+    if "/" in name:
+        issues.append(PlanIssue(f"{kind} {name!r}", "name",
+                                "may not contain '/' (it separates the places of the plan tree)"))
     known = owners.setdefault(name, element)
     if known is not element and known != element:
         issues.append(PlanIssue(f"{kind} {name!r}", "name",
@@ -135,6 +138,10 @@ def _check_plan(plan: Plan, issues: list[PlanIssue]) -> None:
         if any(not n for n in names):
             issues.append(PlanIssue(here, kind, "an element has an empty name"))
     states = {s.name for s in plan.states}
+    for state in sorted(states):
+        if "/" in state:
+            issues.append(PlanIssue(plan_element(plan.name, "state", state), "name",
+                                    "may not contain '/' (it separates the places of the plan tree)"))
     tasks = [e.task.name for e in plan.entry_points]
     for dup in _duplicates(tasks):
         issues.append(PlanIssue(here, "entry_points", f"task {dup!r} has two entry points"))
@@ -192,6 +199,9 @@ def _check_plan(plan: Plan, issues: list[PlanIssue]) -> None:
     eps = {e.name for e in plan.entry_points}
     for var in plan.variables:
         where = plan_element(plan.name, "variable", var.name)
+        if any(c in var.name or any(c in comp for comp in var.components) for c in "/@."):
+            issues.append(PlanIssue(where, "name", "variable and component names may not contain "
+                                                   "'/', '@' or '.' (solver variable names use them)"))
         if not (math.isfinite(var.lo) and math.isfinite(var.hi) and var.lo <= var.hi):
             issues.append(PlanIssue(where, "lo/hi", f"need finite lo <= hi, got [{var.lo}, {var.hi}]"))
         if var.agent_scope is not None and var.agent_scope not in eps:
@@ -209,6 +219,10 @@ def _check_condition(plan: Plan, cond: Condition, where: str, fld: str, issues: 
             issues.append(PlanIssue(where, f"{fld}.variables", f"unknown variable {name!r}"))
     if cond.variables and cond.constraint is None:
         issues.append(PlanIssue(where, f"{fld}.variables", "variables are listed but no constraint"))
+    if cond.constraint is not None and not cond.variables:
+        issues.append(PlanIssue(where, f"{fld}.variables",
+                                "a constraint must list the plan variables it constrains "
+                                "(queries collect constraints by them, 3.4)"))
 
 
 def _check_utility(plan: Plan, issues: list[PlanIssue]) -> None:

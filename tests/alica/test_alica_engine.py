@@ -68,10 +68,12 @@ def test_repair_rules_redo_replace_propagate_and_top_fail() -> None:
     assert engine.node("Top/Run/Ways").plan.name == "Fallback"
     assert engine.stats.rules[Rule.PROPAGATION] == 1 and engine.stats.rules[Rule.REPLACE] == 1
     engine.tick(0.3)
-    engine.tick(0.4)      # Fallback fails likewise; with both plans failed, Top fails and restarts
+    engine.tick(0.4)      # Fallback fails likewise: both plans failed, nothing left to allocate
+    assert engine.node("Top/Run/Ways") is None and engine.stats.rules[Rule.TOP_FAIL] == 0
+    engine.tick(0.5)      # after the allocation patience, Top fails and the program restarts
     assert engine.stats.rules[Rule.TOP_FAIL] == 1
     assert engine.node("Top/Run/Ways").plan.name == "Preferred"
-    engine.tick(0.5)
+    engine.tick(0.6)
     assert engine.active_behaviours() == ["Work"]
     inits = [name for kind, name in world.log if kind == "init"]
     assert inits == ["Work", "Work", "FallbackWork", "FallbackWork", "Work"]
@@ -98,14 +100,17 @@ def test_runtime_condition_aborts_and_redo_returns_to_the_entry_state() -> None:
     assert engine.states()["Outer/Run/Inner"] == "B"
     world.flags.update(ok=False, advance=False)
     engine.tick(0.1)
-    # aborted, redone at the entry state, aborted again, escalated, replaced, and since Inner is
-    # the only candidate, Outer's allocation fails and the top plan restarts (failing again)
-    assert engine.stats.rules[Rule.PLAN_ABORT] >= 2
-    assert engine.stats.rules[Rule.REDO] >= 2
-    assert engine.stats.rules[Rule.REPLACE] >= 1
+    # aborted in B, redone at the entry state A, aborted again there, so replaced: Outer has no
+    # other plan for its state and waits for the allocation patience
+    rules = engine.stats.rules
+    assert (rules[Rule.PLAN_ABORT], rules[Rule.REDO], rules[Rule.REPLACE]) == (2, 1, 1)
+    assert ("init", "Step") in world.log and "Outer/Run/Inner" not in engine.states()
     world.flags["ok"] = True
-    engine.tick(0.2)
-    engine.tick(0.3)
+    for k in range(2, 5):
+        engine.tick(k / 10)
+    assert rules[Rule.TOP_FAIL] == 0
+    engine.tick(0.5)      # Outer's allocation failure ends the program; it restarts
+    assert rules[Rule.TOP_FAIL] == 1
     assert engine.states()["Outer/Run/Inner"] == "A"
 
 
@@ -158,10 +163,11 @@ def test_agent_timeout_follows_equation_3_2_and_tasks_are_reallocated() -> None:
 def test_newcomer_joins_and_everyone_agrees() -> None:
     hub, engines, _ = soccer_team(ids=(1, 2, 3, 4), striker=4)
     run(engines[:2], hub, 0.0, 1.0)
-    assert play(engines[0]) == {1: "attack", 2: "defend"}
+    first = play(engines[0])
+    assert first == play(engines[1]) and sorted(first.values()) == ["attack", "defend"]
     run(engines, hub, 1.1, 1.5)       # newcomers first join keeping the running assignment
     for e in engines:
-        assert play(e) == {1: "attack", 2: "defend", 3: "defend", 4: "defend"}
+        assert play(e) == {**first, 3: "defend", 4: "defend"}
     run(engines, hub, 1.6, 3.0)       # then adaptation gives the striker the attack
     for e in engines:
         assert play(e) == {1: "defend", 2: "defend", 3: "defend", 4: "attack"}
@@ -170,13 +176,16 @@ def test_newcomer_joins_and_everyone_agrees() -> None:
 def test_role_switch_is_announced_and_adapts_the_assignment() -> None:
     hub, engines, _ = soccer_team(ids=(1, 3), striker=None)
     run(engines, hub, 0.0, 1.0)
-    assert play(engines[0]) == {1: "attack", 3: "defend"}
-    engines[1].switch_role("Striker", 1.05)
+    first = play(engines[0])
+    assert first == play(engines[1]) and sorted(first.values()) == ["attack", "defend"]
+    defender = next(e for e in engines if first[e.agent_id] == "defend")
+    defender.switch_role("Striker", 1.05)
     run(engines, hub, 1.1, 3.0)
     for e in engines:
-        assert play(e) == {1: "defend", 3: "attack"}
-    assert engines[1].stats.rules[Rule.DYNAMIC_ALLOCATION] >= 1
-    roles = [p for kind, p in hub.ports[3].published if kind is MessageKind.ROLE]
+        assert play(e)[defender.agent_id] == "attack"
+        assert sorted(play(e).values()) == ["attack", "defend"]
+    assert sum(e.stats.rules[Rule.DYNAMIC_ALLOCATION] for e in engines) >= 2
+    roles = [p for kind, p in hub.ports[defender.agent_id].published if kind is MessageKind.ROLE]
     assert [r.role for r in roles] == ["Defender", "Striker"]
 
 
