@@ -1,0 +1,1 @@
+"""Worked examples of ALICA programs, shipped with the package (the engine benchmark runs them)."""
