@@ -18,17 +18,20 @@ from alica.model import (Behaviour, Condition, EntryPoint, Plan, PlanType, Progr
                          StateKind, Synchronisation, Task, Transition, Utility, Variable,
                          WeightedSummand)
 from alica.plan_json import load_program, program_from_dict, program_to_dict, save_program
-from alica.port import Port
+from alica.port import NegotiationPort, Port
+from alica.provide_port import MESSAGE_METHODS, ProvidePort
+from alica.queries import Negotiation, QueryResult
 from alica.rules import Rule
 from alica.team import exclusion_count
-from alica.utility import AssignmentView, AuctionHeuristic, AuctionSummand, Summand
+from alica.utility import AgentSummand, AssignmentView, AuctionHeuristic, AuctionSummand, Summand
 from alica.validation import PlanError, PlanIssue
 
 __all__ = [
-    "Allocation", "AssignmentView", "AuctionHeuristic", "AuctionSummand", "AuthorityOrder",
+    "AgentSummand", "Allocation", "AssignmentView", "AuctionHeuristic", "AuctionSummand", "AuthorityOrder",
     "BasicBehaviour", "Behaviour", "Condition", "ConstraintContext", "Context", "Engine",
-    "EngineConfig", "EngineStats", "EntryPoint", "Library", "MessageKind", "Plan", "PlanError",
-    "PlanIssue", "PlanType", "Port", "Program", "Role", "Rule", "State", "StateKind", "Status",
+    "EngineConfig", "EngineStats", "EntryPoint", "Library", "MESSAGE_METHODS", "MessageKind",
+    "Negotiation", "NegotiationPort", "Plan", "PlanError", "PlanIssue", "PlanType", "Port",
+    "Program", "ProvidePort", "QueryResult", "Role", "Rule", "State", "StateKind", "Status",
     "Summand", "Synchronisation", "Task", "Transition", "Utility", "Variable", "WeightedSummand",
     "allocate", "assignment_utility", "exclusion_count", "load_program", "program_from_dict",
     "program_to_dict", "role_priorities", "save_program",

@@ -188,6 +188,14 @@ def _dec_tree(data: Any) -> PlanTree:
     seq, revision, entries = _list(data, "plantree", 3)
     out = []
     for i, e in enumerate(_list(entries, "plantree.entries")):
+        if type(e) in (list, tuple) and len(e) == 6:
+            ctx, plan, ep, state, succ, validity = e
+            if (type(ctx) is str and type(plan) is str and type(ep) is str and type(state) is str
+                    and type(succ) is bool and (validity is None or type(validity) is float
+                                                and math.isfinite(validity))):
+                out.append(PlanTreeEntry(ctx, plan, ep, state, succ, validity))
+                continue
+        # the slow path finds the field to blame (or accepts an integer validity)
         ctx, plan, ep, state, succ, validity = _list(e, f"plantree.entries[{i}]", 6)
         where = f"plantree.entries[{i}]"
         out.append(PlanTreeEntry(_str(ctx, f"{where}.context"), _str(plan, f"{where}.plan"),

@@ -67,7 +67,7 @@ class ProvidePort:
         self.scope = check_scope(scope).rstrip("/")
         self.variables = {kind: f"{self.scope}/{kind.value}" for kind in MessageKind}
         self._kind_of = {name: kind for kind, name in self.variables.items()}
-        self._pending: dict[tuple[int, MessageKind], None] = {}
+        self._pending: dict[tuple[int, MessageKind], Any] = {}
         self._negotiations: dict[tuple[str, str], str] = {}
         self.dropped: Counter[MessageKind] = Counter()
         for kind, name in self.variables.items():
@@ -77,7 +77,9 @@ class ProvidePort:
 
     def _on_change(self, change: Change) -> None:
         if change.agent != self.node.id and change.new is not None:
-            self._pending[(change.agent, self._kind_of[change.name])] = None
+            key = (change.agent, self._kind_of[change.name])
+            self._pending.pop(key, None)        # re-insert: arrival order of the newest value
+            self._pending[key] = change.new.value
 
     # -- Port ----------------------------------------------------------------------------------
     def publish(self, kind: MessageKind, payload: Payload, now: float) -> None:
@@ -86,12 +88,11 @@ class ProvidePort:
     def poll(self, now: float) -> list[Received]:
         pending, self._pending = self._pending, {}
         out = []
-        for agent, kind in pending:
-            proposal = self.node.proposals(self.variables[kind], now).get(agent)
-            if proposal is None or proposal.value is EMPTY:
+        for (agent, kind), value in pending.items():
+            if value is EMPTY:
                 continue
             try:
-                payload = decode(kind, proposal.value)
+                payload = decode(kind, value)
             except MessageError:
                 self.dropped[kind] += 1
                 continue

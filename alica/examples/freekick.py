@@ -25,10 +25,11 @@ from __future__ import annotations
 import itertools
 import math
 import random
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
-from cnsmt import CNSMT, And, Not, Or, sqrt, sum_
+from cnsmt import CNSMT, And, Not, Or, Solver, sqrt, sum_
 from provide import Node, NodeConfig, SimNetwork, UniformChannel
 
 from alica import (BasicBehaviour, Behaviour, Condition, Engine, EngineConfig, EntryPoint, Library,
@@ -292,8 +293,14 @@ def check_positions(pitch: Pitch, receiver: tuple[float, float],
 
 
 def run_freekick(n_agents: int = 5, *, loss: float = 0.2, seed: int = 1, duration: float = 20.0,
-                 award_at: float = 1.0, delay: float = 0.005) -> FreeKickOutcome:
-    """Play the free kick with ``n_agents`` ALICA agents over a simulated medium with ``loss``."""
+                 award_at: float = 1.0, delay: float = 0.005,
+                 solver: Callable[[int], Solver] | None = None) -> FreeKickOutcome:
+    """Play the free kick with ``n_agents`` ALICA agents over a simulated medium with ``loss``.
+
+    Every agent gets ``solver(agent)`` (by default CNSMT seeded with ``seed``, the same on all
+    agents, so that equal problems give equal proposals, 6.5.6). The referee awards the kick at
+    ``award_at``; the run ends at virtual time ``duration``.
+    """
     import time
 
     if n_agents < 4:
@@ -310,7 +317,8 @@ def run_freekick(n_agents: int = 5, *, loss: float = 0.2, seed: int = 1, duratio
         node = Node(agent, NodeConfig(heartbeat_period=0.2, seed=seed))
         net.add(node)
         engine = Engine(program, agent, role_of(agent), ProvidePort(node), world=pitch,
-                        config=EngineConfig(), solver=CNSMT(seed=seed))
+                        config=EngineConfig(),
+                        solver=CNSMT(seed=seed) if solver is None else solver(agent))
         engines[agent] = engine
 
         def tick(engine: Engine = engine) -> None:
