@@ -374,6 +374,6 @@ class Kernel:
         """Gradient of ``sum(root_adjoint * roots)`` with respect to the variables (after forward)."""
         V, D, G = self._buffers_for(root_adjoint.shape[1])
         G.fill(0.0)
-        np.add.at(G, self.root_rows, root_adjoint)
+        G[self.root_rows] = root_adjoint  # kernel roots are distinct
         self._backward(V, D, G)
         return G[: self.program.n_vars]

@@ -97,8 +97,8 @@ class _Group:
 class IntervalPropagator:
     """Interval propagation for sets of asserted atom roots of one :class:`Program`."""
 
-    def __init__(self, program: Program, roots: list[int] | None = None, max_rounds: int = 8,
-                 threshold: float = 1e-3) -> None:
+    def __init__(self, program: Program, roots: list[int] | None = None, max_rounds: int = 4,
+                 threshold: float = 1e-2) -> None:
         self.program = program
         self.roots = None if roots is None else tuple(sorted(set(roots)))
         self._root_set = set(self.roots or ())

@@ -27,7 +27,7 @@ class RpropConfig:
     eta_plus: float = 1.2
     eta_minus: float = 0.5
     initial_step: float = 0.05
-    min_step: float = 1e-10
+    min_step: float = 1e-14
     max_step: float = 0.5
     max_steps: int = 300
     patience: int = 40
@@ -72,6 +72,9 @@ class SearchResult:
     steps: int
 
 
+UTILITY_WEIGHT = 0.5  # weight of the utility's gradient at infeasible points of a utility ascent
+
+
 class _Steps:
     """Per-variable, per-seed Rprop step sizes and the update rule (iRprop-)."""
 
@@ -83,20 +86,22 @@ class _Steps:
         self.prev = np.zeros_like(X)
         self.free = free[:, None]
         self.lo, self.hi = lo[:, None], hi[:, None]
+        self.factors = np.array([1.0, config.eta_plus, config.eta_minus])
 
     def move(self, X: np.ndarray, grad: np.ndarray) -> None:
         """One ascent step of ``X`` (in place) along the signs of ``grad``."""
-        c = self.config
         # the sign of the gradient, 0 where it is 0 or NaN (a NaN gradient must not move a seed)
-        s = (grad > 0).astype(float)
-        s -= grad < 0
+        s = np.subtract(grad > 0, grad < 0, dtype=float)
         s *= self.free
         turn = s * self.prev
-        self.step = np.where(turn > 0, self.step * c.eta_plus, np.where(turn < 0, self.step * c.eta_minus, self.step))
-        np.clip(self.step, self.smin, self.smax, out=self.step)
-        s[turn < 0] = 0.0
+        # grow where the sign persists, shrink where it flipped (and then skip the move)
+        self.step *= self.factors[(turn > 0) + 2 * (turn < 0)]
+        np.minimum(self.step, self.smax, out=self.step)
+        np.maximum(self.step, self.smin, out=self.step)
+        s *= turn >= 0
         X += s * self.step
-        np.clip(X, self.lo, self.hi, out=X)
+        np.minimum(X, self.hi, out=X)
+        np.maximum(X, self.lo, out=X)
         self.prev = s
 
 
@@ -110,6 +115,7 @@ def rprop(objective: Objective, X: np.ndarray, lo: np.ndarray, hi: np.ndarray, f
     """
     steps = _Steps(X, lo, hi, free, config)
     best_fit, best_x, stall = -np.inf, X[:, 0].copy(), 0
+    seed_best = np.full(X.shape[1], -np.inf)
     n = 0
     with np.errstate(all="ignore"):
         while True:
@@ -121,10 +127,13 @@ def rprop(objective: Objective, X: np.ndarray, lo: np.ndarray, hi: np.ndarray, f
                 return SearchResult(X[:, k].copy(), X[:, k].copy(), 1.0, n)
             fitness = np.fmax(fitness, -np.inf)  # NaN (an undefined point) ranks last
             k = int(np.argmax(fitness))
-            if fitness[k] > best_fit + 1e-12 + 1e-9 * abs(best_fit if np.isfinite(best_fit) else 0.0):
-                best_fit, best_x, stall = float(fitness[k]), X[:, k].copy(), 0
-            else:
-                stall += 1
+            if fitness[k] > best_fit:
+                best_fit, best_x = float(fitness[k]), X[:, k].copy()
+            # stalled when no seed improves on its own best (the sum-based fitness of one seed
+            # may worsen on its way to a solution, so the overall best is the wrong yardstick)
+            improved = fitness > seed_best + 1e-12 + 1e-3 * np.abs(np.where(np.isfinite(seed_best), seed_best, 0.0))
+            seed_best = np.fmax(seed_best, fitness)
+            stall = 0 if improved.any() else stall + 1
             if n >= config.max_steps or stall >= config.patience or budget.exhausted():
                 return SearchResult(None, best_x, best_fit, n)
             steps.move(X, grad)
@@ -153,5 +162,8 @@ def ascend_utility(objective: Objective, X: np.ndarray, lo: np.ndarray, hi: np.n
                 break
             cgrad = cgrad.copy()  # the next backward pass reuses the kernel's buffer
             ugrad = block.gradient(np.zeros((len(block.literals), X.shape[1])), np.ones(X.shape[1]))
-            steps.move(X, np.where(feasible, ugrad, cgrad))
+            # outside, the constraints' gradient plus the damped utility's (6.5.5 adds the utility
+            # to the fitness): the signs then slide along the boundary towards the constrained
+            # optimum instead of bouncing straight back
+            steps.move(X, np.where(feasible, ugrad, cgrad + UTILITY_WEIGHT * ugrad))
     return best_x, best_u

@@ -32,6 +32,8 @@ class Lowered:
     hi: np.ndarray
     all_atoms: LiteralBlock  # every atom, positive, for valuations of the model
     atom_vars: list[np.ndarray]  # variable indices each atom depends on
+    # CNSMT's level-0 interval propagation: the narrowed box (None: empty) and decided atoms
+    level0: tuple[tuple[np.ndarray, np.ndarray] | None, list[tuple[int, bool]]] | None = None
 
     @property
     def n_vars(self) -> int:

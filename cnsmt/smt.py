@@ -73,12 +73,13 @@ class CNSMT:
         check_budgets(time_budget, work_budget)
         if work_budget is None and time_budget is None:
             work_budget = self.default_work_budget
+        budget = Budget(work_budget, time_budget)
         low = self._lowerings.get(problem, self.eq_tolerance)
         all_seeds = list(seeds)
         cached = self._solutions.get(problem.names) if self.cache else None
         if cached is not None:
             all_seeds.append(cached)
-        search = _Search(self, low, Budget(work_budget, time_budget), seed_matrix(problem.variables, all_seeds))
+        search = _Search(self, low, budget, seed_matrix(problem.variables, all_seeds))
         status, point, utility = search.run()
         assignment = None if point is None else dict(zip(problem.names, map(float, point)))
         if assignment is not None and self.cache:
@@ -181,6 +182,8 @@ class _Search:
                 return Status.UNSAT, None, None
         if not self._level0_intervals():
             return Status.UNSAT, None, None
+        if low.utility_root is not None and not self.seeds:
+            self._utility_start()
         while not self.budget.exhausted():
             confl = sat.propagate()
             if confl is not None:
@@ -195,8 +198,18 @@ class _Search:
                 clause = self._theory(lits)
                 if clause is not None:
                     confl = sat.add_conflict_clause(clause[0], clause[1])
-                    if confl is None:
-                        continue  # no decisions to blame: the theory retries with new seeds
+                    if confl is None:  # nothing decided: the level-0 facts themselves conflict
+                        if clause[1] == Taint.UNSAFE:
+                            # the level-0 facts may rest on unsafe conclusions: drop them (else
+                            # the local search simply retries with new seeds)
+                            if any(t == Taint.UNSAFE for t in sat.level0_taint):
+                                self.counts["unsafe_deletions"] += 1
+                                sat.delete_tainted(Taint.UNSAFE)
+                            continue
+                        outcome = self._level0_conflict(clause[1])
+                        if outcome is not None:
+                            return outcome
+                        continue
                     if not sat.resolve_conflict(confl):
                         outcome = self._level0_conflict(sat.conflict_taint(confl))
                         if outcome is not None:
@@ -209,6 +222,18 @@ class _Search:
                 continue
             self._decide()
         return self._give_up()
+
+    def _utility_start(self) -> None:
+        """With a utility and no seeds, start the model at a point of high utility ignoring the
+        constraints, so that model-guided decisions choose the propositional cells near it."""
+        lo, hi = self.box
+        X = np.concatenate([np.clip(self.x, lo, hi)[:, None], self._random(lo, hi, self.cfg.n_seeds - 1)], axis=1)
+        obj = Conjunction(self.low.table, [], self.low.utility_root, roots=())
+        bx, _ = ascend_utility(obj, X, lo, hi, np.ones(self.low.n_vars, dtype=bool), self.cfg.rprop,
+                               self.budget, max(1, self.cfg.utility_steps // 4))
+        if bx is not None:
+            self.x = bx
+            self._evaluate_model()
 
     def _give_up(self) -> tuple[Status, np.ndarray | None, float | None]:
         if self.best is not None:
@@ -235,12 +260,14 @@ class _Search:
             return True
         if self.sat.propagate() is not None:
             return False
-        lits = self._asserted()
-        box = self._propagate(lits, (self.low.lo, self.low.hi))
+        low = self.low
+        if low.level0 is None:  # a function of the problem alone: computed once per lowering
+            box = self._propagate(self._asserted(), (low.lo, low.hi))
+            low.level0 = (box, [] if box is None else self._decided_atoms(box))
+        box, decided = low.level0
         if box is None:
             return False
         self.box = box
-        decided = self._decided_atoms(box)
         for atom, truth in decided:
             if self.sat.val[2 * atom] == 0:
                 self.counts["ip_units"] += 1
@@ -298,6 +325,7 @@ class _Search:
         blame = [lit ^ 1 for lit in self._decisions()]
         box = self.box
         if self.ip is not None:
+            self.budget.spend()
             narrowed = self._propagate(lits, box)
             if narrowed is None:
                 self.counts["ip_conflicts"] += 1
@@ -425,6 +453,7 @@ class _Search:
         """The model satisfies the formula: check it exactly; optimise and block when there is a
         utility. Returns the final outcome, or None to continue the search."""
         low = self.low
+        self.budget.spend()  # every exact check is work: a loop of rejected points must end
         point = dict(zip(low.problem.names, map(float, self.x)))
         ok, utility = verified(low.problem, point, low.table.eq_tolerance)
         if not ok:  # rounding at a boundary: treat as a theory failure of this assignment

@@ -1,0 +1,29 @@
+import json
+
+from cnsmt.bench import main, parse_ns
+
+
+def test_bench_cli_prints_the_issue_json_keys(capsys):
+    assert main(["allocation-5", "--n", "2", "3", "--instances", "2", "--solver", "cnsmt", "--seed", "1",
+                 "--json", "--compare", "gsolver", "--quiet"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert set(report) == {"problem", "solver", "results"} and report["problem"] == "allocation-5"
+    assert [r["n"] for r in report["results"]] == [2, 3]
+    for r in report["results"]:
+        assert set(r) == {"n", "instances", "solved", "median_ms", "p95_ms", "false_solutions", "ratio_median"}
+        assert r["solved"] == 2 and r["false_solutions"] == 0 and r["ratio_median"] > 0
+
+
+def test_bench_sat_sine_uses_ratio_and_optimize_reports_utility(capsys):
+    assert main(["sat-sine", "--n", "1", "--instances", "1", "--json", "--quiet", "--timeout", "5"]) == 0
+    r = json.loads(capsys.readouterr().out)["results"][0]
+    assert r["ratio"] == 1.0 and r["ratio_median"] is None and r["solved"] == 1
+    assert main(["optimize", "--n", "2", "--instances", "1", "--json", "--quiet"]) == 0
+    r = json.loads(capsys.readouterr().out)["results"][0]
+    assert r["solved"] == 1 and 0 < r["utility_mean"] <= r["optimum_mean"] + 1e-6
+
+
+def test_bench_ranges_and_errors(capsys):
+    assert parse_ns(["2:4", "7"]) == [2.0, 3.0, 4.0, 7.0]
+    assert main(["sat-sine", "--n", "1", "--instances", "1", "--solver", "z3", "--quiet"]) == 2
+    assert "sin" in capsys.readouterr().err

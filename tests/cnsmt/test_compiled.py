@@ -1,0 +1,65 @@
+import numpy as np
+import pytest
+
+from cnsmt import Var, abs_, cos, exp, log, max_, min_, sin, sqrt, sum_, tan
+from cnsmt.compiled import Program
+from cnsmt.exact import value
+
+x, y, z = Var("x", 0.5, 2.0), Var("y", 0.5, 2.0), Var("z", 0.5, 2.0)
+TERMS = {
+    "poly": (x - y) ** 2 + 3 * x * y * z - z / 4,
+    "trig": sin(x * y) + cos(y - z) * tan(z / 3),
+    "div": (x - y) / (1 + exp(x)),
+    "root": sqrt(x * x + y * y + z),
+    "log": log(2 + cos(y)) * x ** 3.5,
+    "pow": x ** y + 2 ** z,
+    "minmax": max_(x, y) * 3 - min_(y, z, 1.2) + abs_(x - 1),
+    "shared": sum_(sin(x + k * y) * sin(x + k * y) for k in range(5)),
+}
+
+
+def _kernel(t):
+    p = Program([x, y, z])
+    return p.kernel([p.node_of(t)])
+
+
+@pytest.mark.parametrize("name", sorted(TERMS))
+def test_compiled_values_match_exact_evaluation_for_every_seed(name):
+    t = TERMS[name]
+    k = _kernel(t)
+    X = np.random.default_rng(1).uniform(0.5, 2.0, (3, 64))
+    got = k.forward(X)[k.root_rows[0]].copy()
+    want = [value(t, {"x": a, "y": b, "z": c}) for a, b, c in X.T]
+    np.testing.assert_allclose(got, want, rtol=1e-12)
+
+
+@pytest.mark.parametrize("name", sorted(TERMS))
+def test_reverse_mode_gradient_matches_finite_differences(name):
+    k = _kernel(TERMS[name])
+    X = np.random.default_rng(2).uniform(0.6, 1.9, (3, 16))
+    k.forward(X)
+    grad = k.backward(np.ones((1, 16))).copy()
+    h = 1e-6
+    for i in range(3):
+        Xp, Xm = X.copy(), X.copy()
+        Xp[i] += h
+        Xm[i] -= h
+        fp = k.forward(Xp)[k.root_rows[0]].copy()
+        fm = k.forward(Xm)[k.root_rows[0]].copy()
+        np.testing.assert_allclose(grad[i], (fp - fm) / (2 * h), rtol=1e-5, atol=1e-6)
+
+
+def test_kernel_is_generated_straight_line_code_grouped_by_operator():
+    # 40 sine nodes on one level become one np.sin call: grouping, not a walk over nodes
+    t = sum_(sin(x * k + y) for k in range(1, 41))
+    k = _kernel(t)
+    assert k.source.count("np.sin(") == 1
+    assert "for " not in k.source and "while " not in k.source
+
+
+def test_shared_subterms_are_computed_once():
+    s = sin(x * y)
+    p = Program([x, y, z])
+    a, b = p.node_of(s + 1), p.node_of(s * s)
+    kinds = [n.kind for n in p.nodes]
+    assert kinds.count("sin") == 1 and a != b

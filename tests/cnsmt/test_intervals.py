@@ -1,0 +1,63 @@
+import numpy as np
+import pytest
+
+from cnsmt import Var, abs_, cos, exp, log, max_, min_, sin, sqrt, tan
+from cnsmt.compiled import Program
+from cnsmt.intervals import IntervalPropagator
+
+x, y = Var("x", -50.0, 50.0), Var("y", -50.0, 50.0)
+OPS = {
+    "lin": 3 * x - 2 * y + 1, "mul": x * y, "div": x / y, "sqr": x ** 2, "cube": x ** 3, "pow-frac": abs_(x) ** 1.5,
+    "pow-neg": x ** -2, "sqrt": sqrt(x), "sin": sin(x), "cos": cos(x), "tan": tan(x), "exp": exp(x / 10),
+    "log": log(x), "abs": abs_(x), "min": min_(x, y), "max": max_(x, y),
+}
+
+
+@pytest.mark.parametrize("name", sorted(OPS))
+def test_forward_intervals_contain_every_sampled_value(name):
+    t = OPS[name]
+    p = Program([x, y])
+    root = p.node_of(t)
+    ip = IntervalPropagator(p)
+    k = p.kernel([root])
+    rng = np.random.default_rng(3)
+    for _ in range(200):
+        lo = rng.uniform(-8, 8, 2)
+        hi = lo + rng.choice([1e-3, 0.5, 3.0, 10.0], 2)
+        L, H = ip.ranges(lo, hi, [root])
+        X = lo[:, None] + (hi - lo)[:, None] * np.concatenate([rng.random((2, 62)), [[0, 1], [0, 1]]], axis=1)
+        with np.errstate(all="ignore"):
+            v = k.forward(X)[k.root_rows[0]]
+        v = v[np.isfinite(v)]
+        assert np.all(v >= L[root]) and np.all(v <= H[root]), (name, lo, hi, L[root], H[root])
+
+
+def test_sin_and_cos_use_periodicity():
+    p = Program([x, y])
+    s, c = p.node_of(sin(x)), p.node_of(cos(x))
+    ip = IntervalPropagator(p)
+    L, H = ip.ranges(np.array([0.1, 0.0]), np.array([1.0, 0.0]), [s, c])
+    assert L[s] == pytest.approx(np.sin(0.1)) and H[s] == pytest.approx(np.sin(1.0))  # monotone part
+    assert L[c] == pytest.approx(np.cos(1.0)) and H[c] == pytest.approx(np.cos(0.1))
+    L, H = ip.ranges(np.array([1.0, 0.0]), np.array([2.0, 0.0]), [s])
+    assert H[s] == 1.0 and L[s] == pytest.approx(np.sin(1.0))  # contains pi/2
+
+
+def test_propagation_narrows_the_box_as_in_the_dissertation_example():
+    # sqrt(x^2 + y^2) < 2 with x in [0, 18], y in [0, 12] gives x, y in [0, 2] (section 6.5.3)
+    a, b = Var("a", 0.0, 18.0), Var("b", 0.0, 12.0)
+    p = Program([a, b])
+    root = p.node_of(2 - sqrt(a ** 2 + b ** 2))  # the atom's d = rhs - lhs must be >= 0
+    box = IntervalPropagator(p).propagate(np.array([0.0, 0.0]), np.array([18.0, 12.0]), [root],
+                                          np.array([0.0]), np.array([np.inf]))
+    assert box is not None
+    np.testing.assert_allclose(box[1], [2.0, 2.0], rtol=1e-9)
+    assert np.all(box[0] == 0.0)
+
+
+def test_empty_interval_proves_infeasibility():
+    p = Program([x, y])
+    r1, r2 = p.node_of(1 - (x * x + y * y)), p.node_of(x - 2)  # x^2 + y^2 <= 1 and x >= 2
+    out = IntervalPropagator(p).propagate(np.array([-10.0, -10.0]), np.array([10.0, 10.0]), [r1, r2],
+                                          np.zeros(2), np.full(2, np.inf))
+    assert out is None

@@ -1,0 +1,150 @@
+import math
+import sys
+
+import numpy as np
+import pytest
+
+import cnsmt.smt
+from cnsmt import CNSMT, GSolver, And, Not, Or, Problem, RpropConfig, Solver, Status, Var, cos, sin, sqrt
+from cnsmt.exact import holds
+from cnsmt.instances import allocation, chain, sat_sine
+from cnsmt.seeds import rank_by_support
+
+x, y = Var("x", -10.0, 10.0), Var("y", -10.0, 10.0)
+SOLVERS = [CNSMT(seed=3), CNSMT(seed=3, interval_propagation=False), GSolver(seed=3)]
+
+
+def check_sat(problem, result):
+    assert result.status is Status.SAT
+    assert holds(problem.constraint, result.assignment, 1e-9)
+    assert all(v.lo <= result.assignment[v.name] <= v.hi for v in problem.variables)
+
+
+@pytest.mark.parametrize("solver", SOLVERS, ids=lambda s: f"{s.name}")
+def test_solvers_satisfy_nonlinear_disjunctive_problems(solver):
+    assert isinstance(solver, Solver)
+    problems = [
+        Problem(Or(sqrt(x * x + y * y) < 2, x > 8)),
+        Problem(And(x * y > 2, x + y < 3.5, x - y < 1, sin(x) > 0)),
+        Problem(And(Or(x < -5, x > 5), Or(y < -5, y > 5), cos(x + y) > 0.9)),
+        Problem(And(x == y * y, y > 1.5)),
+    ]
+    for p in problems:
+        check_sat(p, solver.solve(p, work_budget=20_000))
+
+
+def test_cnsmt_proves_unsat_by_interval_propagation_only():
+    p = Problem(And(x * x + y * y < 1, x > 2))
+    r = CNSMT(seed=0).solve(p, work_budget=1000)
+    assert r.status is Status.UNSAT and r.assignment is None
+    # without intervals the incomplete search cannot prove it: unknown, never a false unsat
+    r = CNSMT(seed=0, interval_propagation=False).solve(p, work_budget=1000)
+    assert r.status is Status.UNKNOWN
+    q = Problem(Or(And(x > 1, x < 0), And(y > 1, y < 0)))  # propositionally fine, theory-infeasible
+    assert CNSMT(seed=0).solve(q, work_budget=1000).status is Status.UNSAT
+
+
+def test_unsafe_theory_conflicts_never_become_a_false_unsat():
+    # satisfiable, but the crippled local search misses both tiny regions: its failures are
+    # learned as unsafe clauses, the propositional level runs out, and instead of answering
+    # UNSAT the solver deletes the unsafe conclusions and searches on until the budget ends
+    z = Var("z", 0.0, 1000.0)
+    p = Problem(Or((z - 500.3) ** 2 < 1e-8, (z - 200.7) ** 2 < 1e-8))
+    crippled = CNSMT(seed=0, interval_propagation=False, rprop=RpropConfig(max_steps=2, patience=1))
+    r = crippled.solve(p, work_budget=300)
+    assert r.status is Status.UNKNOWN
+    assert r.stats["theory_conflicts"] > 0 and r.stats["unsafe_deletions"] > 0
+
+
+def test_results_are_a_pure_function_of_problem_seeds_and_seed_with_a_work_budget():
+    p = allocation(5, 4, np.random.default_rng(2))
+    a = CNSMT(seed=5, cache=False).solve(p, work_budget=5000)
+    b = CNSMT(seed=5, cache=False).solve(p, work_budget=5000)
+    assert a.status is Status.SAT and a.assignment == b.assignment and a.stats == b.stats
+    c = CNSMT(seed=6, cache=False).solve(p, work_budget=5000)
+    check_sat(p, c)
+    g1, g2 = GSolver(seed=1, cache=False).solve(p, work_budget=5000), GSolver(seed=1, cache=False).solve(p, work_budget=5000)
+    assert g1.assignment == g2.assignment
+
+
+def test_benchmark_problems_are_solved_with_exact_solutions():
+    rng = np.random.default_rng(4)
+    for p in (allocation(5, 6, rng), allocation(4, 5, rng), allocation(3, 5, rng), chain(5, rng), sat_sine(2, rng)):
+        check_sat(p, CNSMT(seed=0).solve(p, work_budget=20_000))
+
+
+def test_seeds_and_cache_start_the_search_at_previous_solutions():
+    p = Problem(And((x - 3.3) ** 2 + (y + 1.2) ** 2 < 0.01))
+    shared = {"x": 3.31, "y": -1.19}
+    for s in (CNSMT(seed=0), GSolver(seed=0)):
+        r = s.solve(p, work_budget=1000, seeds=[shared])
+        assert r.assignment == shared  # the seed already satisfies: returned as is
+    solver = CNSMT(seed=0)
+    first = solver.solve(p, work_budget=5000)
+    again = solver.solve(p, work_budget=5000)
+    assert again.assignment == first.assignment and again.stats["ls_steps"] == 0
+
+
+def test_most_supported_shared_seed_comes_first():
+    vs = [np.array([1.0, 1.0]), np.array([5.0, 5.0]), np.array([5.01, 5.0]), np.array([4.99, 5.0])]
+    ranked = rank_by_support(vs, np.array([10.0, 10.0]))
+    np.testing.assert_allclose(ranked[0], [5.0, 5.0])
+    assert len(ranked) == 2
+
+
+def test_agents_with_different_seeds_agree_when_seeded_with_a_shared_solution():
+    p = allocation(5, 3, np.random.default_rng(9))
+    proposal = CNSMT(seed=1).solve(p, work_budget=20_000).assignment
+    others = [CNSMT(seed=k, cache=False).solve(p, work_budget=20_000, seeds=[proposal]).assignment for k in (2, 3)]
+    assert others == [proposal, proposal]
+
+
+def test_bad_seeds_and_budgets_are_rejected_clearly():
+    p = Problem(x < 1)
+    with pytest.raises(ValueError, match="seed 0: value of 'x' is not finite"):
+        CNSMT().solve(p, seeds=[{"x": math.nan}])
+    with pytest.raises(ValueError, match="work_budget"):
+        CNSMT().solve(p, work_budget=0)
+    with pytest.raises(ValueError, match="time_budget"):
+        GSolver().solve(p, time_budget=-1)
+
+
+def test_optimisation_keeps_the_best_utility_over_propositional_solutions():
+    # maximise x + y on two disjoint discs: the better disc is found and its optimum approached
+    p = Problem(Or((x - 2) ** 2 + (y - 2) ** 2 < 1, (x + 5) ** 2 + (y + 5) ** 2 < 1), utility=x + y)
+    r = CNSMT(seed=0).solve(p, work_budget=3000)
+    check_sat(p, r)
+    assert 4 + math.sqrt(2) - 0.3 < r.utility <= 4 + math.sqrt(2)  # the better disc, near its optimum
+    assert r.stats["solutions"] >= 1
+
+
+def test_a_solution_failing_the_exact_check_is_never_returned(monkeypatch):
+    monkeypatch.setattr(cnsmt.smt, "verified", lambda problem, point, tol: (False, None))
+    r = CNSMT(seed=0).solve(Problem(And(x > 0.3, Not(y > 2))), work_budget=300)
+    assert r.status is Status.UNKNOWN and r.assignment is None
+
+
+def test_constant_problems():
+    assert CNSMT().solve(Problem(True, variables=[x]), work_budget=10).status is Status.SAT
+    assert CNSMT().solve(Problem(False, variables=[x]), work_budget=10).status is Status.UNSAT
+    assert GSolver().solve(Problem(False, variables=[x]), work_budget=10).status is Status.UNSAT
+
+
+def test_z3_solver_reports_a_clear_error_without_z3(monkeypatch):
+    import cnsmt.z3solver as zs
+
+    monkeypatch.setitem(sys.modules, "z3", None)
+    with pytest.raises(ImportError, match="pip install"):
+        zs.Z3Solver()
+
+
+def test_z3_solver_behind_the_interface():
+    pytest.importorskip("z3")  # optional extra; the adapter is not a core component
+    from cnsmt import UnsupportedByZ3, Z3Solver
+
+    p = Problem(And(x * y > 2, x + y < 3.5, Or(x < 0, sqrt(x) > 0.5)))
+    r = Z3Solver().solve(p, time_budget=5)
+    check_sat(p, r)
+    assert Z3Solver().solve(Problem(And(x * x + y * y < 1, x > 2)), time_budget=5).status is Status.UNSAT
+    with pytest.raises(UnsupportedByZ3, match="sin"):
+        Z3Solver().solve(Problem(sin(x) > 0))
