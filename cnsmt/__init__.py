@@ -11,10 +11,9 @@ Write constraints over real variables with domains, as in z3py::
 See docs/cnsmt.md for the guide, and the dissertation's chapter 6 for the method.
 """
 
-from .gsolver import GSolver
-from .localsearch import RpropConfig
-from .problem import Problem, Result, Solver, Status
-from .smt import CNSMT
+from importlib import import_module
+from typing import TYPE_CHECKING
+
 from .terms import (
     And,
     Atom,
@@ -37,13 +36,26 @@ from .terms import (
     tan,
 )
 
+# solvers load on first use, so that ``python -m cnsmt.sat`` does not import its own module twice
+_LAZY = {
+    "CNSMT": "smt", "GSolver": "gsolver", "Z3Solver": "z3solver", "UnsupportedByZ3": "z3solver",
+    "Problem": "problem", "Result": "problem", "Solver": "problem", "Status": "problem",
+    "RpropConfig": "localsearch",
+}
+
+if TYPE_CHECKING:
+    from .gsolver import GSolver
+    from .localsearch import RpropConfig
+    from .problem import Problem, Result, Solver, Status
+    from .smt import CNSMT
+    from .z3solver import UnsupportedByZ3, Z3Solver
+
 
 def __getattr__(name: str):
-    if name in ("Z3Solver", "UnsupportedByZ3"):
-        from . import z3solver
-
-        return getattr(z3solver, name)
-    raise AttributeError(f"module 'cnsmt' has no attribute {name!r}")
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module 'cnsmt' has no attribute {name!r}")
+    return getattr(import_module(f".{module}", __name__), name)
 
 
 __all__ = [
