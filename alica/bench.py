@@ -4,7 +4,8 @@ Plays the worked example (:mod:`alica.examples.freekick`) with each requested nu
 every agent an ALICA engine with a PROViDE node on the simulated medium, ticked at 10 Hz in
 virtual time, and reports how fast the engines tick: ticks per second of wall time spent inside
 ``Engine.tick`` (with and without the solver calls that queries make from behaviours), the mean
-tick, the real-time factor of the whole simulation (medium and PROViDE included), the traffic,
+tick, the ticks per second once the set piece is over (the plain engine: team observer, rules
+and messages, no queries), the real-time factor of the whole simulation (medium and PROViDE included), the traffic,
 and whether the run ended as it must (one coherent assignment, negotiated positions satisfying
 6.1-6.4, the pass taken together). Several ``--agents`` values in one command give a scaling
 comparison measured under the same machine load.
@@ -67,6 +68,7 @@ def measure(agents: int, loss: float, seed: int, duration: float) -> dict[str, A
         "solver_calls": sum(s.calls for s in solvers),
         "solver_s": round(solver_s, 4),
         "ticks_per_s_without_solver": round(out.ticks / max(out.engine_time_s - solver_s, 1e-9), 1),
+        "steady_ticks_per_s": None if out.steady_tick_s is None else round(1.0 / out.steady_tick_s, 1),
         "wall_s": round(wall, 3),
         "real_time_factor": round(duration / wall, 2),
         "messages": out.messages, "bytes": out.bytes,
@@ -100,9 +102,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         if not args.json:
             r = rows[-1]
             print(f"{n:3d} agents: {r['ticks_per_s']:8.1f} ticks/s ({r['mean_tick_us']:.0f} us/tick), "
-                  f"{r['ticks_per_s_without_solver']:8.1f} ticks/s without {r['solver_calls']} solver calls, "
-                  f"real-time factor {r['real_time_factor']}, coherent={r['coherent']}, "
-                  f"violations={r['violations']}, passed={r['passed']}", file=sys.stdout)
+                  f"{r['ticks_per_s_without_solver']:8.1f} without {r['solver_calls']} solver calls, "
+                  f"{r['steady_ticks_per_s']} once play resumed; real-time factor "
+                  f"{r['real_time_factor']}; coherent={r['coherent']} violations={r['violations']} "
+                  f"passed={r['passed']}")
     if args.json:
         print(json.dumps({"benchmark": "alica-engine", "runs": rows}, indent=2))
     return 0

@@ -192,9 +192,13 @@ class Engine:
         for received in self.port.poll(now):
             if received.sender != self.agent_id:
                 self._handlers[received.kind](received, now)
+        before = self.team.team
         team_changed = self.team.update(now)
         if team_changed:
             self._sense_needed = True
+            for agent in set(before) - set(self.team.team):
+                self.sync.forget(agent)
+                self.varsync.forget(agent)
         if self.root is None or (team_changed and self.root.entry_point is None):
             self.reset_root(now)    # initialisation, or a retry once the team may allow one
         if self._sense_needed:
@@ -824,6 +828,14 @@ class Engine:
         return provide_query(self, ctx, name, variables, negotiation or Negotiation(),
                              solver=solver, time_budget=time_budget, work_budget=work_budget,
                              recheck=recheck)
+
+    def forget(self, agent: int, now: float) -> None:
+        """The application saw ``agent`` leave (it announced it, or left the area): drop it from
+        the team at the next tick instead of waiting for its timeout or its tasks' validity."""
+        self.team.forget(agent)
+        self.sync.forget(agent)
+        self.varsync.forget(agent)
+        self._sense_needed = True
 
     def states(self) -> dict[str, str]:
         """Context to state name of every running plan (for inspection and tests)."""

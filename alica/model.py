@@ -230,13 +230,6 @@ class Plan:
     def has_entry_point(self, name: str) -> bool:
         return name in self._entry_point
 
-    def entry_point_of_state(self, state: str) -> EntryPoint | None:
-        """The entry point whose state machine contains ``state`` (reachable from its state)."""
-        for ep in self.entry_points:
-            if state in self.reachable(ep.state):
-                return ep
-        return None
-
     def reachable(self, start: str) -> frozenset[str]:
         """States reachable from ``start`` by transitions, ``start`` included."""
         seen = {start}

@@ -118,3 +118,48 @@ class ProvidePort:
     def decided(self, key: str, now: float) -> Any:
         value = self.node.decide(key, now)
         return None if value is EMPTY else value
+
+
+AUCTION_METHODS = Negotiation(Distribution.MONOTONIC_UPDATES, Acceptance.COLLECTION,
+                              Decision.OWN_PROPOSAL)
+"""Bids are each agent's own row of the auction matrix: replicated reliably, never adopted."""
+
+
+class AuctionBoard:
+    """The auction matrix ``E`` of section 9.6, replicated through one PROViDE variable.
+
+    Each agent proposes its own row (task name to its estimated utility); :meth:`matrix` is the
+    rows of every agent with a valid proposal. The board is callable with a context, so it can be
+    given directly as the ``bids`` of :class:`alica.utility.AuctionSummand`. Malformed rows are
+    ignored and counted in :attr:`dropped`.
+    """
+
+    def __init__(self, node: Node, name: str, methods: Negotiation = AUCTION_METHODS) -> None:
+        self.node = node
+        self.name = name
+        self.dropped = 0
+        self._malformed: set[tuple[int, int]] = set()
+        node.declare(name, methods.distribution, methods.acceptance, methods.decision)
+
+    def bid(self, bids: Mapping[str, float], now: float) -> None:
+        """Make ``bids`` this agent's row of ``E``."""
+        self.node.propose(self.name, {str(t): float(v) for t, v in sorted(bids.items())}, now)
+
+    def matrix(self, now: float) -> dict[int, dict[str, float]]:
+        out: dict[int, dict[str, float]] = {}
+        for agent, proposal in sorted(self.node.proposals(self.name, now).items()):
+            row = proposal.value
+            if row is EMPTY:
+                continue
+            if not isinstance(row, Mapping) or not all(
+                    isinstance(t, str) and isinstance(v, (int, float)) and not isinstance(v, bool)
+                    for t, v in row.items()):
+                if (agent, proposal.lamport) not in self._malformed:
+                    self._malformed.add((agent, proposal.lamport))
+                    self.dropped += 1
+                continue
+            out[agent] = {t: float(v) for t, v in row.items()}
+        return out
+
+    def __call__(self, ctx: Any) -> dict[int, dict[str, float]]:
+        return self.matrix(ctx.now)

@@ -41,6 +41,7 @@ class _Member:
     tree: PlanTree | None = None
     by_context: dict[str, PlanTreeEntry] | None = None
     persist_until: float = -math.inf
+    forgotten_seq: int = -1
 
 
 class TeamObserver:
@@ -61,6 +62,8 @@ class TeamObserver:
         m = self._members.setdefault(sender, _Member())
         if m.tree is not None and tree.seq <= m.tree.seq and now - m.last_heard <= self.timeout:
             return None
+        if m.tree is None and tree.seq <= m.forgotten_seq:
+            return None         # a late copy from before the application said it left
         changed = m.tree is None or m.tree.revision != tree.revision
         m.tree = tree
         m.last_heard = now
@@ -74,8 +77,15 @@ class TeamObserver:
         self._members.setdefault(sender, _Member()).role = role
 
     def forget(self, agent: int) -> None:
-        """The application saw ``agent`` leave (for example it announced it): drop it now."""
-        self._members.pop(agent, None)
+        """The application saw ``agent`` leave (for example it announced it): drop its plans now
+        (its role is kept, should it come back)."""
+        m = self._members.get(agent)
+        if m is not None:
+            if m.tree is not None:
+                m.forgotten_seq = m.tree.seq
+            m.tree = None
+            m.by_context = None
+            m.persist_until = -math.inf
 
     # -- maintenance ---------------------------------------------------------------------------
     def update(self, now: float) -> bool:
@@ -122,7 +132,3 @@ class TeamObserver:
         if m is None or m.by_context is None:
             return None
         return m.by_context.get(context)
-
-    def last_seq(self, agent: int) -> int:
-        m = self._members.get(agent)
-        return -1 if m is None or m.tree is None else m.tree.seq

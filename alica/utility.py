@@ -212,7 +212,7 @@ class AuctionSummand:
     """The auction-based task allocation summand of equation 9.1.
 
     ``bids(ctx)`` returns the current matrix ``E`` (typically the agents' bids replicated through a
-    PROViDE variable, see :class:`alica.provide_port.AuctionBoard`). The summand is ``-1`` if an
+    PROViDE variable: :class:`alica.provide_port.AuctionBoard`). The summand is ``-1`` if an
     assigned agent bid ``<= 0`` on its task, ``0`` while an assigned agent has not bid on its task,
     and otherwise the mean bid of the assigned agents.
     """

@@ -248,6 +248,7 @@ class FreeKickOutcome:
     final: dict[int, str]                      # per agent, its state of the master plan at the end
     violations: list[str]                      # problems of the decided positions (6.1-6.4)
     engine_time_s: float                       # wall time spent inside Engine.tick
+    steady_tick_s: float | None                # mean tick once every agent resumed play
     ticks: int
     messages: int
     bytes: int
@@ -313,6 +314,8 @@ def run_freekick(n_agents: int = 5, *, loss: float = 0.2, seed: int = 1, duratio
     decided_at: dict[int, float] = {}
     passed_at: dict[int, float] = {}
     spent = [0.0]
+    resumed: list[float] = []                  # wall time of ticks after the whole team resumed
+    done: set[int] = set()
     for agent in range(1, n_agents + 1):
         node = Node(agent, NodeConfig(heartbeat_period=0.2, seed=seed))
         net.add(node)
@@ -325,7 +328,12 @@ def run_freekick(n_agents: int = 5, *, loss: float = 0.2, seed: int = 1, duratio
             start = time.perf_counter()
             now = net.local_time(engine.agent_id)
             engine.tick(now)
-            spent[0] += time.perf_counter() - start
+            took = time.perf_counter() - start
+            spent[0] += took
+            if len(done) == n_agents:
+                resumed.append(took)
+            if engine.states().get("Game") == "Resume":
+                done.add(engine.agent_id)
             a = engine.agent_id
             running = engine.node("Game/Set piece/FreeKick")
             if running is not None and running.state is not None:
@@ -347,5 +355,6 @@ def run_freekick(n_agents: int = 5, *, loss: float = 0.2, seed: int = 1, duratio
     counters = net.counters.values()
     final = {a: e.states().get("Game", "") for a, e in engines.items()}
     return FreeKickOutcome(tasks, dict(pitch.negotiated), decided_at, passed_at, pitch.kicked, final,
-                           violations, spent[0], sum(e.stats.ticks for e in engines.values()),
+                           violations, spent[0], sum(resumed) / len(resumed) if resumed else None,
+                           sum(e.stats.ticks for e in engines.values()),
                            sum(c.messages for c in counters), sum(c.bytes for c in counters))

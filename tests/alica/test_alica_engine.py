@@ -198,3 +198,51 @@ def test_unknown_role_and_bad_arguments() -> None:
         Engine(program, "one", "Striker", hub.port(1))  # type: ignore[arg-type]
     with pytest.raises(ValueError, match="plan_tree_period"):
         EngineConfig(plan_tree_period=0.0)
+
+
+def test_forgetting_an_agent_reallocates_at_once() -> None:
+    program, _ = soccer_program(validity=30.0)          # it would persist for 30 s otherwise
+    hub = MemoryHub()
+    engines = [Engine(program, i, "Striker" if i == 2 else "Defender", hub.port(i), world=World())
+               for i in (1, 2, 3)]
+    run(engines, hub, 0.0, 1.0)
+    others = [engines[0], engines[2]]
+    run(others, hub, 1.05, 1.05)          # what agent 2 sent last has arrived
+    for e in others:
+        e.forget(2, 1.05)
+    run(others, hub, 1.1, 1.3)
+    for e in others:
+        assert 2 not in e.team.team and 2 not in play(e)
+        assert sorted(play(e).values()) == ["attack", "defend"]
+
+
+def _helpers_program() -> Program:
+    t, top = Task("t"), Task("top")
+    waited = Condition(lambda ctx: ctx.time_in_state() >= 0.3)
+    broke = Condition(lambda ctx: ctx.any_child_failed())
+    both = Condition(lambda ctx: ctx.all_children_succeeded())
+    inner = Plan("Inner", (State("Wait"), State("Work", (Behaviour("One", Scripted), Behaviour("Two", Scripted))),
+                           State("Broken"), State("Done", kind=StateKind.SUCCESS)),
+                 (EntryPoint("t", t, "Wait", 1, None),),
+                 transitions=(Transition("Wait", "Work", waited), Transition("Work", "Broken", broke),
+                              Transition("Work", "Done", both)))
+    outer = Plan("Outer", (State("Run", (inner,)),), (EntryPoint("top", top, "Run", 1, None),))
+    return Program(outer, (Role("R"),))
+
+
+@pytest.mark.parametrize("outcomes, end", [
+    ({"One": [Status.SUCCESS], "Two": [Status.RUNNING, Status.SUCCESS]}, "Done"),
+    ({"One": [Status.SUCCESS], "Two": [Status.FAILURE]}, "Broken"),
+])
+def test_condition_helpers_see_time_in_state_and_children(outcomes, end: str) -> None:
+    world = World(outcomes={k: list(v) for k, v in outcomes.items()})
+    hub = MemoryHub()
+    engine = Engine(_helpers_program(), 1, "R", hub.port(1), world=world)
+    for k in range(3):
+        engine.tick(k / 10)
+        assert engine.states()["Outer/Run/Inner"] == "Wait"
+    engine.tick(0.3)
+    assert engine.states()["Outer/Run/Inner"] == "Work"
+    for k in range(4, 8):
+        engine.tick(k / 10)
+    assert engine.states()["Outer/Run/Inner"] == end
