@@ -107,8 +107,9 @@ class IntervalPropagator:
         self._plans: dict[tuple[int, ...], list[_Group]] = {}
 
     def _all_roots(self, roots: list[int]) -> tuple[int, ...]:
-        """The plan key: the registered root set if it covers ``roots`` (one plan per problem)."""
-        if self.roots is not None and set(roots) <= self._root_set:
+        """The plan key: the registered root set when ``roots`` are many of them (one plan per
+        problem instead of one per query), else the roots' own smaller cone."""
+        if self.roots is not None and 3 * len(roots) > len(self.roots) and set(roots) <= self._root_set:
             return self.roots
         return tuple(sorted(set(roots)))
 

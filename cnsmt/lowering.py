@@ -8,7 +8,7 @@ keep a small cache of lowered problems keyed by identity (:class:`LoweringCache`
 from __future__ import annotations
 
 from collections import OrderedDict
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -34,6 +34,8 @@ class Lowered:
     atom_vars: list[np.ndarray]  # variable indices each atom depends on
     # CNSMT's level-0 interval propagation: the narrowed box (None: empty) and decided atoms
     level0: tuple[tuple[np.ndarray, np.ndarray] | None, list[tuple[int, bool]]] | None = None
+    # per set of moving variables: kernel roots (None: the full kernel) and the atoms touched
+    touching: dict[bytes, tuple[tuple[int, ...] | None, frozenset[int]]] = field(default_factory=dict)
 
     @property
     def n_vars(self) -> int:

@@ -103,7 +103,6 @@ class _Search:
         self.x = self.seeds[0].copy() if self.seeds else self._random(low.lo, low.hi, 1)[:, 0]
         self.box = (low.lo.copy(), low.hi.copy())
         self.objectives: dict[tuple, Conjunction] = {}
-        self.touching_cache: dict[bytes, tuple[tuple[int, ...], frozenset[int]]] = {}
         self.best: tuple[float, np.ndarray] | None = None
         self.counts = dict(ls_calls=0, ls_steps=0, theory_conflicts=0, ip_conflicts=0, ip_units=0,
                            unsafe_deletions=0, solutions=0, clause_searches=0)
@@ -162,14 +161,19 @@ class _Search:
             self.objectives[key] = obj
         return obj
 
-    def _touching(self, free: np.ndarray) -> tuple[tuple[int, ...], frozenset[int]]:
-        """Root nodes and numbers of the atoms depending on some ``free`` variable."""
+    def _touching(self, free: np.ndarray) -> tuple[tuple[int, ...] | None, frozenset[int]]:
+        """The kernel roots for moving the ``free`` variables (None: the full kernel) and the
+        numbers of the atoms depending on some of them."""
         key = free.tobytes()
-        hit = self.touching_cache.get(key)
+        hit = self.low.touching.get(key)
         if hit is None:
             atoms = frozenset(i for i, vs in enumerate(self.low.atom_vars) if free[vs].any())
-            hit = (tuple(sorted({self.low.table.root[i] for i in atoms})), atoms)
-            self.touching_cache[key] = hit
+            if 3 * len(atoms) > len(self.low.table.atoms):
+                roots = None  # most atoms: the problem's full kernel beats compiling another
+            else:
+                roots = tuple(sorted({self.low.table.root[i] for i in atoms}))
+            hit = (roots, atoms)
+            self.low.touching[key] = hit
         return hit
 
     # the loop -------------------------------------------------------------------------------
@@ -433,12 +437,14 @@ class _Search:
         asserted = [lit for lit in self._asserted() if lit.atom in touching]
         obj = ConjunctionWithClause(low.table, asserted, [Literal(lit >> 1, not (lit & 1)) for lit in cand], roots)
         lo, hi = self.box
-        S = self.cfg.clause_seeds
-        X = np.repeat(np.clip(self.x, lo, hi)[:, None], S, axis=1)
-        X[free, 1:] = self._random(lo, hi, S - 1)[free]
         self.counts["clause_searches"] += 1
-        res = rprop(obj, X, lo, hi, free, self.cfg.rprop, self.budget)
-        self.counts["ls_steps"] += res.steps
+        for S in (self.cfg.clause_seeds, 4 * self.cfg.clause_seeds):  # a second, wider try
+            X = np.repeat(np.clip(self.x, lo, hi)[:, None], S, axis=1)
+            X[free, 1:] = self._random(lo, hi, S - 1)[free]
+            res = rprop(obj, X, lo, hi, free, self.cfg.rprop, self.budget)
+            self.counts["ls_steps"] += res.steps
+            if res.solution is not None or self.budget.exhausted():
+                break
         if res.solution is None:
             return None
         self.x = res.solution
