@@ -37,7 +37,7 @@ from alica import (BasicBehaviour, Behaviour, Condition, Engine, EngineConfig, E
                    Utility, Variable, WeightedSummand)
 from alica.context import ConstraintContext, Context
 from alica.provide_port import ProvidePort
-from alica.queries import Negotiation
+from alica.queries import Negotiation, QueryResult
 from alica.utility import AgentSummand
 
 HALF_LENGTH = 9.0            # a RoboCup middle-size field, 18 m x 12 m
@@ -47,6 +47,7 @@ MAX_DISTANCE = math.hypot(2 * HALF_LENGTH, 2 * HALF_WIDTH)     # maxDistance of 
 SIGHT_HALF_WIDTH = 0.3       # half width of the corridor LineOfSight(opp, ball)
 ARRIVED = 0.15               # a robot is in place within this distance of its target
 SPEED = 2.0                  # m/s
+POSITIONING_RATE = 10.0      # runs per second of the positioning behaviours
 NEGOTIATION = Negotiation()  # monotonic accepts, happened-after, unanimous agreement
 POSITIONS = ("receiver", "block")
 WORK_BUDGET = 600            # CNSMT work units per query: deterministic, about 0.2-0.3 s here
@@ -138,36 +139,38 @@ def positioning(cctx: ConstraintContext) -> tuple[Any, Any]:
     return And(*terms), utility
 
 
-def _negotiated(ctx: Context) -> Any:
-    return ctx.provide_query("positions", POSITIONS, NEGOTIATION, work_budget=WORK_BUDGET)
+class _Positioning(BasicBehaviour):
+    """Moves the robot towards a target derived from the negotiated positions (a PROViDE query
+    over the plan's variables, 9.4); holds still until they are decided."""
+
+    def run(self, ctx: Context) -> Status:
+        result = ctx.provide_query("positions", POSITIONS, NEGOTIATION, work_budget=WORK_BUDGET)
+        if result is not None:
+            ctx.world.negotiated[ctx.agent_id] = dict(result.values)
+            ctx.world.move(ctx.agent_id, self.target(ctx, result), 1.0 / POSITIONING_RATE)
+        return Status.RUNNING
+
+    def target(self, ctx: Context, result: QueryResult) -> tuple[float, float]:
+        raise NotImplementedError
 
 
 @library.behaviour
-class MoveTo(BasicBehaviour):
-    """Moves the robot to its negotiated position (receiver or blocker), holding until decided."""
+class MoveTo(_Positioning):
+    """To the receiver's or this blocker's negotiated position."""
 
-    def run(self, ctx: Context) -> Status:
-        result = _negotiated(ctx)
-        if result is not None:
-            ctx.world.negotiated[ctx.agent_id] = dict(result.values)
-            name = "receiver" if ctx.entry_point == "receiver" else "block"
-            ctx.world.move(ctx.agent_id, result.value(name), 0.1)
-        return Status.RUNNING
+    def target(self, ctx: Context, result: QueryResult) -> tuple[float, float]:
+        return result.value("receiver" if ctx.entry_point == "receiver" else "block")
 
 
 @library.behaviour
-class AlignTo(BasicBehaviour):
-    """Moves the executor behind the ball, facing the negotiated pass destination."""
+class AlignTo(_Positioning):
+    """Behind the ball, facing the negotiated pass destination."""
 
-    def run(self, ctx: Context) -> Status:
-        result = _negotiated(ctx)
-        if result is not None:
-            ctx.world.negotiated[ctx.agent_id] = dict(result.values)
-            bx, by = ctx.world.ball
-            rx, ry = result.value("receiver")
-            d = math.hypot(rx - bx, ry - by)
-            ctx.world.move(ctx.agent_id, (bx - 0.5 * (rx - bx) / d, by - 0.5 * (ry - by) / d), 0.1)
-        return Status.RUNNING
+    def target(self, ctx: Context, result: QueryResult) -> tuple[float, float]:
+        bx, by = ctx.world.ball
+        rx, ry = result.value("receiver")
+        d = math.hypot(rx - bx, ry - by)
+        return bx - 0.5 * (rx - bx) / d, by - 0.5 * (ry - by) / d
 
 
 @library.behaviour
@@ -200,8 +203,8 @@ def free_kick_program() -> Program:
     """The program: the master plan ``Game`` with the plan ``FreeKick`` of figure 6.1 b."""
     executor, receiver, block, cover, team = (Task(n) for n in ("executor", "receiver", "block",
                                                                 "cover", "team"))
-    move, align, kick, stay = (Behaviour("MoveTo", MoveTo, frequency=10.0),
-                               Behaviour("AlignTo", AlignTo, frequency=10.0),
+    move, align, kick, stay = (Behaviour("MoveTo", MoveTo, frequency=POSITIONING_RATE),
+                               Behaviour("AlignTo", AlignTo, frequency=POSITIONING_RATE),
                                Behaviour("Kick", Kick), Behaviour("Stay", Stay, frequency=1.0))
     kick_done = Condition(kicked)
     freekick = Plan(

@@ -75,8 +75,9 @@ def soccer_program(validity: float | None = None, summands=()) -> tuple[Program,
     return Program(match, roles), lib
 
 
-def lift_program(lib: Library | None = None) -> Program:
-    """Two lifters (tasks left and right) wait, then lift a stretcher together (figure 3.2)."""
+def lift_program(lib: Library | None = None, right: int = 1) -> Program:
+    """Lifters (one on the left, ``right`` on the right) wait, then lift a stretcher together
+    (figure 3.2)."""
     lib = lib or Library()
 
     @lib.check
@@ -85,12 +86,13 @@ def lift_program(lib: Library | None = None) -> Program:
 
     lib.behaviour(Scripted)
 
-    left, right, team = Task("left"), Task("right"), Task("team")
+    left, right_task, team = Task("left"), Task("right"), Task("team")
     wait = Behaviour("Wait", Scripted)
     lift = Plan(
         "Lift",
         states=(State("WaitL", (wait,)), State("LiftL"), State("WaitR", (wait,)), State("LiftR")),
-        entry_points=(EntryPoint("left", left, "WaitL", 1, 1), EntryPoint("right", right, "WaitR", 1, 1)),
+        entry_points=(EntryPoint("left", left, "WaitL", 1, 1),
+                      EntryPoint("right", right_task, "WaitR", right, right)),
         transitions=(Transition("WaitL", "LiftL", Condition(ready), "liftL"),
                      Transition("WaitR", "LiftR", Condition(ready), "liftR")),
         synchronisations=(Synchronisation("lift", ("liftL", "liftR")),))

@@ -97,27 +97,6 @@ def test_messages_say_talk_ready_and_retraction() -> None:
     assert m2.talks() == ()
 
 
-def three_lifter_program(lib: Library) -> Program:
-    """Left (1 agent) and right (2 agents) lift together."""
-
-    @lib.check
-    def ready(ctx) -> bool:
-        return ctx.world.flag(f"ready{ctx.agent_id}")
-
-    left, right, team = Task("left"), Task("right"), Task("team")
-    wait = Behaviour("Wait", Scripted)
-    lift = Plan(
-        "Lift",
-        states=(State("WaitL", (wait,)), State("LiftL"), State("WaitR", (wait,)), State("LiftR")),
-        entry_points=(EntryPoint("left", left, "WaitL", 1, 1), EntryPoint("right", right, "WaitR", 2, 2)),
-        transitions=(Transition("WaitL", "LiftL", Condition(ready), "liftL"),
-                     Transition("WaitR", "LiftR", Condition(ready), "liftR")),
-        synchronisations=(Synchronisation("lift", ("liftL", "liftR")),))
-    master = Plan("Rescue", states=(State("Carry", (lift,)),),
-                  entry_points=(EntryPoint("team", team, "Carry", 1, None),))
-    return Program(master, (Role("Lifter"),))
-
-
 def lifted(engine: Engine) -> bool:
     return engine.states().get("Rescue/Carry/Lift", "").startswith("Lift")
 
@@ -126,7 +105,7 @@ def lift_run(agents: int, loss: float, seed: int) -> tuple[list[float | None], i
     """Lifters whose conditions flicker for 5 s, then settle to true; returns each agent's lift
     time (``None`` if it never lifted) and the number of abandoned commitments."""
     rng = random.Random(seed * 97 + agents)
-    program = lift_program() if agents == 2 else three_lifter_program(Library())
+    program = lift_program(Library(), right=agents - 1)
     hub = MemoryHub(seed=seed, loss=loss)
     world = World()
     engines = [Engine(program, i, "Lifter", hub.port(i), world=world) for i in range(1, agents + 1)]
