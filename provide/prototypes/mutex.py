@@ -1,0 +1,327 @@
+"""The PROViDE mutex variable (12.2, 8.9): mutual exclusion negotiated over a lossy network.
+
+Every agent's proposal for the variable is its view of the lock, a list ``[generation, holder,
+requested, granted]``: ``holder`` is an agent id or ``-1`` (free), ``requested`` the synchronised
+time of the holder's original request, ``granted`` 1 once the holder has been granted the lock,
+``generation`` counts releases. A request proposes the agent's own claim; the acceptance method
+(:data:`MUTEX_ORDER`) is one strict ordering that every agent applies alike:
+
+1. a higher generation wins: a release (``[g + 1, -1, 0, 0]``) outranks the claim it ends;
+2. within a generation a granted claim outranks every other claim, and a claim outranks "free";
+3. among claims of the same kind the earlier request wins (first come, first served), then the
+   lower holder id.
+
+So simultaneous requests are negotiated (7.4) and the oldest wins. The moment a holder learns it
+is granted it marks its claim granted and re-distributes it; from then on no later request can
+outrank it, however early its requester's clock: the holder is never overwritten unless its
+proposal is free or invalid (12.2). An agent only claims when its view of the lock (the favourite
+of the valid proposals) is free or empty, never over another agent's claim.
+
+Every proposal carries a validity (the lease): when a holder vanishes, its claim and every copy of
+it expire at the same synchronised time, and the waiting agents claim again.
+
+Variants (12.2):
+
+- ``STRICT``: monotonic accepts, unanimous agreement. An agent holds the lock from the moment
+  every agent known to its store supports its claim until it releases, its lease ends (minus a
+  ``guard`` for clock offsets), or its proposal is displaced. Holding is latched: an agent that
+  joins later, or a lease renewal in flight, does not revoke a granted lock.
+- ``WEAK``: monotonic updates, weak agreement (agents in range only): quicker and cheaper, but
+  agents out of range are not asked and other agents may not learn the winner (their
+  acknowledgements may be lost).
+
+Assumptions (as for every unanimous decision): an agent requests only after it has been in range
+of the others long enough to be in their team estimates, since an agent nobody knows cannot be
+asked; and when two groups that each lost sight of the other (their proposals expired) meet
+again, the group with more releases outranks the other's holder.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from enum import Enum
+from typing import Any
+
+from ..acceptance import Ordering
+from ..events import AgentLeft, Change, Event
+from ..methods import Decision, Distribution
+from ..node import Node
+from ..proposal import Proposal
+
+FREE = -1
+
+
+class MutexVariant(Enum):
+    STRICT = "strict"   # monotonic accepts, FCFS ordering, unanimous agreement
+    WEAK = "weak"       # monotonic updates, FCFS ordering, weak agreement
+
+
+class MutexState(Enum):
+    IDLE = "idle"         # not requested
+    WAITING = "waiting"   # requested, not (yet) granted
+    HELD = "held"         # granted and valid
+
+
+@dataclass(frozen=True, slots=True)
+class LockView:
+    """One mutex proposal, parsed: ``holder`` is None for free."""
+
+    generation: int
+    holder: int | None
+    requested: float = 0.0
+    granted: bool = False
+
+    @staticmethod
+    def parse(value: Any) -> LockView | None:
+        """The lock state a proposal value encodes, or None for anything else (an empty or
+        foreign value ranks below every lock state and is never adopted as one)."""
+        if not isinstance(value, list) or len(value) != 4:
+            return None
+        generation, holder, requested, granted = value
+        if type(generation) is not int or type(holder) is not int or generation < 0:
+            return None
+        if type(requested) not in (int, float) or not math.isfinite(requested) or granted not in (0, 1):
+            return None
+        if holder == FREE:
+            return LockView(generation, None)
+        return LockView(generation, holder, float(requested), bool(granted)) if holder > 0 else None
+
+    def value(self) -> list[Any]:
+        if self.holder is None:
+            return [self.generation, FREE, 0.0, 0]
+        return [self.generation, self.holder, self.requested, int(self.granted)]
+
+
+def _rank(proposal: Proposal) -> tuple[int, int, float, int]:
+    view = LockView.parse(proposal.value)
+    if view is None:
+        return (-1, 0, 0.0, 0)
+    if view.holder is None:
+        return (view.generation, 0, 0.0, 0)
+    return (view.generation, 2 if view.granted else 1, -view.requested, -view.holder)
+
+
+#: The acceptance method of every mutex (see the module docstring).
+MUTEX_ORDER = Ordering.by(_rank, name="mutex")
+
+_METHODS = {
+    MutexVariant.STRICT: (Distribution.MONOTONIC_ACCEPTS, Decision.UNANIMOUS),
+    MutexVariant.WEAK: (Distribution.MONOTONIC_UPDATES, Decision.WEAK_AGREEMENT),
+}
+
+
+class Mutex:
+    """One agent's handle on a mutex variable ``name`` (all agents must use the same variant).
+
+    ``lease`` is the default validity of proposals in seconds: how long a claim may block the
+    lock if its holder vanishes; pick it above the expected time in the critical section and
+    :meth:`renew` while holding longer. ``guard`` ends holding that much before the lease
+    (the bound on the clock offset between agents). ``settle`` (default three heartbeat
+    periods) delays the first claim after the handle's creation at local time ``now`` (or its first
+    use, if ``now`` is not given), so that an agent that has just
+    arrived first hears the team and the claims it must respect (engagement, 7.5.4) instead of
+    granting itself the lock alone.
+
+    Non-blocking use (any transport, time as an argument)::
+
+        mutex.request(now)          # ask; True if already held
+        if mutex.held(now): ...     # poll (for example every control step)
+        mutex.release(now)          # V(); also withdraws a request not yet granted
+
+    Blocking use on the asyncio transport: ``await mutex.p()`` then ``mutex.v(now)``.
+    """
+
+    def __init__(self, node: Node, name: str, variant: MutexVariant = MutexVariant.STRICT,
+                 lease: float = 2.0, guard: float = 0.02, settle: float | None = None,
+                 now: float | None = None) -> None:
+        if lease <= 0.0 or guard < 0.0 or guard >= lease:
+            raise ValueError(f"mutex {name}: need lease > guard >= 0, got lease={lease}, guard={guard}")
+        self.node = node
+        self.name = name
+        self.variant = variant
+        self.lease = lease
+        self.guard = guard
+        self.settle = 3.0 * node.config.heartbeat_period if settle is None else settle
+        self._settled_at: float | None = None if now is None else now + self.settle
+        distribution, decision = _METHODS[variant]
+        node.declare(name, distribution, MUTEX_ORDER, decision)
+        node.subscribe(name, self._on_change)
+        node.add_listener(self._on_event)
+        self._requested: float | None = None       # sync time of the pending request (FCFS key)
+        self._request_lease = lease
+        self._claim: list[Any] | None = None       # the own claim value while requesting/holding
+        self._granted = False
+        self._generation = 0                        # highest generation seen
+        self._now = -math.inf                       # latest local time given to this handle
+        self._waiters: list[asyncio.Future[None]] = []
+        self._grants = 0
+
+    # ------------------------------------------------------------------ application interface
+
+    def request(self, now: float, lease: float | None = None) -> bool:
+        """Ask for the lock (non-blocking P). Returns :meth:`held`. Repeated calls keep the
+        original request time, so the request keeps its place in the first-come order."""
+        self._time(now)
+        if self._requested is None:
+            if lease is not None and lease <= self.guard:
+                raise ValueError(f"mutex {self.name}: lease {lease} must exceed the guard {self.guard}")
+            self._requested = self.node.sync_time(now)
+            self._request_lease = lease if lease is not None else self.lease
+        self._try_claim()
+        return self.held(now)
+
+    def held(self, now: float) -> bool:
+        """True while this agent holds the lock (see the variants in the module docstring)."""
+        self._time(now)
+        if self._claim is None:
+            self._try_claim()                        # a request deferred while settling
+            if self._claim is None:
+                return False
+        if not self._own_claim_valid(now):
+            self._granted = False
+            return False
+        if not self._granted:
+            self._check_grant()
+        return self._granted
+
+    def release(self, now: float) -> None:
+        """Leave the critical section (V), or withdraw a request. Only the agent whose claim is
+        its own proposal proposes the release; otherwise it just stops asking."""
+        self._time(now)
+        claim, self._claim = self._claim, None
+        self._requested = None
+        self._granted = False
+        if claim is not None and self.node.own(self.name, now) == claim:
+            generation = LockView.parse(claim).generation  # type: ignore[union-attr]
+            self._propose(LockView(generation + 1, None).value(), self.lease)
+
+    def v(self, now: float) -> None:
+        """Dijkstra's V: :meth:`release`."""
+        self.release(now)
+
+    def renew(self, now: float, lease: float | None = None) -> None:
+        """Extend the lease of a held lock from now (re-proposes the same claim)."""
+        if not self.held(now):
+            raise RuntimeError(f"mutex {self.name}: agent {self.node.id} does not hold it")
+        self._propose(self._claim, lease if lease is not None else self.lease)  # type: ignore[arg-type]
+
+    async def p(self, clock: Callable[[], float] = time.monotonic, lease: float | None = None,
+                timeout: float | None = None) -> None:
+        """Blocking P for the asyncio transport: request and wait until held. On timeout the
+        request is withdrawn and :class:`TimeoutError` raised. ``clock`` must be the node's
+        local clock (the UDP transport uses ``time.monotonic``)."""
+        loop = asyncio.get_running_loop()
+        deadline = None if timeout is None else loop.time() + timeout
+        if self.request(clock(), lease):
+            return
+        while True:
+            future: asyncio.Future[None] = loop.create_future()
+            self._waiters.append(future)
+            if self._claim is None and self._settled_at is not None:     # still settling
+                loop.call_later(max(self._settled_at - clock(), 0.0), self._wake_waiters)
+            remaining = None if deadline is None else max(deadline - loop.time(), 0.0)
+            try:
+                await asyncio.wait_for(future, remaining)
+            except TimeoutError:
+                self.release(clock())
+                raise TimeoutError(f"mutex {self.name} not granted within {timeout} s") from None
+            if self.held(clock()):
+                return
+
+    def state(self, now: float) -> MutexState:
+        if self.held(now):
+            return MutexState.HELD
+        return MutexState.IDLE if self._requested is None else MutexState.WAITING
+
+    def holder(self, now: float) -> int | None:
+        """The holder in this agent's view: the highest-ranked valid claim, or None if free."""
+        best = MUTEX_ORDER.favourite(self.node.proposals(self.name, now).values())
+        view = None if best is None else LockView.parse(best.value)
+        return None if view is None else view.holder
+
+    @property
+    def grants(self) -> int:
+        """How many times this agent has been granted the lock."""
+        return self._grants
+
+    # ------------------------------------------------------------------ negotiation
+
+    def _time(self, now: float) -> None:
+        if now > self._now:
+            self._now = now
+        if self._settled_at is None:
+            self._settled_at = now + self.settle
+
+    def _propose(self, value: list[Any], lease: float) -> None:
+        # Inside callbacks the node is at its own current time: calls with an earlier local
+        # time use it (a node never goes back in time), so self._now is safe to pass.
+        now = self._now
+        self.node.propose(self.name, value, now, self.node.sync_time(now) + lease)
+
+    def _own_claim_valid(self, now: float) -> bool:
+        own = self.node.proposals(self.name, now).get(self.node.id)
+        if own is None or own.value != self._claim:
+            return False
+        return own.validity is None or self.node.sync_time(now) + self.guard < own.validity
+
+    def _check_grant(self) -> None:
+        """Latch the grant the moment the decision supports the own claim, and mark the claim
+        granted so that no later request can outrank it."""
+        if self._claim is None or self._granted or not self._own_claim_valid(self._now):
+            return
+        if self.node.decide(self.name, self._now) != self._claim:
+            return
+        self._granted = True
+        self._grants += 1
+        view = LockView.parse(self._claim)
+        assert view is not None
+        if not view.granted:
+            marked = LockView(view.generation, view.holder, view.requested, True).value()
+            self._claim = marked
+            self._propose(marked, self._request_lease)
+
+    def _try_claim(self) -> None:
+        """Claim if a request is pending and the lock is free or empty in this agent's view."""
+        if self._requested is None or self.node.closed:
+            return
+        if self._settled_at is not None and self._now < self._settled_at:
+            return                                   # still learning the team
+        proposals = self.node.proposals(self.name, self._now)
+        own = proposals.get(self.node.id)
+        if self._claim is not None and own is not None and own.value == self._claim:
+            return                                   # our claim stands; wait for agreement
+        best = MUTEX_ORDER.favourite(proposals.values())
+        view = None if best is None else LockView.parse(best.value)
+        if view is not None and view.holder is not None:
+            return                                   # someone's claim stands: wait
+        generation = self._generation if view is None else view.generation
+        claim = LockView(generation, self.node.id, self._requested).value()
+        self._claim = claim
+        self._granted = False
+        self._propose(claim, self._request_lease)
+
+    def _on_change(self, change: Change) -> None:
+        for proposal in (change.old, change.new):
+            view = None if proposal is None else LockView.parse(proposal.value)
+            if view is not None and view.generation > self._generation:
+                self._generation = view.generation
+        if self._granted and change.agent == self.node.id and (change.new is None or change.new.value != self._claim):
+            self._granted = False                    # displaced (a partition healed) or expired
+        self._try_claim()
+        self._check_grant()
+        self._wake_waiters()
+
+    def _on_event(self, event: Event) -> None:
+        if isinstance(event, AgentLeft):
+            self._check_grant()                      # a smaller team may complete agreement
+            self._wake_waiters()
+
+    def _wake_waiters(self) -> None:
+        waiters, self._waiters = self._waiters, []
+        for future in waiters:
+            if not future.done():
+                future.set_result(None)

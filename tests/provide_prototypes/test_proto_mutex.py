@@ -1,0 +1,239 @@
+"""The mutex prototype (12.2, 8.9) on the simulated medium, with its safety property test."""
+
+from __future__ import annotations
+
+import os
+import random
+
+import pytest
+
+from provide import LinkModel, LocalClock, MsgType, Node, NodeConfig, SimNetwork, UniformChannel
+from provide.prototypes import LockView, Mutex, MutexState, MutexVariant
+from tests.provide.conftest import Team
+
+NAME = "/junction/J1/area3"
+CONFIG = NodeConfig(heartbeat_period=0.2)
+
+
+def mutexes(team: Team, variant: MutexVariant = MutexVariant.STRICT, lease: float = 2.0) -> dict[int, Mutex]:
+    return {a: Mutex(node, NAME, variant, lease=lease, now=team.now(a)) for a, node in team.nodes.items()}
+
+
+def holders(team: Team, mx: dict[int, Mutex]) -> list[int]:
+    return [a for a in team.net.nodes if mx[a].held(team.now(a))]
+
+
+def test_simultaneous_requests_are_granted_one_at_a_time_first_come_first_served():
+    team = Team(3, config=CONFIG, seed=3)
+    mx = mutexes(team)
+    team.run(1.0)
+    order = [2, 3, 1]
+    for k, a in enumerate(order):                      # requests 1 ms apart, before any arrives
+        team.net.at(1.0 + 0.001 * k, lambda a=a: mx[a].request(team.now(a)))
+    granted: list[int] = []
+    while team.net.now < 3.0 and len(granted) < 3:
+        team.run(team.net.now + 0.005)
+        now_holding = holders(team, mx)
+        assert len(now_holding) <= 1
+        for a in now_holding:
+            granted.append(a)
+            mx[a].release(team.now(a))
+    assert granted == order                            # the earliest request wins each round
+    assert all(mx[a].grants == 1 for a in order)
+
+
+def test_holder_is_not_displaced_by_a_later_request_even_from_an_early_clock():
+    team = Team(3, config=CONFIG, seed=4)
+    mx = mutexes(team)
+    team.run(1.0)
+    assert mx[1].request(team.now(1)) is False
+    team.run(1.2)
+    assert mx[1].held(team.now(1))
+    # a newcomer whose clock reads 5 s behind everybody else's requests at once: its request
+    # time is the earliest of all, but the granted claim outranks every claim not granted
+    late = Node(4, CONFIG)
+    team.net.add(late, clock=LocalClock(offset=-5.0))
+    team.nodes[4] = late
+    mx[4] = Mutex(late, NAME, now=team.now(4))
+    mx[4].request(team.now(4))                         # claims only after settling (0.6 s)
+    mx[2].request(team.now(2))
+    for _ in range(100):
+        team.run(team.net.now + 0.01)
+        assert holders(team, mx) == [1]
+    assert mx[4].holder(team.now(4)) == 1 and mx[4].state(team.now(4)) is MutexState.WAITING
+    mx[1].release(team.now(1))
+    team.run(team.net.now + 1.0)
+    assert len(holders(team, mx)) == 1 and holders(team, mx)[0] in (2, 4)
+
+
+def test_a_vanished_holder_blocks_only_until_its_lease_ends():
+    team = Team(3, config=CONFIG, seed=5)
+    mx = mutexes(team, lease=1.5)
+    team.run(1.0)
+    mx[1].request(team.now(1))
+    team.run(1.2)
+    assert mx[1].held(team.now(1))
+    validity = team[1].proposals(NAME, team.now(1))[1].validity
+    mx[2].request(team.now(2))
+    team.net.remove(1)                                 # crashes while holding
+    first_grant = None
+    while team.net.now < 5.0 and first_grant is None:
+        team.run(team.net.now + 0.005)
+        if mx[2].held(team.now(2)):
+            first_grant = team[2].sync_time(team.now(2))
+    assert first_grant is not None and first_grant >= validity
+    assert first_grant < validity + 0.5
+
+
+def test_withdrawing_a_request_not_yet_granted_frees_the_lock_for_others():
+    team = Team(3, config=CONFIG, seed=6)
+    mx = mutexes(team)
+    team.run(1.0)
+    mx[1].request(team.now(1))
+    team.run(1.2)
+    mx[2].request(team.now(2))                         # waits behind 1
+    team.run(1.4)
+    assert mx[2].state(team.now(2)) is MutexState.WAITING
+    mx[2].release(team.now(2))                         # gives up
+    mx[1].release(team.now(1))
+    mx[3].request(team.now(3))
+    team.run(1.8)
+    assert holders(team, mx) == [3]
+    assert mx[2].state(team.now(2)) is MutexState.IDLE
+
+
+def test_renewing_keeps_the_lock_past_the_first_lease_without_a_gap():
+    team = Team(3, config=CONFIG, seed=7)
+    mx = mutexes(team, lease=1.0)
+    team.run(1.0)
+    mx[1].request(team.now(1))
+    mx[2].request(team.now(2))
+    team.run(1.3)
+    assert holders(team, mx) == [1]
+    for step in range(300):                            # 3 s, renewing every 0.4 s
+        if step % 40 == 0:
+            mx[1].renew(team.now(1))
+        team.run(team.net.now + 0.01)
+        assert holders(team, mx) == [1]
+    with pytest.raises(RuntimeError, match="does not hold"):
+        mx[2].renew(team.now(2))
+
+
+def test_weak_variant_asks_only_agents_in_range_and_costs_less():
+    def cost(variant: MutexVariant) -> tuple[int, list[int]]:
+        team = Team(4, config=CONFIG, seed=8, diversity=0.0)
+        mx = mutexes(team, variant)
+        team.run(1.0)
+        before = sum(c.messages for c in team.net.counters.values())
+        heartbeats = sum(c.sent[MsgType.HEARTBEAT] for c in team.net.counters.values())
+        mx[1].request(team.now(1))
+        team.run(1.3)
+        total = sum(c.messages for c in team.net.counters.values()) - before
+        total -= sum(c.sent[MsgType.HEARTBEAT] for c in team.net.counters.values()) - heartbeats
+        return total, holders(team, mx)
+
+    strict, weak = cost(MutexVariant.STRICT), cost(MutexVariant.WEAK)
+    assert strict[1] == weak[1] == [1]
+    assert weak[0] < strict[0] / 2                     # monotonic updates vs accepts, eq. 11.1/11.2
+
+    team = Team(3, config=CONFIG, seed=9)
+    mx = mutexes(team, MutexVariant.WEAK)
+    team.run(1.0)
+    team.net.remove(3)                                 # out of range: leaves the team estimate
+    team.run(3.0)
+    mx[1].request(team.now(1))
+    team.run(3.3)
+    assert holders(team, mx) == [1]
+
+
+def test_lock_values_parse_strictly_and_bad_arguments_are_refused():
+    assert LockView.parse([2, -1, 0.0, 0]) == LockView(2, None)
+    assert LockView.parse([2, 5, 1.5, 1]) == LockView(2, 5, 1.5, True)
+    for bad in ([2, 5, 1.5], "free", [-1, 5, 0.0, 0], [1, 0, 0.0, 0], [1, 2, float("nan"), 0], [1, 2, 0.0, 3]):
+        assert LockView.parse(bad) is None
+    node = Node(1, CONFIG)
+    with pytest.raises(ValueError, match="lease"):
+        Mutex(node, NAME, lease=0.01, guard=0.02)
+
+
+# ---------------------------------------------------------------------------------- property
+
+def _run_mutex_scenario(seed: int) -> tuple[list[tuple[float, int, int]], dict[int, int], list[int]]:
+    """Four agents cycle request/hold/release under random loss, delay and one crash; then
+    loss stops and every live agent asks once more. Returns violations of mutual exclusion
+    (checked after every event), grants per agent, and live agents never granted at the end."""
+    rng = random.Random(seed)
+    loss, delay = rng.uniform(0.0, 0.4), rng.uniform(0.002, 0.02)
+    channel = UniformChannel(loss, delay, delay * rng.uniform(0.0, 0.5))
+    net = SimNetwork(seed=seed, channel=channel)
+    config = NodeConfig(heartbeat_period=0.2, seed=seed)
+    mx: dict[int, Mutex] = {}
+    violations: list[tuple[float, int, int]] = []
+
+    def check(agent: int) -> None:
+        if agent in net.nodes and mx[agent].held(net.local_time(agent)):
+            violations.extend((net.now, agent, b) for b in net.nodes
+                              if b != agent and mx[b].held(net.local_time(b)))
+
+    for a in range(1, 5):
+        node = Node(a, config)
+        net.add(node)
+        mx[a] = Mutex(node, NAME, MutexVariant.STRICT, lease=1.0, guard=0.01, now=0.0)
+        receive, wake = node.receive, node.wake        # check after every event of the node
+        node.receive = lambda data, now, a=a, f=receive: (f(data, now), check(a))  # type: ignore[method-assign]
+        node.wake = lambda now, a=a, f=wake: (f(now), check(a))                    # type: ignore[method-assign]
+
+    plan = {a: ["idle", 1.0] for a in mx}               # phase, time of the next move
+    grants = {a: 0 for a in mx}
+    loss_ends, end = 5.0, 15.0
+    final_round: set[int] = set()
+
+    def step(a: int) -> None:
+        if a not in net.nodes:
+            return
+        now, phase = net.local_time(a), plan[a]
+        if phase[0] == "idle" and net.now >= phase[1] and (net.now < loss_ends or a in final_round):
+            final_round.discard(a)
+            phase[0] = "want"
+            mx[a].request(now)
+        elif phase[0] == "want" and mx[a].held(now):
+            phase[:] = ["hold", net.now + rng.uniform(0.02, 0.25)]
+            grants[a] += 1
+        elif phase[0] == "hold" and net.now >= phase[1]:
+            mx[a].release(now)
+            phase[:] = ["idle", net.now + rng.uniform(0.0, 0.4)]
+        check(a)
+
+    for a in mx:
+        net.every(0.02, lambda a=a: step(a), start=1.0 + 0.003 * a)
+    if rng.random() < 0.75:
+        victim = rng.randint(1, 4)
+        net.at(rng.uniform(1.5, loss_ends), lambda: net.remove(victim))
+
+    def loss_stops() -> None:
+        channel.default = LinkModel(0.0, channel.default.delay, channel.default.diversity)
+        final_round.update(net.nodes)
+
+    net.at(loss_ends, loss_stops)
+    while net.now < end:
+        net.run_until(net.now + 0.5)
+        if net.now > loss_ends and not final_round and all(plan[a][0] == "idle" for a in net.nodes):
+            break
+    never = [a for a in net.nodes if a in final_round or plan[a][0] == "want"]
+    return violations, grants, never
+
+
+SEEDS = int(os.environ.get("PROVIDE_PROPERTY_SEEDS", "20"))
+
+
+def test_strict_mutex_property_exclusion_and_eventual_grant_under_loss_delay_and_crashes():
+    """DESIGN 3 / issue 3: under random loss (0-40 %), Laplace delay (2-20 ms) and a crash, two
+    agents never both believe they hold the strict mutex at the same virtual time, and once loss
+    stops every live agent's request is granted. ``PROVIDE_PROPERTY_SEEDS`` runs more seeds."""
+    total_grants = 0
+    for seed in range(SEEDS):
+        violations, grants, never = _run_mutex_scenario(seed)
+        assert not violations, f"seed {seed}: two holders at once {violations[:3]}"
+        assert not never, f"seed {seed}: agents {never} never granted after loss stopped ({grants})"
+        total_grants += sum(grants.values())
+    assert total_grants > 20 * SEEDS                    # the scenario really contends for the lock
