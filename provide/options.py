@@ -1,0 +1,100 @@
+"""Command-line options shared by the agent, the monitor and the real-network benchmarks.
+
+Method names are the enums' names in lower case with dashes (``monotonic-accepts``,
+``happened-after``, ``weak-agreement``); network options become a :class:`~provide.udp.UdpConfig`.
+Every error names the option and the offending value.
+"""
+
+from __future__ import annotations
+
+import argparse
+from enum import Enum
+from typing import Any, TypeVar
+
+from .auth import load_key
+from .config import NodeConfig
+from .methods import Acceptance, Decision, Distribution
+from .proposal import EMPTY
+from .udp import UdpConfig, parse_address
+
+E = TypeVar("E", bound=Enum)
+
+#: Acceptance methods a command line can name: the others need an ordering object.
+CLI_ACCEPTANCES = (Acceptance.HAPPENED_AFTER, Acceptance.MOST_RECENT, Acceptance.COLLECTION)
+
+
+def method_name(member: Enum) -> str:
+    return member.name.lower().replace("_", "-")
+
+
+def parse_method(enum: type[E], text: str, what: str, allowed: tuple[E, ...] | None = None) -> E:
+    choices = allowed if allowed is not None else tuple(enum)
+    for member in choices:
+        if method_name(member) == text.strip().lower():
+            return member
+    raise ValueError(f"{what} {text!r} is not one of {', '.join(method_name(m) for m in choices)}")
+
+
+def parse_declaration(text: str) -> tuple[str, Distribution, Acceptance, Decision]:
+    """``NAME=DIST[,ACC[,DEC]]`` (defaults: monotonic-updates, happened-after, own-proposal)."""
+    name, sep, methods = text.partition("=")
+    if not sep or not name:
+        raise ValueError(f"--declare {text!r} is not NAME=DISTRIBUTION[,ACCEPTANCE[,DECISION]]")
+    parts = [p for p in methods.split(",")]
+    if len(parts) > 3:
+        raise ValueError(f"--declare {text!r} names more than three methods")
+    distribution = parse_method(Distribution, parts[0], "distribution") if parts[0] else Distribution.MONOTONIC_UPDATES
+    acceptance = (parse_method(Acceptance, parts[1], "acceptance", CLI_ACCEPTANCES)
+                  if len(parts) > 1 and parts[1] else Acceptance.HAPPENED_AFTER)
+    decision = parse_method(Decision, parts[2], "decision") if len(parts) > 2 and parts[2] else Decision.OWN_PROPOSAL
+    return name, distribution, acceptance, decision
+
+
+def add_network_arguments(parser: argparse.ArgumentParser) -> None:
+    g = parser.add_argument_group("network")
+    g.add_argument("--group", metavar="ADDR:PORT", help="multicast group of the team, e.g. 239.255.0.1:47000")
+    g.add_argument("--interface", metavar="ADDR",
+                   help="local address of the interface for multicast (127.0.0.1 for loopback)")
+    g.add_argument("--peer", metavar="ADDR:PORT", action="append", default=[],
+                   help="unicast every broadcast to this address too (repeatable)")
+    g.add_argument("--bind", metavar="ADDR:PORT", default="0.0.0.0:0", help="own unicast socket")
+    g.add_argument("--ttl", type=int, default=1, help="multicast time to live")
+    k = parser.add_argument_group("authentication (a shared team key; all agents need the same)")
+    k.add_argument("--key-file", metavar="PATH", help="file with the key (raw bytes or hex)")
+    k.add_argument("--key-hex", metavar="HEX", help="the key in hexadecimal")
+    k.add_argument("--key-env", metavar="VAR", help="environment variable holding the key in hex")
+
+
+def add_node_arguments(parser: argparse.ArgumentParser) -> None:
+    g = parser.add_argument_group("protocol")
+    g.add_argument("--heartbeat-ms", type=float, default=500.0)
+    g.add_argument("--retries", type=int, default=10)
+    g.add_argument("--p-resend", type=float, default=0.75, help="P(D_e <= t_r) of eq. 7.22")
+    g.add_argument("--scope", action="append", default=[], help="scope of interest (repeatable; default /)")
+    g.add_argument("--seed", type=int, default=0)
+
+
+def udp_config(args: argparse.Namespace) -> UdpConfig:
+    group = parse_address(args.group, "--group") if args.group else None
+    peers = tuple(parse_address(p, "--peer") for p in args.peer)
+    key = load_key(args.key_file, args.key_hex, args.key_env)
+    return UdpConfig(group=group, peers=peers, bind=parse_address(args.bind, "--bind"),
+                     interface=args.interface, ttl=args.ttl, key=key)
+
+
+def node_config(args: argparse.Namespace) -> NodeConfig:
+    return NodeConfig(heartbeat_period=args.heartbeat_ms / 1000.0, retries=args.retries,
+                      p_resend=args.p_resend, scopes=tuple(args.scope) or ("/",), seed=args.seed)
+
+
+def jsonable(value: Any) -> Any:
+    """A proposal value as JSON: EMPTY -> None, bytes -> their length, containers recursively."""
+    if value is EMPTY:
+        return None
+    if isinstance(value, bytes):
+        return {"bytes": len(value)}
+    if isinstance(value, (list, tuple)):
+        return [jsonable(v) for v in value]
+    if isinstance(value, dict):
+        return {str(k): jsonable(v) for k, v in value.items()}
+    return value
