@@ -8,21 +8,18 @@ restarting until the budget ends, improving each feasible point by utility ascen
 
 from __future__ import annotations
 
-import time
 from collections.abc import Mapping, Sequence
 
 import numpy as np
 
-from .localsearch import Budget, RpropConfig, ascend_utility, rprop
-from .lowering import LoweringCache
+from .localsearch import RpropConfig, ascend_utility, rprop
 from .membership import FormulaFitness
-from .problem import DEFAULT_EQ_TOLERANCE, Problem, Result, Status, check_budgets, verified
-from .seeds import rank_by_support, seed_matrix
+from .problem import DEFAULT_EQ_TOLERANCE, Problem, Result, Status, verified
+from .searchsolver import DEFAULT_WORK_BUDGET, Call, SearchSolver
+from .seeds import rank_by_support
 
-DEFAULT_WORK_BUDGET = 50_000
 
-
-class GSolver:
+class GSolver(SearchSolver):
     """Rprop over the whole formula with random restarts (the dissertation's GSolver)."""
 
     name = "gsolver"
@@ -30,37 +27,20 @@ class GSolver:
     def __init__(self, seed: int = 0, *, n_seeds: int = 64, rprop: RpropConfig = RpropConfig(),
                  eq_tolerance: float = DEFAULT_EQ_TOLERANCE, cache: bool = True, utility_steps: int = 60,
                  default_work_budget: int = DEFAULT_WORK_BUDGET) -> None:
-        if n_seeds < 1 or utility_steps < 0:
-            raise ValueError("GSolver needs n_seeds >= 1 and utility_steps >= 0")
-        self.seed = seed
-        self.n_seeds = n_seeds
-        self.rprop = rprop
-        self.eq_tolerance = eq_tolerance
-        self.cache = cache
-        self.utility_steps = utility_steps
-        self.default_work_budget = default_work_budget
-        self._lowerings = LoweringCache()
-        self._solutions: dict[tuple[str, ...], dict[str, float]] = {}
+        super().__init__(seed, n_seeds, rprop, eq_tolerance, cache, utility_steps, default_work_budget)
         self._objectives: dict[int, FormulaFitness] = {}
 
     def solve(self, problem: Problem, time_budget: float | None = None,
               seeds: Sequence[Mapping[str, float]] = (), *, work_budget: int | None = None) -> Result:
-        t0 = time.perf_counter()
-        check_budgets(time_budget, work_budget)
-        if work_budget is None and time_budget is None:
-            work_budget = self.default_work_budget
-        budget = Budget(work_budget, time_budget)
-        low = self._lowerings.get(problem, self.eq_tolerance)
+        call = self._begin(problem, time_budget, seeds, work_budget)
+        budget, low = call.budget, call.low
         rng = np.random.default_rng(self.seed)
-        given = list(seeds)
-        if self.cache and problem.names in self._solutions:
-            given.append(self._solutions[problem.names])
-        ranked = rank_by_support(seed_matrix(problem.variables, given), low.hi - low.lo)
+        ranked = rank_by_support(call.seeds, low.hi - low.lo)
         stats = dict(restarts=0, ls_steps=0)
         if low.nnf.constant is not None:
-            status = Status.SAT if low.nnf.constant else Status.UNSAT
-            point = (low.lo + low.hi) / 2 if low.nnf.constant else None
-            return self._result(problem, status, point, low, t0, budget, stats)
+            if not low.nnf.constant:
+                return self._finish(call, Status.UNSAT, None, None, stats)
+            return self._checked(call, (low.lo + low.hi) / 2, stats)
         key = id(low)
         obj = self._objectives.get(key)
         if obj is None:
@@ -82,7 +62,7 @@ class GSolver:
             if not ok:
                 continue
             if low.utility_root is None:
-                return self._result(problem, Status.SAT, res.solution, low, t0, budget, stats)
+                return self._finish(call, Status.SAT, res.solution, None, stats)
             candidates = [(u, res.solution)]
             Xu = np.repeat(res.solution[:, None], min(self.n_seeds, 8), axis=1)
             bx, _ = ascend_utility(obj, Xu, low.lo, low.hi, free, self.rprop, budget, self.utility_steps)
@@ -94,18 +74,13 @@ class GSolver:
                 if uc is not None and np.isfinite(uc) and (best is None or uc > best[0]):
                     best = (float(uc), xc.copy())
         if best is not None:
-            return self._result(problem, Status.SAT, best[1], low, t0, budget, stats)
-        return self._result(problem, Status.UNKNOWN, None, low, t0, budget, stats)
+            return self._finish(call, Status.SAT, best[1], best[0], stats)
+        return self._finish(call, Status.UNKNOWN, None, None, stats)
 
-    def _result(self, problem: Problem, status: Status, point: np.ndarray | None, low, t0: float,
-                budget: Budget, stats: dict[str, int]) -> Result:
-        assignment = None if point is None else dict(zip(problem.names, map(float, point)))
-        utility = None
-        if assignment is not None:
-            ok, utility = verified(problem, assignment, self.eq_tolerance)
-            if not ok:  # the constant-true case with an undefined utility, or a rounding slip
-                status, assignment, utility = Status.UNKNOWN, None, None
-            elif self.cache:
-                self._solutions[problem.names] = assignment
-        return Result(status, assignment, utility, time.perf_counter() - t0, self.name,
-                      dict(stats, work=budget.work))
+    def _checked(self, call: Call, point: np.ndarray, stats: dict[str, int]) -> Result:
+        """A result for ``point`` after the exact check (UNKNOWN if it fails)."""
+        problem = call.low.problem
+        ok, utility = verified(problem, dict(zip(problem.names, map(float, point))), self.eq_tolerance)
+        if not ok:
+            return self._finish(call, Status.UNKNOWN, None, None, stats)
+        return self._finish(call, Status.SAT, point, utility, stats)

@@ -22,7 +22,6 @@ ends. Work units: one batched Rprop step, or one SAT conflict.
 
 from __future__ import annotations
 
-import time
 from collections.abc import Mapping, Sequence
 
 import numpy as np
@@ -30,16 +29,15 @@ import numpy as np
 from .cnf import NNFValuation
 from .intervals import IntervalPropagator
 from .localsearch import Budget, RpropConfig, ascend_utility, rprop
-from .lowering import Lowered, LoweringCache
+from .lowering import Lowered
 from .membership import Conjunction, ConjunctionWithClause, Literal
-from .problem import DEFAULT_EQ_TOLERANCE, Problem, Result, Status, check_budgets, verified
+from .problem import DEFAULT_EQ_TOLERANCE, Problem, Result, Status, verified
 from .sat import CDCL, Taint
-from .seeds import rank_by_support, seed_matrix
+from .searchsolver import DEFAULT_WORK_BUDGET, SearchSolver
+from .seeds import rank_by_support
 
-DEFAULT_WORK_BUDGET = 50_000
 
-
-class CNSMT:
+class CNSMT(SearchSolver):
     """The CNSMT solver (chapter 6). ``interval_propagation=False`` is the dissertation's
     "CNSMT-no IP". ``cache`` keeps the last solution of each variable set as a seed for the next
     call (6.5.4); with it off, a call's result depends only on its arguments and the seed."""
@@ -50,41 +48,19 @@ class CNSMT:
                  restarts: int = 1, rprop: RpropConfig = RpropConfig(max_steps=150, patience=15),
                  eq_tolerance: float = DEFAULT_EQ_TOLERANCE, cache: bool = True,
                  utility_steps: int = 40, default_work_budget: int = DEFAULT_WORK_BUDGET) -> None:
-        if n_seeds < 1 or restarts < 0 or utility_steps < 0:
-            raise ValueError("CNSMT needs n_seeds >= 1, restarts >= 0 and utility_steps >= 0")
-        if not eq_tolerance >= 0.0:
-            raise ValueError(f"eq_tolerance must be >= 0, got {eq_tolerance!r}")
-        self.seed = seed
+        super().__init__(seed, n_seeds, rprop, eq_tolerance, cache, utility_steps, default_work_budget)
+        if restarts < 0 or clause_seeds < 1:
+            raise ValueError(f"CNSMT needs restarts >= 0 and clause_seeds >= 1, got {restarts}, {clause_seeds}")
         self.interval_propagation = interval_propagation
-        self.n_seeds = n_seeds
-        self.clause_seeds = max(clause_seeds, 1)
+        self.clause_seeds = clause_seeds
         self.restarts = restarts
-        self.rprop = rprop
-        self.eq_tolerance = eq_tolerance
-        self.cache = cache
-        self.utility_steps = utility_steps
-        self.default_work_budget = default_work_budget
-        self._lowerings = LoweringCache()
-        self._solutions: dict[tuple[str, ...], dict[str, float]] = {}
 
     def solve(self, problem: Problem, time_budget: float | None = None,
               seeds: Sequence[Mapping[str, float]] = (), *, work_budget: int | None = None) -> Result:
-        t0 = time.perf_counter()
-        check_budgets(time_budget, work_budget)
-        if work_budget is None and time_budget is None:
-            work_budget = self.default_work_budget
-        budget = Budget(work_budget, time_budget)
-        low = self._lowerings.get(problem, self.eq_tolerance)
-        all_seeds = list(seeds)
-        cached = self._solutions.get(problem.names) if self.cache else None
-        if cached is not None:
-            all_seeds.append(cached)
-        search = _Search(self, low, budget, seed_matrix(problem.variables, all_seeds))
+        call = self._begin(problem, time_budget, seeds, work_budget)
+        search = _Search(self, call.low, call.budget, call.seeds)
         status, point, utility = search.run()
-        assignment = None if point is None else dict(zip(problem.names, map(float, point)))
-        if assignment is not None and self.cache:
-            self._solutions[problem.names] = assignment
-        return Result(status, assignment, utility, time.perf_counter() - t0, self.name, search.stats())
+        return self._finish(call, status, point, utility, search.stats())
 
 
 class _Search:
