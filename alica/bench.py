@@ -9,6 +9,11 @@ and messages, no queries), the real-time factor of the whole simulation (medium 
 and whether the run ended as it must (one coherent assignment, negotiated positions satisfying
 6.1-6.4, the pass taken together). Several ``--agents`` values in one command give a scaling
 comparison measured under the same machine load.
+
+``--allocation`` instead times the task allocation alone: A* over the free-kick plan for each
+team size (milliseconds and nodes expanded), with the joint bound of
+:func:`alica.utility.joint_bound` and, for comparison in the same process, with the agent summand
+bounded on its own (the search the joint bound replaced).
 """
 
 from __future__ import annotations
@@ -22,7 +27,10 @@ from typing import Any
 
 from cnsmt import CNSMT, Problem, Result
 
-from alica.examples.freekick import run_freekick
+from alica import allocate, role_priorities
+from alica.examples.freekick import ExecutorNearBall, free_kick_program, make_pitch, role_of, run_freekick
+from alica.model import Plan, Utility, WeightedSummand
+from alica.utility import AssignmentView
 
 
 class TimedSolver:
@@ -81,6 +89,46 @@ def measure(agents: int, loss: float, seed: int, duration: float) -> dict[str, A
     }
 
 
+class _Separate:
+    """The executor summand bounded on its own (no joint bound with the priorities)."""
+
+    def __init__(self) -> None:
+        self.inner = ExecutorNearBall()
+
+    def evaluate(self, view: AssignmentView) -> float:
+        return self.inner.evaluate(view)
+
+
+def measure_allocation(agents: int, seed: int, repeat: int = 3) -> dict[str, Any]:
+    """A* time and expansions for the free-kick plan, joint bound versus separate bounds."""
+    program = free_kick_program()
+    plan = next(p for p in program.plans() if p.name == "FreeKick")
+    u = plan.utility
+    separate = Plan(plan.name, plan.states, plan.entry_points, plan.transitions, plan.synchronisations,
+                    Utility(u.priority_weight, (WeightedSummand(u.summands[0].weight, _Separate()),),
+                            u.threshold), plan.precondition, plan.runtime_condition, plan.variables)
+    pitch = make_pitch(agents, seed)
+
+    class _World:
+        world = pitch
+
+    priority = role_priorities(program, {a: program.role(role_of(a)) for a in range(1, agents + 1)})
+    row: dict[str, Any] = {"agents": agents}
+    for label, candidate in (("joint", plan), ("separate", separate)):
+        best = None
+        for _ in range(repeat):
+            start = time.perf_counter()
+            alloc = allocate([candidate], range(1, agents + 1), priority, context=_World())  # type: ignore[arg-type]
+            took = time.perf_counter() - start
+            best = took if best is None else min(best, took)
+        assert alloc is not None
+        row[f"{label}_ms"] = round(1000 * best, 3)
+        row[f"{label}_expanded"] = alloc.expanded
+        row[f"{label}_utility"] = round(alloc.utility, 6)
+    row["speedup"] = round(row["separate_ms"] / row["joint_ms"], 1)
+    return row
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m alica.bench", description=__doc__.split("\n\n")[0])
     parser.add_argument("--agents", type=int, nargs="+", default=[20],
@@ -89,6 +137,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--seed", type=int, default=1, help="seed of the pitch, medium and solvers")
     parser.add_argument("--duration", type=float, default=15.0, help="virtual seconds per run")
     parser.add_argument("--json", action="store_true", help="print the report as JSON")
+    parser.add_argument("--allocation", action="store_true",
+                        help="time the A* task allocation alone (joint versus separate bounds)")
     args = parser.parse_args(argv)
     if any(n < 4 for n in args.agents):
         parser.error("--agents: the free kick needs at least 4 agents")
@@ -96,6 +146,17 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.error(f"--loss must be in [0, 1), got {args.loss}")
     if args.duration <= 0:
         parser.error(f"--duration must be positive, got {args.duration}")
+    if args.allocation:
+        rows = [measure_allocation(n, args.seed) for n in args.agents]
+        if args.json:
+            print(json.dumps({"benchmark": "alica-allocation", "runs": rows}, indent=2))
+        else:
+            for r in rows:
+                print(f"{r['agents']:3d} agents: joint bound {r['joint_ms']:9.2f} ms "
+                      f"({r['joint_expanded']} expanded), separate {r['separate_ms']:9.2f} ms "
+                      f"({r['separate_expanded']} expanded), same utility: "
+                      f"{r['joint_utility'] == r['separate_utility']}")
+        return 0
     rows = []
     for n in args.agents:
         rows.append(measure(n, args.loss, args.seed, args.duration))

@@ -18,6 +18,13 @@ def test_bench_json_report(capsys: pytest.CaptureFixture[str]) -> None:
     assert run["coherent"] and run["positions_agreed"] and run["violations"] == 0 and run["passed"]
 
 
+def test_bench_allocation_mode(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["--allocation", "--agents", "6", "--json"]) == 0
+    (row,) = json.loads(capsys.readouterr().out)["runs"]
+    assert row["joint_utility"] == row["separate_utility"]       # both searches are optimal
+    assert row["joint_expanded"] < row["separate_expanded"]
+
+
 def test_bench_rejects_bad_arguments() -> None:
     with pytest.raises(SystemExit):
         main(["--agents", "3"])
