@@ -185,6 +185,8 @@ class Engine:
     # =========================================================================================
     def tick(self, now: float) -> None:
         """Run one engine step at time ``now`` (seconds, never decreasing)."""
+        if not math.isfinite(now):
+            raise ValueError(f"time must be a finite number of seconds, got {now!r}")
         if now < self._now:
             raise ValueError(f"time went backwards: {now} after {self._now}")
         self._now = now
@@ -575,11 +577,11 @@ class Engine:
             return False
         order = self.config.authority_order
         team = set(self.team.team)
-        valid = [(a, info) for a, info in sorted(claims.items()) if a in team]
-        if not valid:
+        claimants = [a for a in claims if a in team]
+        if not claimants:
             return False
-        leader, info = min(valid, key=lambda v: v[0]) if order is AuthorityOrder.LOWEST_ID \
-            else max(valid, key=lambda v: v[0])
+        leader = order.leader(claimants)
+        info = claims[leader]
         if not order.outranks(leader, self.agent_id):
             if node.overriding_until <= now:
                 self._assert_authority(node, now)  # we outrank the claimant: assert ours instead
