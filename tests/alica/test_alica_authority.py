@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import pytest
 
-from alica import AuthorityOrder, Engine, EngineConfig, Rule
+from alica import AuthorityOrder, Engine, EngineConfig
 from alica.authority import ChangeReason, CycleDetector
 from alica.utility import AssignmentView
 from alica_memory_port import MemoryHub

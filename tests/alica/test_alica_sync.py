@@ -6,12 +6,11 @@ import random
 
 import pytest
 
-from alica import (Behaviour, Condition, Engine, EntryPoint, Library, Plan, Program, Role, State,
-                   Synchronisation, Task, Transition)
+from alica import Engine, Library
 from alica.messages import SyncReady, SyncTalk
 from alica.sync import SyncModule
 from alica_memory_port import MemoryHub
-from alica_programs import Scripted, World, lift_program
+from alica_programs import World, lift_program
 
 KEY = ("Rescue/Carry/Lift", "lift")
 
