@@ -65,13 +65,19 @@ def make_instance(problem: str, n: float, rng: np.random.Generator) -> tuple[Pro
     raise ValueError(f"unknown problem {problem!r}; choose from {', '.join(PROBLEMS)}")
 
 
-def budget_for(problem: str, timeout: float) -> float:
+def budget_for(problem: str, timeout: float, budget: float | None = None) -> float:
+    """The time budget per call: ``timeout``, or for the optimisation problems their fixed budget
+    (30 ms, 5 ms) unless ``budget`` overrides it."""
+    if problem in ("optimize", "junction") and budget is not None:
+        return budget
     return {"optimize": OPTIMIZE_BUDGET_S, "junction": JUNCTION_BUDGET_S}.get(problem, timeout)
 
 
 def run(problem: str, ns: Sequence[float], k: int, solver: str, seed: int, timeout: float,
-        compare: str | None = None, progress: Callable[[str], None] | None = None) -> dict:
+        compare: str | None = None, progress: Callable[[str], None] | None = None,
+        budget: float | None = None) -> dict:
     """Run the benchmark and return the JSON-ready report."""
+    limit = budget_for(problem, timeout, budget)
     key = "ratio" if problem == "sat-sine" else "n"
     rows = []
     for n in ns:
@@ -80,7 +86,7 @@ def run(problem: str, ns: Sequence[float], k: int, solver: str, seed: int, timeo
         for i in range(k):
             rng = np.random.default_rng([seed, int(round(n * 1000)), i])
             prob, optimum = make_instance(problem, n, rng)
-            res = _solve(make_solver(solver, seed + i), prob, budget_for(problem, timeout))
+            res = _solve(make_solver(solver, seed + i), prob, limit)
             times.append(res.elapsed_s)
             if res.sat:
                 assert res.assignment is not None
@@ -92,7 +98,7 @@ def run(problem: str, ns: Sequence[float], k: int, solver: str, seed: int, timeo
             if optimum is not None:
                 optima.append(optimum)
             if compare is not None:
-                other = _solve(make_solver(compare, seed + i), prob, budget_for(problem, timeout))
+                other = _solve(make_solver(compare, seed + i), prob, limit)
                 ratios.append(other.elapsed_s / max(res.elapsed_s, 1e-9))
             if progress:
                 progress(f"{problem} {key}={n:g} instance {i}: {res.status.value} in {res.elapsed_s * 1e3:.1f} ms")
@@ -140,6 +146,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument("--compare", choices=SOLVERS, help="second solver timed on the same instances")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--timeout", type=float, default=10.0, help="seconds per instance (not optimize/junction)")
+    ap.add_argument("--budget", type=float, help="seconds per call for optimize/junction (default 0.030/0.005)")
     ap.add_argument("--json", action="store_true", help="print the report as JSON")
     ap.add_argument("--quiet", action="store_true", help="no per-instance progress on stderr")
     args = ap.parse_args(argv)
@@ -151,7 +158,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         ap.error(str(e))
     progress = None if args.quiet else (lambda msg: print(msg, file=sys.stderr, flush=True))
     try:
-        report = run(args.problem, ns, args.instances, args.solver, args.seed, args.timeout, args.compare, progress)
+        report = run(args.problem, ns, args.instances, args.solver, args.seed, args.timeout, args.compare, progress,
+                     args.budget)
     except ImportError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

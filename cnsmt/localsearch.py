@@ -149,16 +149,19 @@ def ascend_utility(objective: Objective, X: np.ndarray, lo: np.ndarray, hi: np.n
     """
     block = objective.block
     steps = _Steps(X, lo, hi, free, config)
-    best_u, best_x = -np.inf, None
+    best_u, best_x, stall = -np.inf, None, 0
     with np.errstate(all="ignore"):
         for _ in range(n_steps):
             _, feasible, cgrad, V = objective.evaluate(X)
             budget.spend()
             u = np.fmax(np.where(feasible, block.utility(V), -np.inf), -np.inf)
             k = int(np.argmax(u))
+            gain = u[k] - best_u
             if u[k] > best_u:
                 best_u, best_x = float(u[k]), X[:, k].copy()
-            if budget.exhausted():
+            # converged when the best feasible utility stops moving (relative 1e-6)
+            stall = stall + 1 if not gain > 1e-6 * (1.0 + abs(best_u)) else 0
+            if budget.exhausted() or stall >= config.patience // 2:
                 break
             cgrad = cgrad.copy()  # the next backward pass reuses the kernel's buffer
             ugrad = block.gradient(np.zeros((len(block.literals), X.shape[1])), np.ones(X.shape[1]))

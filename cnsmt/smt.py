@@ -210,7 +210,7 @@ class _Search:
         X = np.concatenate([np.clip(self.x, lo, hi)[:, None], self._random(lo, hi, self.cfg.n_seeds - 1)], axis=1)
         obj = Conjunction(self.low.table, [], self.low.utility_root, roots=())
         bx, _ = ascend_utility(obj, X, lo, hi, np.ones(self.low.n_vars, dtype=bool), self.cfg.rprop,
-                               self.budget, max(1, self.cfg.utility_steps // 4))
+                               self.budget, max(1, self.cfg.utility_steps // 8))
         if bx is not None:
             self.x = bx
             self._evaluate_model()
