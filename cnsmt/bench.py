@@ -3,7 +3,9 @@
 Problems: ``sat-sine`` (``--n`` are clause ratios m/n), ``allocation-3``, ``allocation-4``,
 ``allocation-5``, ``chain``, ``optimize`` (30 ms budget, reports utility against the Hungarian
 optimum), plus ``junction`` (a vehicle's entry time and speed among ``n`` other vehicles, a few
-milliseconds' budget) and ``trivial`` (two variables: the per-call overhead; ``--n`` ignored).
+milliseconds' budget), ``trivial`` (two variables: the per-call overhead; ``--n`` ignored) and
+``tick`` (the same two-variable problem solved again by one solver, as an ALICA engine does each
+tick: lowering and last solution cached).
 Solvers: ``cnsmt``, ``cnsmt-noip``, ``gsolver``, ``z3`` (qfnra-nlsat tactic) and ``z3-default``
 when the optional extra is installed.
 
@@ -28,7 +30,8 @@ from .gsolver import GSolver
 from .problem import DEFAULT_EQ_TOLERANCE, Problem, Result, Solver, verified
 from .smt import CNSMT
 
-PROBLEMS = ("sat-sine", "allocation-3", "allocation-4", "allocation-5", "chain", "optimize", "junction", "trivial")
+PROBLEMS = ("sat-sine", "allocation-3", "allocation-4", "allocation-5", "chain", "optimize", "junction", "trivial",
+            "tick")
 SOLVERS = ("cnsmt", "cnsmt-noip", "gsolver", "z3", "z3-default")
 OPTIMIZE_BUDGET_S = 0.030
 JUNCTION_BUDGET_S = 0.005
@@ -60,7 +63,7 @@ def make_instance(problem: str, n: float, rng: np.random.Generator) -> tuple[Pro
         return instances.optimize(int(n), rng)
     if problem == "junction":
         return instances.junction(int(n), rng)
-    if problem == "trivial":
+    if problem in ("trivial", "tick"):
         return instances.trivial(rng), None
     raise ValueError(f"unknown problem {problem!r}; choose from {', '.join(PROBLEMS)}")
 
@@ -83,10 +86,12 @@ def run(problem: str, ns: Sequence[float], k: int, solver: str, seed: int, timeo
     for n in ns:
         times, ratios, utilities, optima = [], [], [], []
         solved = false = 0
+        ticking = make_solver(solver, seed) if problem == "tick" else None
         for i in range(k):
-            rng = np.random.default_rng([seed, int(round(n * 1000)), i])
+            # "tick": one solver answers the same query again and again, as an ALICA engine does
+            rng = np.random.default_rng([seed, int(round(n * 1000)), 0 if ticking else i])
             prob, optimum = make_instance(problem, n, rng)
-            res = _solve(make_solver(solver, seed + i), prob, limit)
+            res = _solve(ticking or make_solver(solver, seed + i), prob, limit)
             times.append(res.elapsed_s)
             if res.sat:
                 assert res.assignment is not None

@@ -85,15 +85,17 @@ class LiteralBlock:
         p = [table.params(lit) for lit in self.literals]
         self.sign = np.array([s for s, _, _ in p], dtype=float)[:, None]
         self.offset = np.array([o for _, o, _ in p], dtype=float)[:, None]
-        self.strict = np.array([st for _, _, st in p], dtype=bool)[:, None]
+        strict = np.array([st for _, _, st in p], dtype=bool)[:, None]
+        # m > 0 for strict literals, m >= 0 otherwise, as one comparison: no float lies strictly
+        # between -5e-324 (the least subnormal) and -0.0, so m >= 0 iff m > -5e-324
+        self.threshold = np.where(strict, 0.0, -5e-324)
         self.unique_roots = len(set(self.root_pos.tolist())) == len(self.root_pos)
 
     def memberships(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """``(V, m, holds)``: node values, memberships and truth of every literal, per seed."""
         V = self.kernel.forward(X)
         m = V[self.rows] * self.sign + self.offset
-        holds = (m > 0.0) | ((m == 0.0) & ~self.strict)
-        return V, m, holds
+        return V, m, m > self.threshold
 
     def utility(self, V: np.ndarray) -> np.ndarray:
         assert self.utility_pos is not None
@@ -133,8 +135,8 @@ class Conjunction(Objective):
     def evaluate(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         V, m, holds = self.block.memberships(X)
         violated = ~holds
-        fitness = np.where(violated, np.minimum(m, 0.0), 0.0).sum(axis=0)
-        feasible = ~violated.any(axis=0)
+        fitness = np.minimum(m, 0.0).sum(axis=0)  # literals that hold have m >= 0
+        feasible = holds.all(axis=0)
         fitness[feasible] = 1.0
         grad = self.block.gradient(violated.astype(float))
         return fitness, feasible, grad, V
@@ -222,7 +224,7 @@ class ConjunctionWithClause(Objective):
         V, m, holds = self.block.memberships(X)
         k = self.n_asserted
         violated = ~holds[:k]
-        fitness = np.where(violated, np.minimum(m[:k], 0.0), 0.0).sum(axis=0)
+        fitness = np.minimum(m[:k], 0.0).sum(axis=0)  # literals that hold have m >= 0
         cm = np.fmax(m[k:], -np.inf)
         clause_holds = holds[k:].any(axis=0)
         best = np.argmax(cm, axis=0)
