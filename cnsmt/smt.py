@@ -414,10 +414,22 @@ class _Search:
         obj = ConjunctionWithClause(low.table, asserted, [Literal(lit >> 1, not (lit & 1)) for lit in cand], roots)
         lo, hi = self.box
         self.counts["clause_searches"] += 1
-        for S in (self.cfg.clause_seeds, 4 * self.cfg.clause_seeds):  # a second, wider try
-            X = np.repeat(np.clip(self.x, lo, hi)[:, None], S, axis=1)
-            X[free, 1:] = self._random(lo, hi, S - 1)[free]
-            res = rprop(obj, X, lo, hi, free, self.cfg.rprop, self.budget)
+        S = self.cfg.clause_seeds
+        everything = np.ones(low.n_vars, dtype=bool)
+        # retries: more seeds for the same variables, and all variables (a disjunct may be
+        # reachable only if variables it does not mention move too, as in a chain); when the
+        # clause already moves most variables, moving all of them is the likelier cure
+        wide = (4 * S, free)
+        retries = [(S, everything), wide] if 2 * free.sum() >= len(free) else [wide, (S, everything)]
+        for n_seeds, mask in [(S, free)] + retries:
+            if mask is everything:
+                if free.all():
+                    continue
+                obj = ConjunctionWithClause(low.table, self._asserted(),
+                                            [Literal(lit >> 1, not (lit & 1)) for lit in cand])
+            X = np.repeat(np.clip(self.x, lo, hi)[:, None], n_seeds, axis=1)
+            X[mask, 1:] = self._random(lo, hi, n_seeds - 1)[mask]
+            res = rprop(obj, X, lo, hi, mask, self.cfg.rprop, self.budget)
             self.counts["ls_steps"] += res.steps
             if res.solution is not None or self.budget.exhausted():
                 break
