@@ -5,19 +5,24 @@ unsafe conclusions instead of a false UNSAT. Otherwise the asserted atom literal
 interval propagation narrows the box (an empty box is a *safe* conflict), then local search looks
 for a point satisfying them, starting from the cached last solution (so, as figure 6.2 shows, each
 new query starts next to a point satisfying most of it) and freeing first only the variables of the
-violated literals, then their neighbours, then all variables with random restarts inside the box.
+violated literals, then all variables, with restarts from random seeds inside the box.
 A failure is learned as the *unsafe* clause negating the current decisions. When the model point
 satisfies the whole formula it is checked exactly and returned.
 
-Decisions are VSIDS-ordered but guided by the model: the solver picks a clause that is neither
-satisfied by the assignment nor by the model point (highest activity first) and, in it, the literal
-whose membership at the model is best (least violated), so that the theory's next query is close to
-the current point. Literals already true at the model need no decision at all.
+Decisions are guided by the model point. The solver looks at the clauses that neither the
+assignment nor the model satisfies and ranks their unassigned literals by how many such clauses
+they would close, then by their membership at the model (least violated first), then by VSIDS
+activity. For the best literal's clause it first runs a *clause search*: Rprop on the asserted
+literals plus that clause (combined by ``max``), moving only the clause's variables (with more seeds,
+or all variables, on a retry). If it succeeds, the model moves there and the literal now true is
+decided at no cost to the theory; only otherwise is the ranked literal decided blind. Literals
+already true at the model need no decision at all.
 
 Optimisation (6.5.5): each propositional solution is improved by Rprop on the utility while staying
 feasible; then a *blocking* clause excludes that propositional cell and the search continues until
 the cells are exhausted (the best found is then optimal at the propositional level) or the budget
-ends. Work units: one batched Rprop step, or one SAT conflict.
+ends. Work units: one batched Rprop step, one SAT conflict, one interval propagation or one exact
+check of a candidate solution.
 """
 
 from __future__ import annotations

@@ -1,6 +1,8 @@
 import itertools
 import random
 
+import numpy as np
+
 from cnsmt import And, Not, Or, Var
 from cnsmt.cnf import NNFValuation, negation_normal_form, tseitin
 from cnsmt.terms import atoms_of
@@ -35,7 +37,6 @@ def test_tseitin_is_equisatisfiable_for_every_atom_assignment():
             continue
         nnf = negation_normal_form(f)
         cnf = tseitin(nnf)
-        idx = [next(i for i, a in enumerate(cnf.atoms) if a is b) if b in cnf.atoms else None for b in ATOMS]
         n_aux = cnf.n_vars - len(cnf.atoms)
         for env in itertools.product([False, True], repeat=len(ATOMS)):
             want = truth(f, env)
@@ -45,9 +46,7 @@ def test_tseitin_is_equisatisfiable_for_every_atom_assignment():
                 for aux in itertools.product([False, True], repeat=n_aux))
             assert got == want
             # the NNF valuation agrees with the formula
-            vals = NNFValuation(nnf).nodes(__import__("numpy").array(base))
-            assert bool(vals[-1]) == want
-        assert idx is not None
+            assert bool(NNFValuation(nnf).nodes(np.array(base))[-1]) == want
 
 
 def test_clause_count_is_linear_and_flat_cnf_needs_no_auxiliaries():
