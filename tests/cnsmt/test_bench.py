@@ -25,5 +25,7 @@ def test_bench_sat_sine_uses_ratio_and_optimize_reports_utility(capsys):
 
 def test_bench_ranges_and_errors(capsys):
     assert parse_ns(["2:4", "7"]) == [2.0, 3.0, 4.0, 7.0]
+    # z3 cannot take sine problems; without the optional extra it is not there at all: either way
+    # a clear message and exit code 2, never a traceback
     assert main(["sat-sine", "--n", "1", "--instances", "1", "--solver", "z3", "--quiet"]) == 2
-    assert "sin" in capsys.readouterr().err
+    assert "z3" in capsys.readouterr().err
