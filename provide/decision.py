@@ -46,8 +46,11 @@ def _agreed(view: DecisionView, voters: frozenset[int]) -> Any:
 
 
 def unanimous(view: DecisionView) -> Any:
-    """All agents known to the store, in range or not, support the same value."""
-    return _agreed(view, view.team | frozenset(view.proposals))
+    """All agents in range, and every agent out of range whose proposal still stands, support
+    the same value. An agent out of range that supports nothing (its proposal is empty) does not
+    block the decision; one in range does, because it has not agreed."""
+    standing = frozenset(a for a, p in view.proposals.items() if not p.empty)
+    return _agreed(view, view.team | standing)
 
 
 def weak_agreement(view: DecisionView) -> Any:

@@ -286,12 +286,20 @@ class Node:
         if self._team.heard(agent, now, None, self._link(agent).missed_limit):
             self._joined(agent, now)
 
-    def leave(self, now: float) -> None:
-        """Announce disengagement to the team and stop (7.5.3)."""
+    def leave(self, now: float, withdraw: bool = False, copies: int = 1) -> None:
+        """Announce disengagement to the team and stop (7.5.3).
+
+        Normally the agent's proposals persist at the others until their validity (the
+        persistence rule). With ``withdraw`` the goodbye also voids them: the receivers replace
+        them by the empty proposal, for an agent whose commitments end with its departure (a
+        vehicle that has crossed). The goodbye is not acknowledged; ``copies`` sends it that
+        many times, and proposals whose goodbye is lost still expire at their validity.
+        """
         now = self._advance(now)
         if self.closed:
             return
-        self._emit(None, Bye(self.id), force=True)
+        for _ in range(max(copies, 1)):
+            self._emit(None, Bye(self.id, withdraw), force=True)
         for task in list(self._commands.values()):
             self._finish_command(task, now, superseded=True)
         self._acks.clear()
@@ -344,6 +352,8 @@ class Node:
         self.stats.received_bytes[kind] += len(data)
         sender = message.sender
         if isinstance(message, Bye):
+            if message.withdraw:
+                self._withdrawn(sender, now)
             self._leave(sender, now, LeaveReason.ANNOUNCED)
             return
         period = message.period if isinstance(message, Heartbeat) else None
@@ -678,6 +688,16 @@ class Node:
             if broadcast is not None and agent in broadcast.tx.pending:
                 continue
             self._start_command(CommandTask(var.name, own, agent, Transmission(now, {agent})), now)
+
+    def _withdrawn(self, agent: int, now: float) -> None:
+        """Replace every proposal of a departed agent by the empty proposal."""
+        for var in list(self._vars.values()):
+            proposal = var.proposals.get(agent)
+            if proposal is None or proposal.empty:
+                continue
+            void = Proposal(agent, EMPTY, proposal.lamport, proposal.decision_time, proposal.validity,
+                            proposal.distribution, proposal.acceptance)
+            self._store_remote(var, void, now, sending=False)
 
     def _leave(self, agent: int, now: float, reason: LeaveReason) -> None:
         if not self._team.remove(agent):

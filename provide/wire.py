@@ -142,9 +142,10 @@ class Response:
 
 @dataclass(frozen=True, slots=True)
 class Bye:
-    """Announced disengagement (7.5.3)."""
+    """Announced disengagement (7.5.3); with ``withdraw`` the sender's proposals are void."""
 
     sender: int
+    withdraw: bool = False
 
 
 Message = Heartbeat | Command | Ack | ShortAck | Read | Write | Response | Bye
@@ -262,7 +263,7 @@ class Codec:
             body = [m.msg_id, m.request, m.name, self._proposal(m.proposal)]
             kind = MsgType.RESPONSE
         elif isinstance(m, Bye):
-            body = []
+            body = [m.withdraw]
             kind = MsgType.BYE
         else:
             raise TypeError(f"not a PROViDE message: {m!r}")
@@ -413,5 +414,5 @@ class Codec:
             _list(f, 4)
             return Response(sender, self._msg_id(f[0], sender), _int(f[1]), self._name(f[2]),
                             self._decode_proposal(f[3], sender))
-        _list(f, 0)
-        return Bye(sender)
+        _list(f, 1)
+        return Bye(sender, _bool(f[0]))

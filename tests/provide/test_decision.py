@@ -39,6 +39,11 @@ def test_own_proposal_and_empty_own():
     assert unanimous(view({1: EMPTY, 2: EMPTY}, {1, 2})) is EMPTY
 
 
+def test_unanimous_is_not_blocked_by_an_absent_agent_that_supports_nothing():
+    assert unanimous(view({1: "a", 2: "a", 3: EMPTY}, {1, 2})) == "a"      # 3 withdrew and left
+    assert unanimous(view({1: "a", 2: "a", 3: EMPTY}, {1, 2, 3})) is EMPTY  # 3 is here, not agreeing
+
+
 def test_user_defined_decision_and_non_triviality():
     def largest(v: DecisionView):
         return max((p.value for p in v.proposals.values()), default=EMPTY)

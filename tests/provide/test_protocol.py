@@ -271,6 +271,20 @@ def test_announced_disengagement(team_of):
         team.propose(3, NAME, 1)
 
 
+def test_a_goodbye_that_withdraws_voids_the_leavers_proposals(team_of):
+    team = team_of(3)
+    team.declare_all(NAME, Distribution.MONOTONIC_UPDATES, Acceptance.COLLECTION, Decision.UNANIMOUS)
+    team.run(1.0)
+    for a in (1, 2, 3):
+        team.propose(a, NAME, "go" if a < 3 else "other")
+    team.run(1.5)
+    assert team.decide(1, NAME) is EMPTY
+    team[3].leave(team.now(3), withdraw=True, copies=2)
+    team.run(1.6)
+    assert team.values(1, NAME)[3] is EMPTY
+    assert team.decide(1, NAME) == "go"                # an absent agent supporting nothing
+
+
 def test_team_timeout_adapts_to_estimated_loss(team_of):
     def time_to_leave(loss: float) -> float:
         team = team_of(2, loss=loss, seed=3, config=NodeConfig(heartbeat_period=0.1))

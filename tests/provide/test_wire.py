@@ -26,6 +26,7 @@ MESSAGES = [
     Response(7, MID, 40, "/x", P),
     Response(7, MID, 40, "/x", None),
     Bye(7),
+    Bye(7, withdraw=True),
 ]
 
 
@@ -41,12 +42,12 @@ def raw(*fields):
 @pytest.mark.parametrize("data, reason", [
     (b"\xc1", DropReason.MALFORMED),
     (b"\x93\x01", DropReason.TRUNCATED),
-    (raw(1, 8, 7) + b"\x00", DropReason.MALFORMED),
-    (raw(2, 8, 7), DropReason.VERSION),
-    (raw(True, 8, 7), DropReason.VERSION),
-    (raw(1, 99, 7), DropReason.UNKNOWN_TYPE),
-    (raw(1, 8, 0), DropReason.INVALID_FIELD),                  # agent id 0
-    (raw(1, 8, 7, "extra"), DropReason.INVALID_FIELD),
+    (raw(1, 8, 7, False) + b"\x00", DropReason.MALFORMED),
+    (raw(2, 8, 7, False), DropReason.VERSION),
+    (raw(True, 8, 7, False), DropReason.VERSION),
+    (raw(1, 99, 7, False), DropReason.UNKNOWN_TYPE),
+    (raw(1, 8, 0, False), DropReason.INVALID_FIELD),           # agent id 0
+    (raw(1, 8, 7, False, "extra"), DropReason.INVALID_FIELD),
     (raw(1, 5, 7, codec.message_id(3, 8), 3, "/x"), DropReason.INVALID_FIELD),   # id of another sender
     (raw(1, 5, 7, MID, 3, "no-slash"), DropReason.INVALID_FIELD),
     (raw(1, 1, 7, 1, 0.5, 1.0, 1.0, [2], [1.0], [-0.1]), DropReason.INVALID_FIELD),  # negative hold
