@@ -159,7 +159,8 @@ def test_lock_values_parse_strictly_and_bad_arguments_are_refused():
 # ---------------------------------------------------------------------------------- property
 
 def _run_mutex_scenario(seed: int) -> tuple[list[tuple[float, int, int]], dict[int, int], list[int]]:
-    """Four agents cycle request/hold/release under random loss, delay and one crash; then
+    """Four agents cycle request/hold/release under random loss, delay, a loss burst cutting one
+    agent off for up to 0.8 s, and one crash; then
     loss stops and every live agent asks once more. Returns violations of mutual exclusion
     (checked after every event), grants per agent, and live agents never granted at the end."""
     rng = random.Random(seed)
@@ -209,6 +210,11 @@ def _run_mutex_scenario(seed: int) -> tuple[list[tuple[float, int, int]], dict[i
     if rng.random() < 0.75:
         victim = rng.randint(1, 4)
         net.at(rng.uniform(1.5, loss_ends), lambda: net.remove(victim))
+    if rng.random() < 0.5:                             # a burst: one agent hears nothing for a
+        cut, start = rng.randint(1, 4), rng.uniform(1.5, loss_ends - 1.0)   # while (< lease)
+        others = [b for b in mx if b != cut]
+        net.at(start, lambda: [channel.set_link(cut, b, LinkModel(1.0)) for b in others])
+        net.at(start + rng.uniform(0.4, 0.8), lambda: [channel.set_link(cut, b, channel.default) for b in others])
 
     def loss_stops() -> None:
         channel.default = LinkModel(0.0, channel.default.delay, channel.default.diversity)
@@ -227,7 +233,8 @@ SEEDS = int(os.environ.get("PROVIDE_PROPERTY_SEEDS", "20"))
 
 
 def test_strict_mutex_property_exclusion_and_eventual_grant_under_loss_delay_and_crashes():
-    """DESIGN 3 / issue 3: under random loss (0-40 %), Laplace delay (2-20 ms) and a crash, two
+    """DESIGN 3 / issue 3: under random loss (0-40 %, and bursts), Laplace delay (2-20 ms) and a
+    crash, two
     agents never both believe they hold the strict mutex at the same virtual time, and once loss
     stops every live agent's request is granted. ``PROVIDE_PROPERTY_SEEDS`` runs more seeds."""
     total_grants = 0

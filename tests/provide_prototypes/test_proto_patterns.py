@@ -1,0 +1,135 @@
+"""Whiteboard (12.1), election (12.2), task list (12.3) and causally dependent decisions (12.4)
+on the simulated medium under loss."""
+
+from __future__ import annotations
+
+import pytest
+
+from provide import EMPTY, NodeConfig, SimNetwork, UniformChannel, Node
+from provide.prototypes import (Election, TaskList, Whiteboard, causally_after, decision_lamport,
+                                dependent_decision)
+from tests.provide.conftest import Team
+
+CONFIG = NodeConfig(heartbeat_period=0.2)
+
+
+# ---------------------------------------------------------------------------------- whiteboard
+
+def test_fire_and_forget_whiteboard_streams_the_newest_pass_point_at_30_hz():
+    team = Team(3, loss=0.3, seed=2, config=CONFIG)
+    boards = {a: Whiteboard(team[a], "/pass/destination", writer=1) for a in team.nodes}
+    heard: list[tuple[int, list[float]]] = []
+    boards[2].on_post(lambda value, author: heard.append((author, value)))
+    team.run(1.0)
+    for k in range(90):                                   # 3 s at 30 Hz
+        team.net.at(1.0 + k / 30, lambda k=k: boards[1].post([float(k), 2.0], team.now(1)))
+    team.run(4.5)
+    assert 0.55 * 90 < len(heard) < 0.85 * 90              # about 70 % arrive, none are resent
+    assert all(author == 1 for author, _ in heard)
+    values = [boards[a].read(team.now(a)) for a in (2, 3)]
+    assert all(v[0] >= 85.0 for v in values)               # the newest (or nearly) has arrived
+    with pytest.raises(PermissionError, match="agent 1 only"):
+        boards[2].post([0.0, 0.0], team.now(2))
+
+
+def test_reliable_whiteboard_delivers_a_single_post_to_everyone_under_heavy_loss():
+    team = Team(4, loss=0.5, seed=3, config=CONFIG)
+    boards = {a: Whiteboard(team[a], "/setpiece/ball-moved", reliable=True) for a in team.nodes}
+    team.run(2.0)
+    boards[3].post(True, team.now(3), validity=10.0)
+    team.run(4.0)
+    assert [boards[a].read(team.now(a)) for a in team.nodes] == [True] * 4
+    team.run(13.0)
+    assert boards[1].read(team.now(1)) is EMPTY           # the set piece is over
+
+
+# ---------------------------------------------------------------------------------- election
+
+@pytest.mark.parametrize("seed", range(8))
+def test_an_election_among_simultaneous_candidates_has_exactly_one_winner_everyone_learns(seed):
+    team = Team(5, loss=0.25, seed=seed, config=CONFIG)
+    elections = {a: Election(team[a], "/rescue/victim7/rescuer") for a in team.nodes}
+    team.run(2.0)
+    for a in team.nodes:                                  # all at once, as an ALICA plan starts
+        elections[a].start(team.now(a))
+    team.run(6.0)
+    winners = {elections[a].winner(team.now(a)) for a in team.nodes}
+    assert len(winners) == 1 and winners != {None}
+
+
+def test_a_new_round_replaces_a_winner_that_left():
+    team = Team(3, seed=4, config=CONFIG)
+    elections = {a: Election(team[a], "/task/leader", lease=1.5) for a in team.nodes}
+    team.run(1.0)
+    for a in team.nodes:
+        elections[a].start(team.now(a))
+    team.run(2.0)
+    first = elections[1].winner(team.now(1))
+    assert first is not None
+    team[first].leave(team.now(first))
+    remaining = [a for a in team.nodes if a != first]
+    team.run(2.2)
+    for a in remaining:
+        assert elections[a].restart(team.now(a)) == 2
+    team.run(2.4)
+    assert {elections[a].winner(team.now(a)) for a in remaining} == {None}   # the leaver's
+    team.run(3.2)                                          # proposal persists until its lease
+    winners = {elections[a].winner(team.now(a)) for a in remaining}
+    assert len(winners) == 1 and winners <= set(remaining)
+
+
+# ---------------------------------------------------------------------------------- task list
+
+def test_task_lists_of_separated_groups_merge_when_they_meet():
+    channel = UniformChannel(loss=0.2, delay=0.01, diversity=0.002, range_m=100.0)
+    net = SimNetwork(seed=5, channel=channel)
+    nodes = {a: Node(a, CONFIG) for a in (1, 2, 3, 4)}
+    for a, node in nodes.items():
+        net.add(node, position=(0.0 if a <= 2 else 1000.0, 0.0))
+    lists = {a: TaskList(nodes[a], "/search/victims") for a in nodes}
+    t = lambda a: net.local_time(a)                              # noqa: E731
+    net.run_until(1.0)
+    v1 = lists[1].add({"at": [3, 4]}, t(1))                       # searchers of group A
+    v2 = lists[2].add({"at": [5, 1]}, t(2))
+    w1 = lists[3].add({"at": [90, 9]}, t(3))                      # searchers of group B
+    net.run_until(3.0)
+    assert {x.id for x in lists[2].items(t(2))} == {v1, v2}       # each group sees its own
+    assert lists[4].consume(w1, t(4))                             # B rescues its victim
+    assert not lists[4].consume(v1, t(4))                         # A's are unknown to B yet
+    net.run_until(5.0)
+    for a in nodes:                                               # the groups meet
+        net.set_position(a, (float(a), 0.0))
+    net.run_until(8.0)
+    views = [[(x.id, x.payload) for x in lists[a].items(t(a))] for a in nodes]
+    assert views == [[(v1, {"at": [3, 4]}), (v2, {"at": [5, 1]})]] * 4
+    assert all(lists[a].removed(t(a)) == {w1} for a in nodes)
+    assert lists[3].consume(v2, t(3))
+    net.run_until(9.0)
+    assert all([x.id for x in lists[a].items(t(a))] == [v1] for a in nodes)
+
+
+# ---------------------------------------------------------------------------------- causality
+
+def test_a_decision_is_causally_valid_only_after_the_decision_it_depends_on():
+    from provide import Acceptance, Decision, Distribution
+    team = Team(3, loss=0.2, seed=6, config=CONFIG)
+    x, y = "/play/formation", "/play/positions"
+    for name in (x, y):
+        team.declare_all(name, Distribution.MONOTONIC_ACCEPTS, Acceptance.HAPPENED_AFTER, Decision.UNANIMOUS)
+    team.run(1.0)
+    team.propose(2, y, "early")                                   # y before x was decided
+    team.run(2.0)
+    assert team.decide(1, y) == "early" and not causally_after(team[1], x, y, team.now(1))
+    team.propose(1, x, "diamond")
+    team.run(3.0)
+    x_time = decision_lamport(team[1], x, team.now(1))
+    assert x_time is not None
+    assert not causally_after(team[1], x, y, team.now(1))         # y's proposals are older
+    team.propose(3, y, "after")
+    team.run(4.0)
+    assert all(dependent_decision(team[a], x, y, team.now(a)) == "after" for a in team.nodes)
+    team.propose(2, x, "box")                                     # a new x invalidates D(y)
+    team.run(5.0)
+    assert all(team.decide(a, x) == "box" for a in team.nodes)
+    assert all(dependent_decision(team[a], x, y, team.now(a)) is EMPTY for a in team.nodes)
+    assert decision_lamport(team[1], "/play/unknown", team.now(1)) is None
