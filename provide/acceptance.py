@@ -71,13 +71,22 @@ def accept(ordering: Ordering, own: Proposal | None, best: Proposal | None) -> P
     """The acceptance function P (eq. 7.5-7.6), given the favourite of the valid proposals.
 
     Returns the proposal whose value the local agent should adopt, or None when its own proposal
-    stays (it is already the favourite, or the favourite carries the same value, or the ordering
-    never adopts).
+    stays (it is already the favourite, or the favourite carries the same value and expires no
+    later, or the ordering never adopts).
     """
     if not ordering.adopts:
         return None
-    if best is None or (own is not None and (best.agent == own.agent or best.value == own.value)):
+    if best is None or (own is not None and (best.agent == own.agent or
+                                             (best.value == own.value and not _outlives(best, own)))):
         return None
     if own is not None and ordering.rank(best) <= ordering.rank(own):
         return None
     return best
+
+
+def _outlives(a: Proposal, b: Proposal) -> bool:
+    """``a`` stays valid longer than ``b``: adopting it renews a copy of the same value (a
+    renewed lease), so that the copies do not all expire while the original stands."""
+    if a.validity is None:
+        return b.validity is not None
+    return b.validity is not None and a.validity > b.validity

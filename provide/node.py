@@ -56,6 +56,7 @@ class _Timer(IntEnum):
     REQUEST = 4
     EXPIRY = 5
     SLOT = 6
+    ADOPTION = 7
 
 
 @dataclass(frozen=True, slots=True)
@@ -429,7 +430,11 @@ class Node:
                            spec.distribution, spec.ordering.code)
         self._put(var, adopted, ChangeCause.ACCEPTED, now)
         if spec.distribution is Distribution.MONOTONIC_ACCEPTS and not sending:
-            self._distribute(var, adopted, now)
+            # Usually the command that carried the favourite is still on its way here and the
+            # acknowledgement of it will carry the adopted proposal; distribute only if that
+            # has not happened within a resend time (7.2.2 still holds, at far less cost).
+            var.undistributed = adopted.lamport
+            self._schedule(now + self._resend_time(self._team.members), _Timer.ADOPTION, var.name)
 
     def _notify(self, var: Variable, change: Change) -> None:
         subscribers = var.subscribers_for(change.agent)
@@ -464,6 +469,7 @@ class Node:
 
     def _distribute(self, var: Variable, proposal: Proposal, now: float) -> None:
         name = var.name
+        var.undistributed = None
         if proposal.distribution is Distribution.FIRE_AND_FORGET:
             self._emit(None, Command(self.id, self._new_id(), name, proposal, (), False))
             self._event(Distributed(name, proposal.lamport, frozenset(), frozenset(), now, now))
@@ -534,6 +540,8 @@ class Node:
         own = var.proposals.get(self.id)
         if own is not None and not own.valid_at(self.sync_time(now)):
             own = None
+        if own is not None and own.lamport == var.undistributed and dest is None and confirm and not awaiting:
+            var.undistributed = None             # this level-3 acknowledgement, awaited from all, carries it
         self._emit(dest, Ack(self.id, msg_id, var.name, origin, acked_id, own, awaiting, confirm))
         return msg_id
 
@@ -746,6 +754,9 @@ class Node:
             return self._team_check == when
         if kind is _Timer.SLOT:
             return self._slot_at == when
+        if kind is _Timer.ADOPTION:
+            var = self._vars.get(key)
+            return var is not None and var.undistributed is not None
         return True
 
     def _fire(self, entry: tuple[float, int, _Timer, Any], now: float) -> None:
@@ -765,6 +776,12 @@ class Node:
             self._resend_request(self._requests[key], now)
         elif kind is _Timer.EXPIRY:
             self._expire(key, now)
+        elif kind is _Timer.ADOPTION:
+            var = self._vars[key]
+            own = var.proposals.get(self.id)
+            if own is not None and own.lamport == var.undistributed:
+                self._distribute(var, own, now)
+            var.undistributed = None
         else:
             self._slot_at = None
             self._flush_held(now)

@@ -49,6 +49,8 @@ class Variable:
     agent_subscribers: dict[int, list[Subscriber]] = field(default_factory=dict)
     acknowledged: set[int] = field(default_factory=set)
     """Agents that acknowledged the current own proposal; emptied when it changes."""
+    undistributed: int | None = None
+    """Lamport time of an own proposal adopted at level 3 that no message has carried yet."""
     _seen: dict[int, _Seen] = field(default_factory=dict)
     _favourite: Proposal | None = None
 

@@ -108,7 +108,8 @@ def _rank(proposal: Proposal) -> tuple[int, int, float, int]:
 #: The acceptance method of every mutex (see the module docstring).
 MUTEX_ORDER = Ordering.by(_rank, name="mutex")
 
-_METHODS = {
+#: The distribution and decision method of each variant (12.2).
+MUTEX_METHODS = {
     MutexVariant.STRICT: (Distribution.MONOTONIC_ACCEPTS, Decision.UNANIMOUS),
     MutexVariant.WEAK: (Distribution.MONOTONIC_UPDATES, Decision.WEAK_AGREEMENT),
 }
@@ -147,7 +148,7 @@ class Mutex:
         self.guard = guard
         self.settle = 3.0 * node.config.heartbeat_period if settle is None else settle
         self._settled_at: float | None = None if now is None else now + self.settle
-        distribution, decision = _METHODS[variant]
+        distribution, decision = MUTEX_METHODS[variant]
         node.declare(name, distribution, MUTEX_ORDER, decision)
         node.subscribe(name, self._on_change)
         node.add_listener(self._on_event)

@@ -407,3 +407,21 @@ def test_decisions_see_who_acknowledged_the_current_own_proposal(team_of):
     assert team.decide(1, NAME) is EMPTY
     team.run(6.0)
     assert team.decide(1, NAME) == "plan B"
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_monotonic_accepts_makes_accepted_proposals_consistent_everywhere(team_of, seed):
+    """Level 3's promise (7.2.2): once the conflict is resolved, every agent holds every other
+    agent's current proposal, including proposals adopted by acceptance."""
+    team = team_of(5, loss=0.25, seed=seed)
+    team.declare_all(NAME, Distribution.MONOTONIC_ACCEPTS, Acceptance.HAPPENED_AFTER, Decision.UNANIMOUS)
+    team.run(2.0)
+    for a in team.nodes:
+        team.propose(a, NAME, [1, a])
+    team.run(8.0)
+    own = {a: team[a].proposals(NAME, team.now(a))[a] for a in team.nodes}
+    for a in team.nodes:
+        replicas = team[a].proposals(NAME, team.now(a))
+        assert {b: (p.value, p.lamport) for b, p in replicas.items()} == \
+            {b: (p.value, p.lamport) for b, p in own.items()}
+    assert len({team.decide(a, NAME)[1] for a in team.nodes}) == 1
