@@ -7,6 +7,7 @@ A new controller subclasses :class:`traffic.controllers.base.Controller` and is 
 from __future__ import annotations
 
 from traffic.controllers.base import Controller
+from traffic.controllers.mutex import ProvideMutex
 from traffic.controllers.reservation import Reservation
 from traffic.controllers.sumo import SumoPriority, SumoTlsActuated, SumoTlsStatic
 from traffic.controllers.uncoordinated import Uncoordinated
@@ -15,5 +16,6 @@ __all__ = ["CONTROLLERS", "Controller"]
 
 CONTROLLERS: dict[str, type[Controller]] = {
     cls.name: cls
-    for cls in (SumoPriority, SumoTlsStatic, SumoTlsActuated, Reservation, Uncoordinated)
+    for cls in (SumoPriority, SumoTlsStatic, SumoTlsActuated, Reservation, Uncoordinated,
+                ProvideMutex)
 }

@@ -1,0 +1,197 @@
+"""``provide-mutex``: crossing rights as PROViDE mutexes, one per conflict area (12.2).
+
+Every conflict area of a junction is a mutex variable ``/junction/<id>/area/<area>``. A vehicle
+that has listened to the zone long enough and is within ``request_m`` of its stop line requests
+the mutexes of every area its link passes, one after the other in the canonical order (sorted area
+ids), so two vehicles never wait for each other in a cycle. It crosses only while it holds all of
+them; until then it keeps its stopping distance to the line. It releases each area once its rear
+has left it, and withdraws everything when it leaves the zone. Claims carry a lease (the mutex's
+validity time) against vanished holders, renewed while they are held.
+
+Variants, by the ``variant`` parameter (12.2): ``strict`` negotiates with monotonic accepts and
+unanimous agreement; ``weak`` with monotonic updates and weak agreement (quicker; agents out of
+range are not asked). Both order claims first-come first-served and never displace a holder
+(:mod:`provide.prototypes.mutex`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from alica.context import ConstraintContext, Context
+from provide.prototypes.mutex import MUTEX_METHODS, MUTEX_ORDER, Mutex, MutexVariant
+from traffic.controllers.base import ControlContext
+from traffic.controllers.negotiated import NegotiatedController
+from traffic.crossing import VehicleBeliefs
+from traffic.geometry import ConflictSpan
+from traffic.occupancy import commanded_speed
+from traffic.scenario import non_negative_problems, positive_problems
+
+__all__ = ["ProvideMutex"]
+
+
+@dataclass
+class _Claims:
+    """One vehicle's mutexes at one junction, in the canonical order of its link's areas."""
+
+    link: str
+    spans: tuple[ConflictSpan, ...]
+    mutexes: list[Mutex]
+    released: set[str] = field(default_factory=set)
+    renewed: dict[str, float] = field(default_factory=dict)
+    requested_at: float | None = None
+
+
+class MutexStrategy:
+    """The crossing strategy of ``provide-mutex`` (see the module docstring)."""
+
+    def __init__(self, params: ProvideMutex.Params, context: ControlContext) -> None:
+        self.params = params
+        self.context = context
+        self.variant = MutexVariant(params.variant)
+
+    # ------------------------------------------------------------------ lifecycle
+
+    def joined(self, b: VehicleBeliefs) -> None:
+        """Declare every area mutex of the junction: a vehicle supports (adopts) claims on areas
+        it does not need too, or unanimity among the vehicles in range could never form."""
+        b.memory["joined"] = b.local_now
+        distribution, decision = MUTEX_METHODS[self.variant]
+        for area in self.context.geometry.junctions[b.junction].areas:
+            b.node.declare(self._variable(b.junction, area.id), distribution, MUTEX_ORDER, decision)
+
+    def left(self, b: VehicleBeliefs) -> None:
+        claims: _Claims | None = b.memory.pop("claims", None)
+        if claims is not None:
+            for mutex in claims.mutexes:
+                mutex.release(b.local_now)
+
+    # ------------------------------------------------------------------ phases
+
+    def approach(self, b: VehicleBeliefs) -> None:
+        b.speed_wish = None
+
+    def envelope(self, b: VehicleBeliefs) -> float | None:
+        """Without every mutex of its link, keep the stopping distance to the line."""
+        return None if b.has_right or b.approach.inside else self._stopping(b)
+
+    def ready(self, b: VehicleBeliefs) -> bool:
+        a = b.approach
+        return (a.link is not None and not a.inside and a.distance <= self.params.request_m
+                and b.local_now - b.memory["joined"] >= self.params.listen_s)
+
+    def negotiate(self, b: VehicleBeliefs, ctx: Context) -> None:
+        claims = self._claims(b)
+        if claims is None:
+            return
+        now = b.local_now
+        if claims.requested_at is None:
+            claims.requested_at = b.sim_now
+        for span, mutex in zip(claims.spans, claims.mutexes):
+            if span.area in claims.released:
+                continue
+            if not mutex.request(now, self.params.lease_s):
+                break                                  # canonical order: one at a time
+            self._renew(claims, span.area, mutex, now)
+        else:
+            b.has_right = True
+
+    def cross(self, b: VehicleBeliefs, ctx: Context) -> None:
+        claims: _Claims = b.memory["claims"]
+        now = b.local_now
+        a = b.approach
+        rear = a.position - b.kinematics.length
+        for span, mutex in zip(claims.spans, claims.mutexes):
+            if span.area in claims.released:
+                continue
+            if rear > span.exit:
+                mutex.release(now)
+                claims.released.add(span.area)
+            elif mutex.held(now):
+                self._renew(claims, span.area, mutex, now)
+            elif not a.inside:
+                b.has_right = False                    # lost before the line: ask again
+
+    def cleared(self, b: VehicleBeliefs) -> bool:
+        claims: _Claims | None = b.memory.get("claims")
+        return claims is not None and len(claims.released) == len(claims.spans)
+
+    def violates(self, b: VehicleBeliefs) -> bool:
+        """The front is in a conflict area whose mutex the vehicle does not hold."""
+        claims: _Claims | None = b.memory.get("claims")
+        a = b.approach
+        spans = claims.spans if claims is not None else (
+            self.context.geometry.spans(a.link.id) if a.link is not None else ())
+        front, rear = a.position, a.position - b.kinematics.length
+        for k, span in enumerate(spans):
+            if front >= span.enter and rear <= span.exit:
+                if claims is None or span.area in claims.released or not claims.mutexes[k].held(b.local_now):
+                    return True
+        return False
+
+    def constraint(self, cctx: ConstraintContext) -> bool:
+        return True                                    # no solver query for mutexes
+
+    # ------------------------------------------------------------------ helpers
+
+    def _claims(self, b: VehicleBeliefs) -> _Claims | None:
+        link = b.approach.link
+        claims: _Claims | None = b.memory.get("claims")
+        if link is None:
+            return claims
+        if claims is not None and claims.link != link.id:
+            if claims.released or b.has_right:
+                return claims                          # committed to the old link's path
+            self.left(b)                               # changed lanes before asking was done
+            claims = None
+        if claims is None:
+            spans = tuple(sorted(self.context.geometry.spans(link.id), key=lambda s: s.area))
+            mutexes = [Mutex(b.node, self._variable(b.junction, span.area), self.variant,
+                             lease=self.params.lease_s, now=b.local_now) for span in spans]
+            claims = b.memory["claims"] = _Claims(link.id, spans, mutexes)
+        return claims
+
+    @staticmethod
+    def _variable(junction: str, area: str) -> str:
+        return f"/junction/{junction}/area/{area}"
+
+    def _renew(self, claims: _Claims, area: str, mutex: Mutex, now: float) -> None:
+        last = claims.renewed.setdefault(area, now)
+        if now - last >= self.params.lease_s / 2.0:
+            mutex.renew(now)
+            claims.renewed[area] = now
+
+    def _stopping(self, b: VehicleBeliefs) -> float | None:
+        a = b.approach
+        lane = a.link.from_lane if a.inside and a.link else a.lane
+        lane_speed = b.kinematics.limit(self.context.geometry.lane_speeds[lane])
+        return commanded_speed(b.sim_now, a.distance, None, b.kinematics, lane_speed,
+                               self.context.step_length, self.params.stop_margin_m)
+
+
+class ProvideMutex(NegotiatedController):
+    """Crossing rights as PROViDE mutexes per conflict area, acquired in canonical order."""
+
+    name = "provide-mutex"
+
+    @dataclass(frozen=True)
+    class Params:
+        variant: str = "strict"
+        """``strict`` (monotonic accepts, unanimous) or ``weak`` (monotonic updates, weak agreement)."""
+        request_m: float = 60.0
+        """Distance to the stop line from which the vehicle requests its mutexes."""
+        listen_s: float = 1.0
+        """Time in the zone before the first request, to hear the vehicles already there."""
+        lease_s: float = 6.0
+        """Validity of a claim: how long a vanished holder can block an area."""
+        stop_margin_m: float = 1.0
+
+        def problems(self) -> dict[str, str]:
+            out = positive_problems(self, "request_m", "lease_s") | non_negative_problems(
+                self, "listen_s", "stop_margin_m")
+            if self.variant not in ("strict", "weak"):
+                out["variant"] = f"must be 'strict' or 'weak', got {self.variant!r}"
+            return out
+
+    def make_strategy(self) -> MutexStrategy:
+        return MutexStrategy(self.params, self.context)

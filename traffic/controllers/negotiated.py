@@ -1,0 +1,224 @@
+"""What the PROViDE controllers share: vehicle agents in junction communication zones.
+
+Every vehicle that enters a junction's zone becomes an agent of that junction: it gets a PROViDE
+node on the junction's :class:`JunctionMedium` (a simulated medium with the Car2Car radio) and
+an ALICA engine running the crossing plan (:mod:`traffic.crossing`), whose behaviours decide the
+vehicle's speed. When the vehicle leaves the zone it announces its disengagement and leaves the
+medium. A vehicle at two junctions at once (on a grid) is an agent of both.
+
+Each simulation step the controller (1) copies every vehicle's position into the media, (2)
+advances the media to the step's time, so every message and protocol timer due since the last
+step is processed at its exact time, (3) ticks every agent's engine at the step's time, (4)
+commands the speeds the behaviours asked for, and (5) checks the safety invariant: a vehicle whose
+front reaches a conflict area without the right to it is recorded (``entered_without_right``),
+one that stands still for lack of a right is recorded as ``stopped_for_agreement``.
+
+The behaviours' speed wishes stand until they run again (ALICA runs behaviours at their own
+frequency); the strategy's *envelope* is applied every step regardless: without a right to
+cross, never faster than the speed from which the vehicle can still stop before the line.
+
+Vehicles read their own clocks: each agent's local clock has a small seeded offset and drift (a
+GNSS-disciplined clock), PROViDE synchronises them (7.3.6), and plans are in synchronised time.
+"""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+from alica import Engine, EngineConfig, ProvidePort
+from cnsmt import CNSMT
+from provide import LocalClock, Node, NodeConfig, SimNetwork
+from traffic.controllers.base import ControlContext, Controller, Traffic
+from traffic.controllers.speeds import SpeedCommander
+from traffic.crossing import CrossingStrategy, VehicleBeliefs, crossing_program
+from traffic.radio import Car2CarRadio
+from traffic.session import SPEED_MODE_OWN_RIGHT_OF_WAY, VehicleState
+from traffic.zones import Approach
+
+__all__ = ["CrossingAgent", "JunctionMedium", "NegotiatedController"]
+
+STOPPED_SPEED = 0.1
+#: Vehicles' local clocks: offsets up to a millisecond and drifts up to 2 ppm (GNSS-disciplined).
+CLOCK_OFFSET_S = 1e-3
+CLOCK_DRIFT = 2e-6
+#: How long a vehicle that left a zone may stay on its medium to finish its last distributions.
+LINGER_S = 2.0
+
+
+class JunctionMedium:
+    """One junction's communication zone: a seeded simulated medium with the Car2Car radio.
+
+    Agent ids are small integers handed out in arrival order; frames put on the air are counted
+    for the sending vehicle in the run's recorder.
+    """
+
+    def __init__(self, junction: str, context: ControlContext, seed: int, node_config: NodeConfig) -> None:
+        self.junction = junction
+        self.node_config = node_config
+        self._recorder = context.recorder
+        self._rng = random.Random(seed)
+        self.radio = Car2CarRadio(context.radio, on_frame=self._frame)
+        self.net = SimNetwork(seed=seed, channel=self.radio)
+        self.agents: dict[str, int] = {}
+        self.vehicles: dict[int, str] = {}
+        self._departing: dict[str, float] = {}
+        self._next_id = 1
+
+    def _frame(self, agent: int, size: int) -> None:
+        self._recorder.message(self.vehicles[agent], size)
+
+    def join(self, vehicle: str, position: tuple[float, float]) -> Node:
+        agent = self._next_id
+        self._next_id += 1
+        clock = LocalClock(self._rng.uniform(-CLOCK_OFFSET_S, CLOCK_OFFSET_S),
+                           self._rng.uniform(-CLOCK_DRIFT, CLOCK_DRIFT))
+        node = Node(agent, self.node_config, now=clock.local(self.net.now))
+        self.agents[vehicle] = agent
+        self.vehicles[agent] = vehicle
+        self.net.add(node, clock=clock, position=position)
+        return node
+
+    def depart(self, vehicle: str, now: float) -> None:
+        """The vehicle left the zone: it stays on the air until its last distributions (the
+        releases of what it held) are acknowledged, at most ``LINGER_S``, then leaves."""
+        self._departing[vehicle] = now + LINGER_S
+
+    def update(self, states: Mapping[str, VehicleState], now: float) -> None:
+        """Copy positions into the medium, process everything due up to ``now``, and let go of
+        departed vehicles whose node is idle (or whose linger time is over)."""
+        for vehicle, agent in self.agents.items():
+            state = states.get(vehicle)
+            if state is not None:
+                self.net.set_position(agent, (state.x, state.y))
+        self.net.run_until(now)
+        for vehicle, deadline in list(self._departing.items()):
+            node = self.net.nodes[self.agents[vehicle]]
+            if not node.busy or now >= deadline:
+                self._leave(vehicle)
+
+    def _leave(self, vehicle: str) -> None:
+        """Announce the disengagement, voiding the vehicle's proposals (7.5.3), then go."""
+        del self._departing[vehicle]
+        agent = self.agents.pop(vehicle)
+        self.net.nodes[agent].leave(self.net.local_time(agent), withdraw=True, copies=2)
+        self.net.run_until(self.net.now)          # the goodbyes go out at the current time
+        self.net.remove(agent)
+        self.radio.forget(agent)
+        del self.vehicles[agent]
+
+    def local_time(self, vehicle: str) -> float:
+        return self.net.local_time(self.agents[vehicle])
+
+
+@dataclass
+class CrossingAgent:
+    """A vehicle as an agent of one junction: its node, its engine and its beliefs."""
+
+    beliefs: VehicleBeliefs
+    node: Node
+    engine: Engine
+    entered: float
+    """Simulation time the vehicle entered the zone (for decision latencies)."""
+
+
+@dataclass
+class _JunctionAgents:
+    medium: JunctionMedium
+    agents: dict[str, CrossingAgent] = field(default_factory=dict)
+
+
+class NegotiatedController(Controller):
+    """Base of the PROViDE controllers; a subclass supplies the crossing strategy."""
+
+    speed_mode = SPEED_MODE_OWN_RIGHT_OF_WAY
+    uses_radio = True
+
+    def __init__(self, params: Controller.Params, context: ControlContext) -> None:
+        super().__init__(params, context)
+        self.speeds = SpeedCommander(context.commands)
+        seeds = random.Random(context.rng.random())
+        self.node_config = self.node_config_for(context)
+        self.junctions = {
+            junction: _JunctionAgents(JunctionMedium(junction, context, seeds.randrange(2**31), self.node_config))
+            for junction in sorted(context.geometry.junctions)
+        }
+        self.strategy = self.make_strategy()
+        self.program = crossing_program()
+        self.engine_config = EngineConfig(plan_tree_period=self.plan_tree_period())
+        self._solver_seed = seeds.randrange(2**31)
+        self._arrivals: list[tuple[float, Approach]] = []
+
+    # ------------------------------------------------------------------ for subclasses
+
+    def make_strategy(self) -> CrossingStrategy:
+        raise NotImplementedError
+
+    def node_config_for(self, context: ControlContext) -> NodeConfig:
+        """PROViDE settings: heartbeats at the radio's beacon rate, ids wide enough for long runs,
+        the vehicle's junction scope only."""
+        return NodeConfig(heartbeat_period=1.0 / context.radio.beacon_hz, id_bits=20,
+                          prior_delay=context.radio.delay_mean_s,
+                          prior_diversity=context.radio.delay_diversity_s, scopes=("/junction",))
+
+    def plan_tree_period(self) -> float:
+        return 0.5
+
+    # ------------------------------------------------------------------ hooks
+
+    def on_zone_enter(self, time: float, approach: Approach) -> None:
+        self._arrivals.append((time, approach))
+
+    def _admit(self, time: float, approach: Approach, traffic: Traffic) -> None:
+        """Make the vehicle an agent of the junction (at the step, where its position is known)."""
+        junction = self.junctions[approach.junction]
+        state = traffic.states[approach.vehicle]
+        node = junction.medium.join(approach.vehicle, (state.x, state.y))
+        beliefs = VehicleBeliefs(vehicle=approach.vehicle, junction=approach.junction, node=node,
+                                 kinematics=self.context.kinematics(approach.vehicle),
+                                 geometry=self.context.geometry, step=self.context.step_length,
+                                 strategy=self.strategy, approach=approach)
+        beliefs.local_now = junction.medium.local_time(approach.vehicle)
+        self.strategy.joined(beliefs)
+        engine = Engine(self.program, node.id, "vehicle", ProvidePort(node), world=beliefs,
+                        config=self.engine_config, solver=CNSMT(seed=self._solver_seed))
+        junction.agents[approach.vehicle] = CrossingAgent(beliefs, node, engine, time)
+
+    def on_zone_leave(self, time: float, vehicle: str, junction: str) -> None:
+        self._arrivals = [(t, a) for t, a in self._arrivals if (a.vehicle, a.junction) != (vehicle, junction)]
+        agents = self.junctions[junction]
+        agent = agents.agents.pop(vehicle, None)
+        if agent is None:
+            return
+        self.strategy.left(agent.beliefs)
+        agents.medium.depart(vehicle, time)
+
+
+    # ------------------------------------------------------------------ per step
+
+    def step(self, traffic: Traffic) -> None:
+        for time, approach in self._arrivals:
+            self._admit(time, approach, traffic)
+        self._arrivals.clear()
+        recorder = self.context.recorder
+        for name, junction in self.junctions.items():
+            medium = junction.medium
+            medium.update(traffic.states, traffic.time)
+            for vehicle, agent in junction.agents.items():
+                approach = traffic.approaches.get((vehicle, name))
+                if approach is None:
+                    continue
+                beliefs = agent.beliefs
+                had_right = beliefs.has_right
+                beliefs.observe(traffic.time, medium.local_time(vehicle), approach, traffic.leader(approach))
+                agent.engine.tick(beliefs.local_now)
+                if beliefs.has_right and not had_right:
+                    recorder.decision(vehicle, traffic.time - agent.entered)
+                if self.strategy.violates(beliefs):
+                    recorder.entered_without_right(vehicle, name)
+                elif approach.speed < STOPPED_SPEED and not beliefs.has_right and not approach.inside:
+                    recorder.stopped_for_agreement(vehicle, name)
+                self.speeds.want(vehicle, beliefs.speed_wish)
+                self.speeds.want(vehicle, self.strategy.envelope(beliefs))
+        self.speeds.apply(traffic.states)

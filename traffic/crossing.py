@@ -1,0 +1,156 @@
+"""The crossing plan every vehicle agent runs in ALICA: approach, negotiate, cross, leave.
+
+One plan, one task (every vehicle of the zone crosses; the entry point takes any number), four
+states:
+
+- **Approach** — the vehicle drives on and listens: it has just joined the junction's medium and
+  must hear the vehicles already there (their heartbeats, plans and claims) before it asks for
+  anything. It keeps its stopping distance to the stop line.
+- **Negotiate** — the strategy negotiates a right to cross (a trajectory slot, or mutexes over the
+  conflict areas); still no right, so the stopping distance is kept.
+- **Cross** — the right is decided: the vehicle drives it. It falls back to Negotiate if it has
+  to give the right up while it can still stop.
+- **Left** (success) — the rear has cleared every conflict area; the agent withdraws.
+
+The behaviours do the per-step work through a :class:`CrossingStrategy`, so one plan serves both
+PROViDE controllers; the slot strategy's trajectory query runs through the plan's variables ``t``
+(entry time) and ``v`` (entry speed) and the constraint the strategy attaches to the plan's
+runtime condition, as an ALICA query (3.4) answered by CNSMT.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+from alica import (BasicBehaviour, Behaviour, Condition, EntryPoint, Plan, Program, Role, State,
+                   StateKind, Status, Task, Transition, Variable)
+from alica.context import ConstraintContext, Context
+from provide import Node
+from traffic.geometry import NetworkGeometry
+from traffic.occupancy import Kinematics
+from traffic.zones import Approach
+
+__all__ = ["CrossingStrategy", "VehicleBeliefs", "crossing_program"]
+
+
+class CrossingStrategy(Protocol):
+    """How a controller negotiates and drives a crossing; called by the plan's behaviours."""
+
+    def joined(self, beliefs: VehicleBeliefs) -> None: ...
+    def left(self, beliefs: VehicleBeliefs) -> None: ...
+    def approach(self, beliefs: VehicleBeliefs) -> None: ...
+    def ready(self, beliefs: VehicleBeliefs) -> bool: ...
+    def negotiate(self, beliefs: VehicleBeliefs, ctx: Context) -> None: ...
+    def cross(self, beliefs: VehicleBeliefs, ctx: Context) -> None: ...
+    def cleared(self, beliefs: VehicleBeliefs) -> bool: ...
+    def violates(self, beliefs: VehicleBeliefs) -> bool: ...
+    def envelope(self, beliefs: VehicleBeliefs) -> float | None: ...
+    def constraint(self, cctx: ConstraintContext) -> Any: ...
+
+
+@dataclass
+class VehicleBeliefs:
+    """What one vehicle agent knows at a junction: its own state (from its sensors, here SUMO),
+    its node, and the strategy's working state. It is the ALICA engine's world."""
+
+    vehicle: str
+    junction: str
+    node: Node
+    kinematics: Kinematics
+    geometry: NetworkGeometry
+    step: float
+    strategy: CrossingStrategy
+    approach: Approach
+    leader: Approach | None = None
+    sim_now: float = 0.0
+    local_now: float = 0.0
+    speed_wish: float | None = None
+    has_right: bool = False
+    memory: dict[str, Any] = field(default_factory=dict)
+    """The strategy's per-vehicle state."""
+
+    def observe(self, sim_now: float, local_now: float, approach: Approach, leader: Approach | None) -> None:
+        """Take in this step's sensing; the behaviours' last speed wish stands until they run."""
+        self.sim_now = sim_now
+        self.local_now = local_now
+        self.approach = approach
+        self.leader = leader
+
+    @property
+    def sync_now(self) -> float:
+        return self.node.sync_time(self.local_now)
+
+
+def _beliefs(ctx: Context) -> VehicleBeliefs:
+    return ctx.world  # type: ignore[no-any-return]
+
+
+class Approaching(BasicBehaviour):
+    def run(self, ctx: Context) -> Status:
+        b = _beliefs(ctx)
+        b.strategy.approach(b)
+        return Status.RUNNING
+
+
+class Negotiating(BasicBehaviour):
+    def run(self, ctx: Context) -> Status:
+        b = _beliefs(ctx)
+        b.strategy.negotiate(b, ctx)
+        return Status.RUNNING
+
+
+class Crossing(BasicBehaviour):
+    def run(self, ctx: Context) -> Status:
+        b = _beliefs(ctx)
+        b.strategy.cross(b, ctx)
+        return Status.RUNNING
+
+
+def _ready(ctx: Context) -> bool:
+    b = _beliefs(ctx)
+    return b.strategy.ready(b)
+
+
+def _has_right(ctx: Context) -> bool:
+    return _beliefs(ctx).has_right
+
+
+def _gave_up(ctx: Context) -> bool:
+    b = _beliefs(ctx)
+    return not b.has_right and not b.approach.inside
+
+
+def _cleared(ctx: Context) -> bool:
+    b = _beliefs(ctx)
+    return b.strategy.cleared(b)
+
+
+def _constraint(cctx: ConstraintContext) -> Any:
+    b: VehicleBeliefs = cctx.world
+    return b.strategy.constraint(cctx)
+
+
+def crossing_program() -> Program:
+    """The ALICA program of a vehicle agent (see the module docstring)."""
+    cross = Task("cross")
+    frequency = 10.0
+    plan = Plan(
+        "Crossing",
+        states=(
+            State("Approach", (Behaviour("Listen", Approaching, frequency=frequency),)),
+            State("Negotiate", (Behaviour("Ask", Negotiating, frequency=frequency),)),
+            State("Cross", (Behaviour("Drive", Crossing, frequency=frequency),)),
+            State("Left", kind=StateKind.SUCCESS),
+        ),
+        entry_points=(EntryPoint("cross", cross, "Approach", 1, None),),
+        transitions=(
+            Transition("Approach", "Negotiate", Condition(_ready), name="ready"),
+            Transition("Negotiate", "Cross", Condition(_has_right), name="right decided"),
+            Transition("Cross", "Negotiate", Condition(_gave_up), name="right given up"),
+            Transition("Cross", "Left", Condition(_cleared), name="cleared"),
+        ),
+        runtime_condition=Condition(lambda ctx: True, constraint=_constraint, variables=("t", "v")),
+        variables=(Variable("t", 0.0, 1e7), Variable("v", 0.0, 70.0)),
+    )
+    return Program(plan, (Role("vehicle", {"cross": 1.0}),))
