@@ -129,7 +129,12 @@ class AgentProcess:
             self.emit("state", name=name, decision=jsonable(node.decide(name, now)),
                       proposals={str(a): jsonable(p.value) for a, p in sorted(node.proposals(name, now).items())})
         elif op == "team":
-            self.emit("team", team=sorted(node.team(now)), sync_time=node.sync_time(now))
+            links = {}
+            for peer in sorted(node.team(now) - {node.id}):
+                link = node.link(peer)
+                links[str(peer)] = {"delay_ms": 1000 * link.delay.mu, "diversity_ms": 1000 * link.delay.b,
+                                    "loss": link.loss, "resend_ms": 1000 * link.resend_time}
+            self.emit("team", team=sorted(node.team(now)), sync_time=node.sync_time(now), links=links)
         elif op == "stats":
             s, ts = node.stats, self.transport.stats
             self.emit("stats", sent={method_name(k): v for k, v in sorted(s.sent.items())},

@@ -1,7 +1,7 @@
-"""Starting and driving agent processes (``python -m provide.agent --control``) for tests and
-the real-network benchmarks.
+"""Starting and driving agent processes (``python -m provide.agent --control``) and impairment
+relays for tests and the real-network benchmarks.
 
-Each :class:`AgentHandle` owns one process, writes JSON control lines to its stdin and collects
+Each :class:`ChildProcess` owns one process, writes JSON control lines to its stdin and collects
 the JSON lines it prints, in a reader thread. :class:`Fleet` starts several and, on leaving its
 ``with`` block — also after an error — stops every process it started (end of input, then
 SIGTERM, then SIGKILL), so no agent outlives its test or benchmark.
@@ -22,19 +22,27 @@ from typing import Any
 Event = dict[str, Any]
 
 
+def python_env() -> dict[str, str]:
+    """The environment for a child Python that must import this package, installed or not."""
+    env = dict(os.environ, PYTHONUNBUFFERED="1")
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    env["PYTHONPATH"] = root + os.pathsep + env.get("PYTHONPATH", "")
+    return env
+
+
 class AgentError(RuntimeError):
     """An agent process did not do what was expected in time; the message has its stderr."""
 
 
-class AgentHandle:
-    def __init__(self, argv: Sequence[str], prefix: Sequence[str] = (), name: str = "agent") -> None:
+class ChildProcess:
+    """A ``python -m MODULE`` child speaking JSON lines, optionally run under ``prefix``
+    (for example ``ip netns exec NAME``)."""
+
+    def __init__(self, module: str, argv: Sequence[str], prefix: Sequence[str] = (), name: str = "agent") -> None:
         self.name = name
-        self.argv = [*prefix, sys.executable, "-m", "provide.agent", *argv]
-        env = dict(os.environ, PYTHONUNBUFFERED="1")
-        root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-        env["PYTHONPATH"] = root + os.pathsep + env.get("PYTHONPATH", "")
+        self.argv = [*prefix, sys.executable, "-m", module, *argv]
         self.process = subprocess.Popen(self.argv, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                                        stderr=subprocess.PIPE, text=True, env=env)
+                                        stderr=subprocess.PIPE, text=True, env=python_env())
         self.events: list[Event] = []
         self._queue: queue.Queue[Event | None] = queue.Queue()
         self._stderr: list[str] = []
@@ -151,14 +159,15 @@ class Fleet:
     """A ``with`` block owning agent processes."""
 
     def __init__(self) -> None:
-        self.agents: dict[int, AgentHandle] = {}
+        self.agents: dict[int, ChildProcess] = {}
 
-    def start(self, agent_id: int, argv: Sequence[str], prefix: Sequence[str] = ()) -> AgentHandle:
-        handle = AgentHandle(["--id", str(agent_id), "--control", *argv], prefix, name=f"agent {agent_id}")
+    def start(self, agent_id: int, argv: Sequence[str], prefix: Sequence[str] = ()) -> ChildProcess:
+        handle = ChildProcess("provide.agent", ["--id", str(agent_id), "--control", *argv], prefix,
+                              name=f"agent {agent_id}")
         self.agents[agent_id] = handle
         return handle
 
-    def __getitem__(self, agent_id: int) -> AgentHandle:
+    def __getitem__(self, agent_id: int) -> ChildProcess:
         return self.agents[agent_id]
 
     def __enter__(self) -> Fleet:

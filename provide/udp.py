@@ -28,6 +28,7 @@ from collections import Counter
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
+from . import auth
 from .auth import AuthDrop, Opened, TeamKey
 from .node import Node, Outgoing
 
@@ -118,6 +119,14 @@ def peek_sender(data: bytes) -> int | None:
         return None
     width, fmt = sizes[tag]
     return int(struct.unpack_from(fmt, data, i + 1)[0])
+
+
+def datagram_sender(data: bytes) -> int | None:
+    """The sender of a datagram as it travels: from the team-key envelope if sealed (its
+    header is not secret), else from the packet itself. Used by relays, which hold no key."""
+    if data[:2] == auth.MAGIC and len(data) >= auth.HEADER_SIZE:
+        return int(struct.unpack_from("!I", data, 3)[0])
+    return peek_sender(data)
 
 
 class _Endpoint(asyncio.DatagramProtocol):
