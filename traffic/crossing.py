@@ -13,8 +13,8 @@ states:
 - **Left** (success) — the rear has cleared every conflict area; the agent withdraws.
 
 The behaviours do the per-step work through a :class:`CrossingStrategy`, so one plan serves both
-PROViDE controllers; the slot strategy's trajectory query runs through the plan's variables ``t``
-(entry time) and ``v`` (entry speed) and the constraint the strategy attaches to the plan's
+PROViDE controllers; the slot strategy's trajectory query runs through the plan's variables ``dt``
+(entry time from now) and ``v`` (entry speed) and the constraint the strategy attaches to the plan's
 runtime condition, as an ALICA query (3.4) answered by CNSMT.
 """
 
@@ -32,6 +32,11 @@ from traffic.occupancy import Kinematics
 from traffic.zones import Approach
 
 __all__ = ["CrossingStrategy", "VehicleBeliefs", "crossing_program"]
+
+#: Domains of the plan variables: entry time from now (s) and entry speed (m/s).
+PLAN_HORIZON_S = 120.0
+MIN_ENTRY_SPEED = 0.5
+MAX_ENTRY_SPEED = 40.0
 
 
 class CrossingStrategy(Protocol):
@@ -126,6 +131,10 @@ def _cleared(ctx: Context) -> bool:
     return b.strategy.cleared(b)
 
 
+def _always(ctx: Context) -> bool:
+    return True
+
+
 def _constraint(cctx: ConstraintContext) -> Any:
     b: VehicleBeliefs = cctx.world
     return b.strategy.constraint(cctx)
@@ -150,7 +159,7 @@ def crossing_program() -> Program:
             Transition("Cross", "Negotiate", Condition(_gave_up), name="right given up"),
             Transition("Cross", "Left", Condition(_cleared), name="cleared"),
         ),
-        runtime_condition=Condition(lambda ctx: True, constraint=_constraint, variables=("t", "v")),
-        variables=(Variable("t", 0.0, 1e7), Variable("v", 0.0, 70.0)),
+        runtime_condition=Condition(_always, constraint=_constraint, variables=("dt", "v")),
+        variables=(Variable("dt", 0.0, PLAN_HORIZON_S), Variable("v", MIN_ENTRY_SPEED, MAX_ENTRY_SPEED)),
     )
     return Program(plan, (Role("vehicle", {"cross": 1.0}),))

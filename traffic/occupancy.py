@@ -36,6 +36,7 @@ from dataclasses import dataclass
 from traffic.geometry import ConflictSpan
 
 __all__ = [
+    "BRAKING_SHARE",
     "EntryPlan",
     "Kinematics",
     "Window",
@@ -45,6 +46,12 @@ __all__ = [
     "speed_to_meet",
     "stopping_speed",
 ]
+
+
+BRAKING_SHARE = 0.8
+"""Planned braking uses this share of the comfortable deceleration: the rest is the headroom the
+step-by-step control needs to catch up with the planned curve (SUMO applies a commanded speed one
+step later, within the deceleration limit), so that a vehicle is never early at the line."""
 
 
 @dataclass(frozen=True)
@@ -149,10 +156,10 @@ def earliest_entry(
     ``distance`` to the line, current ``speed``; ``approach_speed`` the vehicle's speed on the
     approach lane and ``entry_speed`` the highest it should cross the line at (its speed on the
     link). Profile: accelerate at ``kin.accel`` up to a peak (at most ``approach_speed``), cruise,
-    brake at ``kin.decel`` to the entry speed at the line. If the line is too close to brake to
+    brake at ``BRAKING_SHARE * kin.decel`` to the entry speed at the line. If the line is too close to brake to
     ``entry_speed`` comfortably, the entry is faster; if too close to accelerate to it, slower.
     """
-    a, b = kin.accel, kin.decel
+    a, b = kin.accel, kin.decel * BRAKING_SHARE
     d = max(0.0, distance)
     v0 = max(0.0, speed)
     v_e = min(entry_speed, math.sqrt(v0 * v0 + 2.0 * a * d))
@@ -173,8 +180,8 @@ def speed_to_meet(
 ) -> float:
     """The speed to command now to reach the line in ``time_left`` at ``entry_speed``.
 
-    Profile: cruise at ``v``, then change at a constant rate (``kin.accel`` up, ``kin.decel``
-    down) to ``entry_speed`` exactly at the line. With ``d`` the distance, ``T`` the time left
+    Profile: cruise at ``v``, then change at a constant rate (``kin.accel`` up,
+    ``BRAKING_SHARE * kin.decel`` down) to ``entry_speed`` exactly at the line. With ``d`` the distance, ``T`` the time left
     and ``r`` the rate, ``v`` solves ``v^2 + 2 (r T - v_e) v + v_e^2 - 2 r d = 0``. The result is
     clipped to ``[0, cap]``: a vehicle that cannot be on time drives at ``cap``, one that would be
     early even stopped waits.
@@ -186,11 +193,19 @@ def speed_to_meet(
     if average <= v_e:  # slower now, accelerate to v_e at the end
         r = kin.accel
         disc = (r * T - v_e) ** 2 - (v_e * v_e - 2.0 * r * d)
-        v = (v_e - r * T) + math.sqrt(max(0.0, disc))
+        v = (v_e + r * T) if disc < 0 else (v_e - r * T) + math.sqrt(disc)
     else:  # faster now, brake to v_e at the end
-        r = kin.decel
+        r = kin.decel * BRAKING_SHARE
         disc = (r * T + v_e) ** 2 - (v_e * v_e + 2.0 * r * d)
-        v = (v_e + r * T) - math.sqrt(disc) if disc >= 0 else cap
+        if disc >= 0:
+            v = (v_e + r * T) - math.sqrt(disc)
+        elif d > cap * T:
+            v = cap  # late even at the cap: drive at it
+        else:
+            # On time only by crossing the line faster than planned, which would reach the
+            # conflict areas early: brake onto the curve that meets the entry speed instead and
+            # be a little late (which behind_plan detects) rather than early.
+            v = math.sqrt(v_e * v_e + 2.0 * r * d)
     return min(cap, max(0.0, v))
 
 
@@ -218,17 +233,23 @@ def commanded_speed(
 ) -> float | None:
     """The speed to command a vehicle ``distance`` before a junction's stop line (``<= 0``: past it).
 
-    With a plan: meet its entry time and speed, then hold its crossing speed through the junction.
-    Without one: keep the stopping distance to the line, ``margin`` before it. None means no
+    With a plan: meet its entry time and speed, then hold its crossing speed through the junction,
+    never getting ahead of the planned trajectory (a late vehicle catches up, an early one waits
+    at the line). Without one: keep the stopping distance to the line, ``margin`` before it. None means no
     constraint (the stopping distance does not bind yet, or the vehicle is inside without a plan).
     ``lane_speed`` is the vehicle's speed on its approach lane.
     """
-    if distance <= 0.0:
-        return plan.cross_speed if plan is not None else None
     if plan is None:
+        if distance <= 0.0:
+            return None
         v = stopping_speed(distance, kin, step, margin)
         return v if v < lane_speed else None
-    return speed_to_meet(distance, plan.time - now, plan.speed, kin, lane_speed)
+    v = plan.cross_speed if distance <= 0.0 else speed_to_meet(distance, plan.time - now, plan.speed,
+                                                                kin, lane_speed)
+    # Never ahead of the planned trajectory: being there early is what would bring the vehicle
+    # into a conflict area before its window (before the entry time the plan is at the line).
+    ahead = (plan.position_at(now + step) + distance) / step
+    return max(0.0, min(v, ahead))
 
 
 def behind_plan(

@@ -8,6 +8,7 @@ import pytest
 
 from traffic.geometry import ConflictKind, ConflictSpan
 from traffic.occupancy import (
+    BRAKING_SHARE,
     EntryPlan,
     Kinematics,
     Window,
@@ -49,8 +50,9 @@ def test_earliest_entry_from_standstill_accelerates_then_cruises() -> None:
 
 def test_earliest_entry_brakes_for_a_slow_turn() -> None:
     t, v = earliest_entry(100.0, 13.89, CAR, 13.89, 6.5)
-    brake_t = (13.89 - 6.5) / 4.5
-    brake_d = (13.89**2 - 6.5**2) / (2 * 4.5)
+    b = 4.5 * BRAKING_SHARE                     # planned braking keeps headroom
+    brake_t = (13.89 - 6.5) / b
+    brake_d = (13.89**2 - 6.5**2) / (2 * b)
     assert v == pytest.approx(6.5)
     assert t == pytest.approx((100.0 - brake_d) / 13.89 + brake_t)
 
@@ -106,6 +108,29 @@ def test_speed_to_meet_drives_at_the_cap_when_late() -> None:
     assert speed_to_meet(100.0, 1.0, 10.0, CAR, 13.89) == 13.89
 
 
+@pytest.mark.parametrize("distance, entry, delay", [(130.0, 1.79, 0.0), (130.0, 1.79, 3.0),
+                                                    (60.0, 4.0, 0.5), (80.0, 13.0, 0.0),
+                                                    (40.0, 0.5, 2.0)])
+def test_a_planned_vehicle_is_never_ahead_of_its_trajectory(
+    distance: float, entry: float, delay: float
+) -> None:
+    """Regression: a vehicle that was too fast for its planned entry speed used to be told to
+    drive at the cap, and crossed the line up to a second early at full speed, into a conflict
+    area before its window. Driven by commanded_speed towards a reachable plan, a vehicle at the
+    lane speed reaches no point of the line or the link before the plan does."""
+    earliest, _ = earliest_entry(distance, 13.89, CAR, 13.89, entry)
+    plan = EntryPlan("J:1", time=earliest + delay, speed=entry, cross_speed=13.89, accel=2.6)
+    step, t, x, v = 0.1, 0.0, -distance, 13.89
+    while x < 30.0:
+        cmd = commanded_speed(t, -x, plan, CAR, 13.89, step, 1.0)
+        v = min(max(cmd, v - CAR.decel * step, 0.0), v + CAR.accel * step)
+        x += v * step
+        t += step
+        assert x <= max(plan.position_at(t), 0.0) + 0.05, (t, x, plan.position_at(t))
+        assert t < 60.0
+    assert t - step <= plan.time_at(30.0) + 0.5                   # and not much later either
+
+
 def test_stopping_speed_keeps_the_vehicle_before_the_line() -> None:
     for start in (13.89, 8.0):
         step, x, v, line = 0.1, 0.0, start, 60.0
@@ -121,7 +146,9 @@ def test_stopping_speed_keeps_the_vehicle_before_the_line() -> None:
 def test_commanded_speed_follows_the_rules() -> None:
     plan = EntryPlan("J:1", time=10.0, speed=8.0, cross_speed=12.0, accel=2.6)
     # inside the junction: the plan's crossing speed, or nothing without a plan
-    assert commanded_speed(9.0, -2.0, plan, CAR, 13.89, 0.1, 1.0) == 12.0
+    assert commanded_speed(10.5, -2.0, plan, CAR, 13.89, 0.1, 1.0) == 12.0
+    # ... but never ahead of the planned trajectory: inside before its entry time, it waits
+    assert commanded_speed(9.0, -2.0, plan, CAR, 13.89, 0.1, 1.0) == 0.0
     assert commanded_speed(9.0, -2.0, None, CAR, 13.89, 0.1, 1.0) is None
     # far away without a plan: no constraint; close: the stopping speed
     assert commanded_speed(0.0, 140.0, None, CAR, 13.89, 0.1, 1.0) is None

@@ -9,6 +9,7 @@ from __future__ import annotations
 from traffic.controllers.base import Controller
 from traffic.controllers.mutex import ProvideMutex
 from traffic.controllers.reservation import Reservation
+from traffic.controllers.slots import ProvideSlots
 from traffic.controllers.sumo import SumoPriority, SumoTlsActuated, SumoTlsStatic
 from traffic.controllers.uncoordinated import Uncoordinated
 
@@ -17,5 +18,5 @@ __all__ = ["CONTROLLERS", "Controller"]
 CONTROLLERS: dict[str, type[Controller]] = {
     cls.name: cls
     for cls in (SumoPriority, SumoTlsStatic, SumoTlsActuated, Reservation, Uncoordinated,
-                ProvideMutex)
+                ProvideMutex, ProvideSlots)
 }

@@ -1,0 +1,423 @@
+"""``provide-slots``: trajectories negotiated through PROViDE, planned by CNSMT.
+
+Every vehicle of a junction's zone proposes its own *slot* on the junction's variable
+``/junction/<id>/slots`` (monotonic updates, collection acceptance: each agent proposes only its
+own plan): its link, the synchronised time and speed at which its front reaches the stop line,
+and the occupancy window that entry gives on every conflict area of its link (the model of
+:mod:`traffic.occupancy`, the same physics the reservation baseline plans with).
+
+**Planning.** A vehicle asks CNSMT, through an ALICA query over the crossing plan's variables
+``dt`` (entry time from now) and ``v`` (entry speed), for the earliest entry whose windows keep
+``gap_s`` from the windows of every plan it must respect — disjunctions
+``exit_a + gap <= enter_b or exit_b + gap <= enter_a`` per shared conflict area — behind the plan
+of the vehicle ahead on its lane, and reachable from its current state. The answer is checked
+with the exact occupancy model before it is proposed.
+
+**Order.** Conflicts between plans are resolved by one strict ordering every vehicle applies
+alike: a committed slot before an uncommitted one, then the earlier first proposal (its Lamport
+time), then the lower agent id. A vehicle plans around every plan ranked above its own and
+re-plans when one of them comes to conflict with its plan; it never displaces a committed one.
+
+**Commitment.** A vehicle drives its slot only after weak agreement in the sense of 7.2.4: every
+vehicle in range has acknowledged its current plan, and no valid plan known to it conflicts
+(a PROViDE decision method over the replicated proposals and the acknowledgements). It must also
+be within ``commit_m`` of its stop line, where every vehicle that could conflict is within radio
+range, and have listened to the zone for ``listen_s``. Then it re-proposes the slot marked
+committed and drives it; until then it keeps its stopping distance to the line and re-plans. A
+committed vehicle that falls behind its slot while it can still stop gives it up and asks again.
+
+Safety argument (the one the tests and benchmarks check): if two conflicting slots were both
+committed, the later committer had acknowledged the earlier one's plan before that commit, so its
+store held that plan (committed slots never change) and its own decision saw the conflict.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from alica.context import ConstraintContext, Context
+from cnsmt import And, Or, max_, min_, sqrt
+from provide import EMPTY, Acceptance, DecisionView, Distribution
+from traffic.controllers.base import ControlContext
+from traffic.controllers.negotiated import NegotiatedController
+from traffic.crossing import MIN_ENTRY_SPEED, VehicleBeliefs
+from traffic.geometry import ConflictSpan
+from traffic.occupancy import (BRAKING_SHARE, EntryPlan, Window, behind_plan, commanded_speed,
+                               earliest_entry)
+from traffic.scenario import non_negative_problems, positive_problems
+
+__all__ = ["ProvideSlots", "Slot", "slot_agreement"]
+
+
+
+@dataclass(frozen=True)
+class Slot:
+    """One vehicle's plan at a junction, as it travels in its PROViDE proposal."""
+
+    vehicle: str
+    link: str
+    time: float
+    speed: float
+    cross_speed: float
+    accel: float
+    length: float
+    committed: bool
+    first: int | None
+    """Lamport time of the vehicle's first proposal here (None in that first proposal itself)."""
+    windows: tuple[Window, ...]
+
+    def value(self) -> dict[str, Any]:
+        return {"id": self.vehicle, "l": self.link, "t": self.time, "v": self.speed,
+                "vc": self.cross_speed, "a": self.accel, "len": self.length, "c": self.committed,
+                "r": self.first,
+                "w": [[w.area, w.enter, w.exit] for w in self.windows]}
+
+    @staticmethod
+    def parse(value: Any) -> Slot | None:
+        """The slot a proposal value encodes, or None for anything else (empty, foreign)."""
+        if not isinstance(value, dict):
+            return None
+        try:
+            windows = tuple(Window(str(a), float(e), float(x)) for a, e, x in value["w"])
+            first = value["r"]
+            return Slot(str(value["id"]), str(value["l"]), float(value["t"]), float(value["v"]),
+                        float(value["vc"]), float(value["a"]), float(value["len"]), bool(value["c"]),
+                        None if first is None else int(first), windows)
+        except (KeyError, TypeError, ValueError):
+            return None
+
+    def plan(self) -> EntryPlan:
+        return EntryPlan(self.link, self.time, self.speed, self.cross_speed, self.accel)
+
+    def conflicts(self, other: Slot, gap: float) -> bool:
+        """Whether two slots of different links come closer than ``gap`` on a shared area."""
+        if other.link == self.link:
+            return False
+        theirs = {w.area: w for w in other.windows}
+        return any(w.area in theirs and not w.separated(theirs[w.area], gap) for w in self.windows)
+
+    @property
+    def clears(self) -> float:
+        return max((w.exit for w in self.windows), default=self.time)
+
+
+def rank(slot: Slot, lamport: int, agent: int) -> tuple[bool, int, int]:
+    """The strict order of slots (higher ranks first): committed, earlier first proposal, lower id."""
+    first = lamport if slot.first is None else slot.first
+    return (slot.committed, -first, -agent)
+
+
+def slot_agreement(gap: float):
+    """Weak agreement for slots (7.2.4): the own slot, once every agent in range acknowledged it
+    and no valid slot known conflicts with it; else EMPTY."""
+
+    def decide(view: DecisionView) -> Any:
+        own = view.own
+        mine = None if own is None else Slot.parse(own.value)
+        if mine is None or not (view.team - {view.agent}) <= view.acknowledged:
+            return EMPTY
+        for agent, proposal in view.proposals.items():
+            other = Slot.parse(proposal.value) if agent != view.agent else None
+            if other is not None and mine.conflicts(other, gap):
+                return EMPTY
+        return own.value  # type: ignore[union-attr]
+
+    decide.__name__ = "slot_agreement"
+    return decide
+
+
+@dataclass
+class _Query:
+    """What one planning query is about, prepared by the behaviour for the constraint builder."""
+
+    d: float
+    dt_min: float
+    brake_delay: tuple[float, float, float]
+    """``(c0, k, cap)``: entering at speed ``v`` takes at least ``c0 + k (cap - v)^2`` seconds
+    (cruise at the lane speed ``cap``, then brake to ``v``)."""
+    v_max: float
+    v_late: float
+    accel: float
+    cross_speed: float
+    length: float
+    spans: Mapping[str, ConflictSpan]
+    blocking: tuple[Window, ...]
+    """Windows of the plans to respect, relative to now, on areas of this vehicle's link."""
+    follow: float
+    """Earliest entry (relative to now) behind the vehicle ahead."""
+
+
+class SlotStrategy:
+    """The crossing strategy of ``provide-slots`` (see the module docstring)."""
+
+    def __init__(self, params: ProvideSlots.Params, context: ControlContext) -> None:
+        self.params = params
+        self.context = context
+        self.decision = slot_agreement(params.gap_s)
+
+    def _variable(self, b: VehicleBeliefs) -> str:
+        return f"/junction/{b.junction}/slots"
+
+    # ------------------------------------------------------------------ lifecycle
+
+    def joined(self, b: VehicleBeliefs) -> None:
+        b.memory["joined"] = b.local_now
+        b.node.declare(self._variable(b), Distribution.MONOTONIC_UPDATES, Acceptance.COLLECTION,
+                       self.decision)
+
+    def left(self, b: VehicleBeliefs) -> None:
+        """Nothing to release: the goodbye of the departing node withdraws the slot."""
+
+    # ------------------------------------------------------------------ phases
+
+    def approach(self, b: VehicleBeliefs) -> None:
+        b.speed_wish = None
+
+    def ready(self, b: VehicleBeliefs) -> bool:
+        return b.approach.link is not None and b.local_now - b.memory["joined"] >= self.params.listen_s
+
+    def negotiate(self, b: VehicleBeliefs, ctx: Context) -> None:
+        slot = self._own(b)
+        if slot is None or slot.link != b.approach.link.id or self._must_replan(b, slot):
+            slot = self._replan(b, ctx, slot)
+        if slot is None:
+            b.speed_wish = None
+            return
+        b.speed_wish = self._speed(b, slot)
+        if b.approach.distance <= self.params.commit_m and \
+                Slot.parse(b.node.decide(self._variable(b), b.local_now)) == slot:
+            committed = Slot(slot.vehicle, slot.link, slot.time, slot.speed, slot.cross_speed,
+                             slot.accel, slot.length, True, self._first(b, slot), slot.windows)
+            b.node.propose(self._variable(b), committed.value(), b.local_now, self._validity(committed))
+            b.has_right = True
+
+    def cross(self, b: VehicleBeliefs, ctx: Context) -> None:
+        slot = self._own(b)
+        a = b.approach
+        if slot is None or not slot.committed:
+            b.has_right = False
+            return
+        if not a.inside and a.link is not None:
+            kin = b.kinematics
+            lane_speed = kin.limit(self.context.geometry.lane_speeds[a.lane])
+            if behind_plan(b.sync_now, a.distance, a.speed, slot.plan(), kin, lane_speed,
+                           kin.limit(a.link.speed_limit), self.params.late_tolerance_s,
+                           self.params.stop_margin_m):
+                b.has_right = False                    # give the slot up while it can still stop
+                self._replan(b, ctx, None)
+                return
+        b.speed_wish = self._speed(b, slot)
+
+    def cleared(self, b: VehicleBeliefs) -> bool:
+        a = b.approach
+        spans = self.context.geometry.spans(a.link.id) if a.link is not None else ()
+        rear = a.position - b.kinematics.length
+        return a.inside and all(rear > span.exit for span in spans)
+
+    def violates(self, b: VehicleBeliefs) -> bool:
+        """The front is past the stop line without a committed slot."""
+        return b.approach.inside and not b.has_right and not self.cleared(b)
+
+    def envelope(self, b: VehicleBeliefs) -> float | None:
+        if b.has_right or b.approach.inside:
+            return None
+        return self._stopping(b)
+
+    # ------------------------------------------------------------------ planning
+
+    def constraint(self, cctx: ConstraintContext) -> Any:
+        """The slot problem of the prepared query, over ``dt`` and ``v`` (see the module doc)."""
+        b: VehicleBeliefs = cctx.world
+        q: _Query = b.memory["query"]
+        dt, v = cctx.var("dt"), cctx.var("v")
+        acc, vc = q.accel, q.cross_speed
+        ramp = (vc * vc - v * v) / (2.0 * acc)
+
+        def reach(s: float) -> Any:                    # time from the line to arc length s
+            return (sqrt(v * v + 2.0 * acc * min_(s, ramp)) - v) / acc + max_(0.0, s - ramp) / vc
+
+        gap = self.params.gap_s
+        c0, k, cap = q.brake_delay
+        parts = [dt >= max(q.dt_min, q.follow), v <= q.v_max,
+                 dt >= c0 + k * (cap - v) * (cap - v),   # braking to a slow entry takes time
+                 Or(v <= q.v_late, dt * v <= q.d)]     # late and fast needs room to speed up
+        for w in q.blocking:
+            span = q.spans[w.area]
+            parts.append(Or(dt + reach(span.exit + q.length) + gap <= w.enter,
+                            w.exit + gap <= dt + reach(span.enter)))
+        return And(*parts), -dt + 0.01 * v
+
+    def _replan(self, b: VehicleBeliefs, ctx: Context, old: Slot | None) -> Slot | None:
+        """Ask CNSMT for the earliest safe slot, check it exactly, and propose it."""
+        a = b.approach
+        if a.link is None or a.inside:
+            return old
+        link = a.link
+        kin = b.kinematics
+        lane_speed = kin.limit(self.context.geometry.lane_speeds[a.lane])
+        link_speed = kin.limit(link.speed_limit)
+        dt_min, v_max = earliest_entry(a.distance, a.speed, kin, lane_speed, link_speed)
+        now = b.sync_now
+        spans = {s.area: s for s in self.context.geometry.spans(link.id)}
+        others = self._respected(b, old)
+        if others is None:
+            return old                                 # the vehicle ahead has no slot yet
+        leader_slot, blocking = others
+        follow = 0.0
+        if leader_slot is not None:
+            follow = leader_slot.plan().time_at(leader_slot.length + kin.min_gap + v_max * kin.tau) - now
+            v_max = min(v_max, max(leader_slot.plan().speed_at(now + follow), MIN_ENTRY_SPEED))
+        v_max = max(v_max, MIN_ENTRY_SPEED)
+        cap = max(lane_speed, a.speed, MIN_ENTRY_SPEED)
+        b.memory["query"] = _Query(
+            d=a.distance, dt_min=dt_min,
+            brake_delay=(a.distance / cap + (cap - a.speed) ** 2 / (2.0 * kin.accel * cap),
+                         1.0 / (2.0 * kin.decel * BRAKING_SHARE * cap), cap),
+            v_max=v_max,
+            v_late=max(math.sqrt(2.0 * kin.accel * max(a.distance - self.params.stop_margin_m, 0.0)),
+                       MIN_ENTRY_SPEED),
+            accel=kin.accel, cross_speed=max(link_speed, v_max), length=kin.length, spans=spans,
+            blocking=tuple(Window(w.area, w.enter - now, w.exit - now) for w in blocking), follow=follow)
+        result = ctx.query(["dt", "v"], work_budget=self.params.work_budget)
+        if not result.sat:
+            return old
+        slot = self._checked(b, now + result.value("dt"), result.value("v"), link, spans, blocking,
+                             dt_min, follow, old)
+        if slot is None:
+            return old
+        b.node.propose(self._variable(b), slot.value(), b.local_now, self._validity(slot))
+        return slot
+
+    def _checked(self, b: VehicleBeliefs, time: float, speed: float, link: Any,
+                 spans: Mapping[str, ConflictSpan], blocking: list[Window], dt_min: float,
+                 follow: float, old: Slot | None) -> Slot | None:
+        """The solver's answer as a slot, if the exact occupancy model agrees it is safe."""
+        kin = b.kinematics
+        now = b.sync_now
+        a = b.approach
+        if time < now + max(dt_min, follow) - 1e-6:
+            return None
+        lane_speed = kin.limit(self.context.geometry.lane_speeds[a.lane])
+        if now + earliest_entry(a.distance, a.speed, kin, lane_speed, speed)[0] > time + 0.05:
+            return None                                # not reachable: too fast for that entry
+        plan = EntryPlan(link.id, time, speed, max(kin.limit(link.speed_limit), speed), kin.accel)
+        windows = plan.windows(spans.values(), kin.length)
+        mine = {w.area: w for w in windows}
+        gap = self.params.gap_s
+        if any(w.area in mine and not mine[w.area].separated(w, gap) for w in blocking):
+            return None
+        first = None if old is None else self._first(b, old)
+        return Slot(b.vehicle, link.id, plan.time, plan.speed, plan.cross_speed, plan.accel,
+                    kin.length, False, first, windows)
+
+    def _respected(self, b: VehicleBeliefs, mine: Slot | None) -> tuple[Slot | None, list[Window]] | None:
+        """The slot of the vehicle ahead, and the windows of every slot this vehicle must plan
+        around: committed ones and those ranked above its own. None while the vehicle ahead has
+        no slot (first come, first served along a lane)."""
+        me = b.node.id
+        proposals = b.node.proposals(self._variable(b), b.local_now)
+        own = proposals.get(me)
+        my_rank = (False, -math.inf, -me) if mine is None or own is None else rank(mine, own.lamport, me)
+        leader = b.leader.vehicle if b.leader is not None else None
+        leader_slot = None
+        blocking: list[Window] = []
+        link = b.approach.link.id
+        areas = {s.area for s in self.context.geometry.spans(link)}
+        for agent, proposal in proposals.items():
+            if agent == me:
+                continue
+            slot = Slot.parse(proposal.value)
+            if slot is None:
+                continue
+            if slot.vehicle == leader:
+                leader_slot = slot
+            if slot.link != link and (slot.committed or rank(slot, proposal.lamport, agent) > my_rank):
+                blocking += [w for w in slot.windows if w.area in areas]
+        if leader is not None and leader_slot is None:
+            return None
+        return leader_slot, blocking
+
+    def _must_replan(self, b: VehicleBeliefs, slot: Slot) -> bool:
+        """The own slot conflicts with one it must respect, or is no longer reachable."""
+        if b.local_now < b.memory.get("next_replan", -math.inf):
+            return False
+        b.memory["next_replan"] = b.local_now + self.params.replan_s
+        respected = self._respected(b, slot)
+        if respected is None:
+            return False
+        leader_slot, blocking = respected
+        mine = {w.area: w for w in slot.windows}
+        if any(w.area in mine and not mine[w.area].separated(w, self.params.gap_s) for w in blocking):
+            return True
+        a = b.approach
+        kin = b.kinematics
+        dt_min, _ = earliest_entry(a.distance, a.speed, kin, kin.limit(self.context.geometry.lane_speeds[a.lane]),
+                                   kin.limit(a.link.speed_limit))
+        now = b.sync_now
+        return now + dt_min > slot.time + self.params.late_tolerance_s or slot.time - (now + dt_min) > self.params.improve_s
+
+    # ------------------------------------------------------------------ helpers
+
+    def _own(self, b: VehicleBeliefs) -> Slot | None:
+        proposal = b.node.proposals(self._variable(b), b.local_now).get(b.node.id)
+        return None if proposal is None else Slot.parse(proposal.value)
+
+    def _first(self, b: VehicleBeliefs, slot: Slot) -> int:
+        if slot.first is not None:
+            return slot.first
+        return b.node.proposals(self._variable(b), b.local_now)[b.node.id].lamport
+
+    def _validity(self, slot: Slot) -> float:
+        return slot.clears + self.params.validity_margin_s
+
+    def _speed(self, b: VehicleBeliefs, slot: Slot) -> float | None:
+        a = b.approach
+        lane = a.link.from_lane if a.inside and a.link else a.lane
+        lane_speed = b.kinematics.limit(self.context.geometry.lane_speeds[lane])
+        return commanded_speed(b.sync_now, a.distance, slot.plan(), b.kinematics, lane_speed,
+                               self.context.step_length, self.params.stop_margin_m)
+
+    def _stopping(self, b: VehicleBeliefs) -> float | None:
+        a = b.approach
+        lane_speed = b.kinematics.limit(self.context.geometry.lane_speeds[a.lane])
+        return commanded_speed(b.sync_now, a.distance, None, b.kinematics, lane_speed,
+                               self.context.step_length, self.params.stop_margin_m)
+
+
+class ProvideSlots(NegotiatedController):
+    """Trajectory slots planned by CNSMT and negotiated through PROViDE (weak agreement)."""
+
+    name = "provide-slots"
+
+    @dataclass(frozen=True)
+    class Params:
+        gap_s: float = 1.0
+        """Minimum time between two conflicting vehicles' occupancies of one conflict area."""
+        commit_m: float = 100.0
+        """A vehicle commits its slot only this close to its stop line (all conflicting vehicles
+        are then within radio range of each other)."""
+        listen_s: float = 1.0
+        """Time in the zone before the first proposal, to hear the vehicles already there."""
+        replan_s: float = 0.3
+        """How often an uncommitted slot is checked against the plans it must respect."""
+        improve_s: float = 2.0
+        """Re-plan an uncommitted slot that is this much later than the earliest reachable entry."""
+        late_tolerance_s: float = 0.4
+        """How far a committed vehicle may fall behind its slot before it gives it up."""
+        stop_margin_m: float = 1.0
+        validity_margin_s: float = 10.0
+        """A slot stays valid this long after its planned clearing (against vanished vehicles)."""
+        work_budget: int = 400
+        """CNSMT's deterministic work budget per planning query."""
+
+        def problems(self) -> dict[str, str]:
+            return positive_problems(self, "commit_m", "replan_s", "improve_s", "late_tolerance_s",
+                                     "validity_margin_s") | non_negative_problems(
+                self, "gap_s", "listen_s", "stop_margin_m") | (
+                {} if self.work_budget > 0 else {"work_budget": f"must be > 0, got {self.work_budget}"})
+
+    def make_strategy(self) -> SlotStrategy:
+        return SlotStrategy(self.params, self.context)
