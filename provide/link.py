@@ -56,6 +56,11 @@ class Link:
         return self._delay.estimate
 
     @property
+    def mean_delay(self) -> float:
+        """The estimated one-way mean delay, without computing the diversity."""
+        return self._delay.mu
+
+    @property
     def loss(self) -> float:
         return self._loss.loss
 

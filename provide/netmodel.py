@@ -74,24 +74,35 @@ class DelayEstimator:
     def __init__(self, prior: DelayEstimate, max_samples: int, window: float) -> None:
         self._prior = prior
         self._window = window
-        self._samples: deque[tuple[float, float]] = deque(maxlen=max_samples)
+        self._max = max_samples
+        self._samples: deque[tuple[float, float]] = deque()
+        self._sum = 0.0
         self._estimate: DelayEstimate | None = prior
 
     def add(self, now: float, round_trip: float) -> None:
         samples = self._samples
-        samples.append((now, max(round_trip, 0.0)))
-        while now - samples[0][0] > self._window:
-            samples.popleft()
+        rtt = max(round_trip, 0.0)
+        samples.append((now, rtt))
+        self._sum += rtt
+        while len(samples) > self._max or now - samples[0][0] > self._window:
+            self._sum -= samples.popleft()[1]
         self._estimate = None
 
     @property
+    def mu(self) -> float:
+        """The one-way mean delay, kept up to date in constant time (every heartbeat asks)."""
+        samples = self._samples
+        return self._sum / (2.0 * len(samples)) if samples else self._prior.mu
+
+    @property
     def estimate(self) -> DelayEstimate:
-        """Computed when asked for (samples arrive with every heartbeat, questions are rarer)."""
+        """Mean and diversity; the diversity is computed when asked for (resend times), not with
+        every sample."""
         if self._estimate is None:
-            values = [rtt for _, rtt in self._samples]
-            mean = sum(values) / len(values)
-            spread = sum(abs(v - mean) for v in values) / len(values)
-            self._estimate = DelayEstimate(mu=mean / 2.0, b=spread / 1.5, samples=len(values))
+            n = len(self._samples)
+            mean = self._sum / n
+            spread = sum(abs(rtt - mean) for _, rtt in self._samples) / n
+            self._estimate = DelayEstimate(mu=mean / 2.0, b=spread / 1.5, samples=n)
         return self._estimate
 
 

@@ -566,7 +566,7 @@ class Node:
             if rtt >= 0.0:
                 link.round_trip(now, rtt)
         self._echoes[m.sender] = (m.local_time, now)
-        self._clock_diffs[m.sender] = m.sync_time + link.delay.mu - self._clock.target(now)
+        self._clock_diffs[m.sender] = m.sync_time + link.mean_delay - self._clock.target(now)
 
     def _on_command(self, m: Command, now: float) -> None:
         p = m.proposal
