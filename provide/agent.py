@@ -8,6 +8,7 @@ benchmarks drive agents in other processes or network namespaces::
     {"op": "declare", "name": "/x", "distribution": "monotonic-accepts",
      "acceptance": "happened-after", "decision": "unanimous"}
     {"op": "propose", "name": "/x", "value": [1, 2], "validity": 5.0}   # validity: seconds from now
+    {"op": "propose", "name": "/x", "empty": true}                      # the empty proposal
     {"op": "read", "agent": 2, "name": "/goal"}       {"op": "write", "agent": 2, "name": "/goal", "value": 3}
     {"op": "state", "name": "/x"}   {"op": "team"}   {"op": "stats"}   {"op": "leave"}
 
@@ -33,6 +34,7 @@ from typing import Any
 from .events import AgentJoined, AgentLeft, Change, Distributed, Event, RequestDone
 from .methods import Acceptance, Decision, Distribution
 from .node import Node
+from .proposal import EMPTY
 from .options import (CLI_ACCEPTANCES, add_network_arguments, add_node_arguments, jsonable,
                       method_name, node_config, parse_declaration, parse_method, udp_config)
 from .udp import UdpTransport, start
@@ -41,16 +43,29 @@ from .udp import UdpTransport, start
 class AgentProcess:
     """The agent behind the command line: a node, its transport, and the JSON-line reports."""
 
-    def __init__(self, transport: UdpTransport, report_changes: bool, out: Any = None) -> None:
+    def __init__(self, transport: UdpTransport, report_changes: bool, out: Any = None,
+                 silent: bool = False) -> None:
         self.transport = transport
         self.node = transport.node
         self.report_changes = report_changes
+        self.silent = silent
         self._out = out or sys.stdout
         self.stopped = asyncio.Event()
         self.node.add_listener(self._on_event)
 
     def emit(self, event: str, **fields: Any) -> None:
+        self._write({"event": event, "t": self.transport.now(), **fields})
+
+    def report(self, event: str, **fields: Any) -> None:
+        """Like :meth:`emit` for what the protocol reports from inside its processing: stamped
+        now, written once the datagrams of the current step are out (a pipe write costs as
+        much as a datagram)."""
+        if self.silent:
+            return
         line = {"event": event, "t": self.transport.now(), **fields}
+        asyncio.get_running_loop().call_soon(self._write, line)
+
+    def _write(self, line: dict[str, Any]) -> None:
         self._out.write(json.dumps(line) + "\n")
         self._out.flush()
 
@@ -74,21 +89,21 @@ class AgentProcess:
 
     def _on_change(self, change: Change) -> None:
         new = change.new
-        self.emit("change", name=change.name, agent=change.agent, cause=change.cause.value,
+        self.report("change", name=change.name, agent=change.agent, cause=change.cause.value,
                   value=None if new is None else jsonable(new.value),
                   lamport=None if new is None else new.lamport)
 
     def _on_event(self, event: Event) -> None:
         if isinstance(event, AgentJoined):
-            self.emit("joined", agent=event.agent)
+            self.report("joined", agent=event.agent)
         elif isinstance(event, AgentLeft):
-            self.emit("left", agent=event.agent, reason=event.reason.value)
+            self.report("left", agent=event.agent, reason=event.reason.value)
         elif isinstance(event, Distributed):
-            self.emit("distributed", name=event.name, lamport=event.lamport,
+            self.report("distributed", name=event.name, lamport=event.lamport,
                       acknowledged=sorted(event.acknowledged), failed=sorted(event.failed),
                       started=event.started, finished=event.finished, superseded=event.superseded)
         elif isinstance(event, RequestDone):
-            self.emit("request", request=event.request, agent=event.agent, name=event.name, ok=event.ok,
+            self.report("request", request=event.request, agent=event.agent, name=event.name, ok=event.ok,
                       value=None if event.proposal is None else jsonable(event.proposal.value))
 
     # ------------------------------------------------------------------ control
@@ -117,7 +132,7 @@ class AgentProcess:
                          parse_method(Decision, r.get("decision", "own-proposal"), "decision"))
         elif op == "propose":
             validity = r.get("validity")
-            node.propose(r["name"], r["value"], now,
+            node.propose(r["name"], EMPTY if r.get("empty") else r["value"], now,
                          None if validity is None else node.sync_time(now) + float(validity))
             self.emit("proposed", name=r["name"], tag=r.get("tag"), lamport=node.lamport)
         elif op == "read":
@@ -180,6 +195,8 @@ def _parser() -> argparse.ArgumentParser:
     a.add_argument("--echo", action="append", default=[], metavar="FROM=TO",
                    help="propose every remote value of FROM as the own value of TO")
     a.add_argument("--events", action="store_true", help="report changes of declared variables")
+    a.add_argument("--silent", action="store_true",
+                   help="report nothing on its own, only answer control lines (benchmarks)")
     a.add_argument("--control", action="store_true", help="read JSON-line commands on stdin")
     a.add_argument("--duration", type=float, help="leave after this many seconds")
     return parser
@@ -195,7 +212,7 @@ def _value(text: str) -> Any:
 async def run(args: argparse.Namespace) -> int:
     node = Node(args.id, node_config(args), now=time.monotonic())
     transport = await start(node, udp_config(args))
-    agent = AgentProcess(transport, report_changes=args.events)
+    agent = AgentProcess(transport, report_changes=args.events, silent=args.silent)
     for text in args.declare:
         agent.declare(*parse_declaration(text))
     for text in args.echo:

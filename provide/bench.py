@@ -1,9 +1,12 @@
-"""Benchmarks of the dissertation's chapter 11 on the simulated medium.
+"""Benchmarks of the dissertation's chapter 11 on the simulated medium and on real sockets.
 
 ``python -m provide.bench replication|bandwidth|consistency|throughput [options] [--json]``
+``python -m provide.bench replication|bandwidth|latency|message-times --transport udp [options] [--json]``
 
-Every run is seeded and uses virtual time, so its figures (except the wall-clock throughput)
-are exactly reproducible. See docs/benchmarks.md for the measured figures.
+Every simulated run is seeded and uses virtual time, so its figures (except the wall-clock
+throughput) are exactly reproducible. ``--transport udp`` runs agent processes on real sockets
+(:mod:`provide.udpbench`); ``latency`` and ``message-times`` exist only there. See
+docs/benchmarks.md for the measured figures.
 """
 
 from __future__ import annotations
@@ -25,6 +28,7 @@ from .node import Node
 from .proposal import EMPTY
 from .sim import SimNetwork, UniformChannel
 from .wire import MsgType
+from . import udpbench
 
 DISTRIBUTIONS = {
     "fire-and-forget": Distribution.FIRE_AND_FORGET,
@@ -255,6 +259,18 @@ BENCHES: dict[str, tuple[Callable[[argparse.Namespace, float], dict[str, Any]], 
                                       trials=1, p_resend=0.9)),
     "throughput": (throughput, dict(agents=50, loss="0.1", distribution="monotonic-updates",
                                     trials=1, heartbeat_ms=500.0, rate_hz=0.2)),
+    "latency": (udpbench.latency, dict(agents=2, loss="0", distribution="fire-and-forget", trials=1000,
+                                       heartbeat_ms=500.0, size="16,256,1024,4096")),
+    "message-times": (udpbench.message_times, dict(agents=2, loss="0,0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8",
+                                                   distribution="monotonic-updates", trials=100,
+                                                   interval=0.1, horizon_ms=5000.0)),
+}
+#: The real-network variants and their trial counts where the simulated default would take hours.
+UDP_BENCHES: dict[str, tuple[Callable[[argparse.Namespace, Any], dict[str, Any]], int | None]] = {
+    "replication": (udpbench.replication, 100),
+    "bandwidth": (udpbench.bandwidth, 50),
+    "latency": (udpbench.latency, None),
+    "message-times": (udpbench.message_times, None),
 }
 
 
@@ -281,9 +297,40 @@ def _parser() -> argparse.ArgumentParser:
         p.add_argument("--curve", action="store_true", help="include the CDF curves (consistency)")
         p.add_argument("--profile", action="store_true", help="profile to stderr (throughput)")
         p.add_argument("--seed", type=int, default=1)
+        p.add_argument("--transport", choices=("sim", "udp"),
+                       help="the simulated medium (default) or agent processes on real UDP sockets "
+                            "(default and only choice for latency and message-times)")
+        p.add_argument("--network", choices=("auto", "namespaces", "loopback"), default="auto",
+                       help="udp: agents in network namespaces behind the TUN impairer (needs root), or "
+                            "on loopback behind the UDP relay; auto picks namespaces where possible")
+        p.add_argument("--size", default="10", help="payload bytes, or a comma-separated list (latency)")
         p.add_argument("--json", action="store_true", help="print JSON")
-        p.set_defaults(**defaults)
+        p.set_defaults(**{k: v for k, v in defaults.items() if k != "trials"})
     return parser
+
+
+def _transport(args: argparse.Namespace) -> None:
+    """Resolve --transport and the real-network trial defaults."""
+    udp_only = args.bench in ("latency", "message-times")
+    if args.transport is None:
+        args.transport = "udp" if udp_only else "sim"
+    if udp_only and args.transport == "sim":
+        raise SystemExit(f"{args.bench} measures real sockets; use --transport udp")
+    if args.transport == "udp" and args.bench not in UDP_BENCHES:
+        raise SystemExit(f"{args.bench} runs on the simulated medium only (no --transport udp)")
+    if args.trials is None:
+        udp_trials = UDP_BENCHES[args.bench][1] if args.transport == "udp" else None
+        args.trials = udp_trials if udp_trials is not None else BENCHES[args.bench][1]["trials"]
+
+
+def _sizes(text: str) -> list[int]:
+    try:
+        values = [int(x) for x in text.split(",") if x.strip()]
+    except ValueError:
+        raise SystemExit(f"--size: not a byte count or list of byte counts: {text!r}") from None
+    if not values or any(not 0 <= v <= 60000 for v in values):
+        raise SystemExit(f"--size: every payload must lie in 0..60000 bytes, got {text!r}")
+    return values
 
 
 def _losses(text: str) -> list[float]:
@@ -325,15 +372,19 @@ def _table(rows: Sequence[dict[str, Any]]) -> str:
 
 def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
+    _transport(args)
     _check(args)
-    function, _ = BENCHES[args.bench]
-    losses = _losses(args.loss)
+    function = BENCHES[args.bench][0] if args.transport == "sim" else UDP_BENCHES[args.bench][0]
+    points: Sequence[Any] = _sizes(args.size) if args.bench == "latency" else _losses(args.loss)
+    if args.bench == "message-times":
+        args.size = _sizes(args.size)[0]
     if not args.json:
         print(f"{args.bench}: {args.agents} agents, {args.distribution}, delay {args.delay_ms} ms "
-              f"(diversity {args.diversity_ms} ms), retries {args.retries}, P(De<=tr) {args.p_resend}")
+              f"(diversity {args.diversity_ms} ms), retries {args.retries}, P(De<=tr) {args.p_resend}"
+              f"{'' if args.transport == 'sim' else ', real UDP sockets'}")
     rows = []
-    for loss in losses:
-        rows.append(function(args, loss))
+    for point in points:
+        rows.append(function(args, point))
         if not args.json:
             lines = _table(rows).splitlines()
             print("\n".join(lines if len(rows) == 1 else lines[-1:]), flush=True)

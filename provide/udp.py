@@ -252,17 +252,26 @@ class UdpTransport:
     # ------------------------------------------------------------------ sending and timers
 
     def _kick(self, node: Node) -> None:
-        if self._busy or self._flush_pending or self._loop is None:
+        """The node queued output or an earlier wake-up. Datagrams are final when queued, so
+        they go out at once, even in the middle of the node's processing (a subscriber's
+        answer leaves before the rest of the step is done); the timer is re-armed once the
+        node's call has returned."""
+        if self._loop is None or self._unicast is None or self._closed.is_set():
             return
-        self._flush_pending = True
-        self._loop.call_soon(self._flush)
+        self._send_all()
+        if not self._busy and not self._flush_pending:
+            self._flush_pending = True
+            self._loop.call_soon(self._flush)
+
+    def _send_all(self) -> None:
+        for out in self.node.take_outgoing():
+            self._send(out)
 
     def _flush(self) -> None:
         self._flush_pending = False
         if self._unicast is None or self._closed.is_set():
             return
-        for out in self.node.take_outgoing():
-            self._send(out)
+        self._send_all()
         wake = self.node.next_wakeup()
         if wake is None or (self._timer_at is not None and self._timer_at <= wake):
             return
