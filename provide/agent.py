@@ -36,6 +36,7 @@ from .methods import Acceptance, Decision, Distribution
 from .node import Node
 from .proposal import EMPTY
 from .options import (CLI_ACCEPTANCES, add_network_arguments, add_node_arguments, jsonable,
+                      run_command_line,
                       method_name, node_config, parse_declaration, parse_method, udp_config)
 from .udp import UdpTransport, start
 
@@ -245,12 +246,7 @@ async def run(args: argparse.Namespace) -> int:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    args = _parser().parse_args(argv)
-    try:
-        return asyncio.run(run(args))
-    except (ValueError, OSError) as error:
-        print(f"provide.agent: {error}", file=sys.stderr)
-        return 2
+    return run_command_line("provide.agent", _parser(), run, argv)
 
 
 if __name__ == "__main__":

@@ -86,12 +86,18 @@ def replication(args: argparse.Namespace, loss: float) -> dict[str, Any]:
                lambda name=name, i=i: master.propose(name, i, net.local_time(master.id)))
     net.run_until(warm_up + args.trials * args.interval + 30.0)
     times = [1000.0 * (e.finished - e.started) for e in outcomes if e.acknowledged == others]
+    return replication_row(loss, times, args.trials)
+
+
+def replication_row(loss: float, times: Sequence[float], trials: int) -> dict[str, Any]:
+    """The figures of one replication sweep point from the agreement times (ms) of the
+    successful trials; shared by the simulated and the real-network benchmark."""
     return {
         "loss": loss,
-        "success_rate": len(times) / args.trials,
+        "success_rate": len(times) / trials,
         "median_agreement_ms": statistics.median(times) if times else None,
         "mean_agreement_ms": statistics.fmean(times) if times else None,
-        "trials": args.trials,
+        "trials": trials,
     }
 
 

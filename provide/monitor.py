@@ -47,6 +47,7 @@ from .methods import Acceptance, Decision, Distribution
 from .names import check_name, check_scope, scope_of, within
 from .node import Node, Outgoing
 from .options import (CLI_ACCEPTANCES, add_network_arguments, add_node_arguments, jsonable,
+                      run_command_line,
                       method_name, node_config, parse_method, udp_config)
 from .udp import UdpTransport, start
 from .wire import Ack, Command, MsgType, ShortAck
@@ -421,12 +422,7 @@ async def run(args: argparse.Namespace) -> int:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    args = _parser().parse_args(argv)
-    try:
-        return asyncio.run(run(args))
-    except (ValueError, OSError) as error:
-        print(f"provide.monitor: {error}", file=sys.stderr)
-        return 2
+    return run_command_line("provide.monitor", _parser(), run, argv)
 
 
 if __name__ == "__main__":

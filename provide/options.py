@@ -8,6 +8,9 @@ Every error names the option and the offending value.
 from __future__ import annotations
 
 import argparse
+import asyncio
+import sys
+from collections.abc import Callable, Coroutine, Sequence
 from enum import Enum
 from typing import Any, TypeVar
 
@@ -98,3 +101,16 @@ def jsonable(value: Any) -> Any:
     if isinstance(value, dict):
         return {str(k): jsonable(v) for k, v in value.items()}
     return value
+
+
+def run_command_line(prog: str, parser: argparse.ArgumentParser,
+                     run: Callable[[argparse.Namespace], Coroutine[Any, Any, int]],
+                     argv: Sequence[str] | None) -> int:
+    """Parse, run the asyncio program, and turn bad input or an unusable socket into a message
+    on stderr and exit status 2 instead of a traceback."""
+    args = parser.parse_args(argv)
+    try:
+        return asyncio.run(run(args))
+    except (ValueError, OSError) as error:
+        print(f"{prog}: {error}", file=sys.stderr)
+        return 2

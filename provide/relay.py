@@ -35,7 +35,8 @@ from dataclasses import dataclass
 from typing import Any
 
 from .agent import read_lines
-from .sim import laplace_delay
+from .options import run_command_line
+from .sim import LinkModel, laplace_delay
 from .udp import Address, datagram_sender
 
 _TUNSETIFF = 0x400454CA
@@ -44,19 +45,17 @@ _IFF_NO_PI = 0x1000
 
 
 @dataclass(frozen=True)
-class Impairment:
-    """Loss probability, Laplace delay (mean, diversity) in seconds, duplication probability."""
+class Impairment(LinkModel):
+    """The simulated medium's link model (loss, Laplace delay and diversity in seconds) plus a
+    duplication probability."""
 
-    loss: float = 0.0
     delay: float = 0.0
-    diversity: float = 0.0
     duplicate: float = 0.0
 
     def __post_init__(self) -> None:
-        if not 0.0 <= self.loss <= 1.0 or not 0.0 <= self.duplicate <= 1.0:
-            raise ValueError(f"loss {self.loss} and duplicate {self.duplicate} must lie in [0, 1]")
-        if self.delay < 0.0 or self.diversity < 0.0:
-            raise ValueError(f"delay {self.delay} and diversity {self.diversity} must be >= 0")
+        super().__post_init__()
+        if not 0.0 <= self.duplicate <= 1.0:
+            raise ValueError(f"duplicate {self.duplicate} must lie in [0, 1]")
 
 
 class Fates:
@@ -286,12 +285,7 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    args = _parser().parse_args(argv)
-    try:
-        return asyncio.run(_serve(args))
-    except (ValueError, OSError) as error:
-        print(f"provide.relay: {error}", file=sys.stderr)
-        return 2
+    return run_command_line("provide.relay", _parser(), _serve, argv)
 
 
 if __name__ == "__main__":

@@ -281,14 +281,8 @@ def replication(args: argparse.Namespace, loss: float) -> dict[str, Any]:
         if not event["superseded"]:
             first.setdefault(event["name"], event)
     times = [1000.0 * (e["finished"] - e["started"]) for e in first.values() if e["acknowledged"] == others]
-    return {
-        "loss": loss,
-        "success_rate": len(times) / args.trials,
-        "median_agreement_ms": statistics.median(times) if times else None,
-        "mean_agreement_ms": statistics.fmean(times) if times else None,
-        "trials": args.trials,
-        "network": run["network"],
-    }
+    from .bench import replication_row          # bench imports this module: resolve at call time
+    return {**replication_row(loss, times, args.trials), "network": run["network"]}
 
 
 def bandwidth(args: argparse.Namespace, loss: float) -> dict[str, Any]:
