@@ -1,9 +1,10 @@
 """``provide-mutex``: crossing rights as PROViDE mutexes, one per conflict area (12.2).
 
 Every conflict area of a junction is a mutex variable ``/junction/<id>/area/<area>``. A vehicle
-that has listened to the zone long enough and is within ``request_m`` of its stop line requests
-the mutexes of every area its link passes, one after the other in the canonical order (sorted area
-ids), so two vehicles never wait for each other in a cycle. It crosses only while it holds all of
+that has listened to the zone long enough, is within ``request_m`` of its stop line and whose
+leader on the lane has passed its own stop line requests the mutexes of every area its link
+passes, one after the other in the canonical order (sorted area ids): so no two vehicles wait
+for each other's locks in a cycle, and no follower holds a lock its leader still needs. It crosses only while it holds all of
 them; until then it keeps its stopping distance to the line. It releases each area once its rear
 has left it, and withdraws everything when it leaves the zone. Claims carry a lease (the mutex's
 validity time) against vanished holders, renewed while they are held.
@@ -70,6 +71,7 @@ class MutexStrategy:
 
     def approach(self, b: VehicleBeliefs) -> None:
         b.speed_wish = None
+        self._claims(b)                                # settle while approaching
 
     def envelope(self, b: VehicleBeliefs) -> float | None:
         """Without every mutex of its link, keep the stopping distance to the line."""
@@ -78,13 +80,26 @@ class MutexStrategy:
     def ready(self, b: VehicleBeliefs) -> bool:
         a = b.approach
         return (a.link is not None and not a.inside and a.distance <= self.params.request_m
-                and b.local_now - b.memory["joined"] >= self.params.listen_s)
+                and b.local_now - b.memory["joined"] >= self.params.listen_s and self._leader_gone(b))
+
+    @staticmethod
+    def _leader_gone(b: VehicleBeliefs) -> bool:
+        """First come, first served along a lane: the vehicle ahead (seen by the vehicle's own
+        sensors) has passed its stop line. Otherwise a follower could hold an area its leader
+        still needs while it waits behind that leader: a deadlock the canonical order of the
+        mutexes alone does not prevent."""
+        return b.leader is None or b.leader.inside
 
     def negotiate(self, b: VehicleBeliefs, ctx: Context) -> None:
         claims = self._claims(b)
         if claims is None:
             return
         now = b.local_now
+        if not self._leader_gone(b):                   # someone pulled in ahead: back off
+            for span, mutex in zip(claims.spans, claims.mutexes):
+                if span.area not in claims.released:
+                    mutex.release(now)
+            return
         if claims.requested_at is None:
             claims.requested_at = b.sim_now
         for span, mutex in zip(claims.spans, claims.mutexes):

@@ -1,0 +1,75 @@
+"""The PROViDE controllers on short SUMO runs: safe under packet loss, every vehicle finishes,
+and a seed fixes the run."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+from pathlib import Path
+
+import pytest
+
+from traffic.controllers.mutex import ProvideMutex
+from traffic.run import run_scenario
+from traffic.scenario import ControllerConfig, load_scenario
+
+
+def run(tmp_path: Path, controller: str, *, seed: int = 1, loss: float = 0.0, duration: float = 40.0,
+        name: str = "cross", params=None, folder: str | None = None) -> tuple[dict, dict]:
+    scenario = load_scenario(name).with_overrides(controller=controller, seed=seed, loss=loss,
+                                                  duration=duration)
+    if params is not None:
+        scenario = dataclasses.replace(scenario, controller=ControllerConfig(controller, params))
+    out = tmp_path / (folder or f"{name}-{controller}-{seed}-{loss}")
+    summary = run_scenario(scenario, out)
+    return summary, json.loads((out / "details.json").read_text())
+
+
+def assert_safe_and_complete(summary: dict, details: dict, min_vehicles: int = 15) -> None:
+    assert summary["collisions"] == 0
+    assert details["sumo_collisions"] == [] and details["area_overlaps"] == []
+    assert details["entered_without_right"] == []        # the safety invariant held throughout
+    assert summary["vehicles"] >= min_vehicles and summary["unfinished"] == 0
+    assert details["decisions"] >= summary["vehicles"]   # every vehicle obtained a right to cross
+    assert summary["messages_per_vehicle"] > 10.0        # they negotiated over the radio
+
+
+@pytest.mark.parametrize(("seed", "loss"), [(1, 0.0), (2, 0.0), (1, 0.5), (3, 0.5)])
+def test_slots_are_collision_free_with_and_without_loss(tmp_path: Path, seed: int, loss: float) -> None:
+    summary, details = run(tmp_path, "provide-slots", seed=seed, loss=loss)
+    assert_safe_and_complete(summary, details)
+    assert summary["mean_time_loss_s"] < 8.0             # half of static lights' 17.7 s
+
+
+@pytest.mark.parametrize(("variant", "seed", "loss"), [("strict", 1, 0.0), ("strict", 2, 0.5),
+                                                       ("weak", 3, 0.5)])
+def test_mutexes_are_collision_free_with_and_without_loss(tmp_path: Path, variant: str, seed: int,
+                                                          loss: float) -> None:
+    summary, details = run(tmp_path, "provide-mutex", seed=seed, loss=loss,
+                           params=ProvideMutex.Params(variant=variant))
+    assert_safe_and_complete(summary, details)
+
+
+def test_loss_costs_messages_not_safety(tmp_path: Path) -> None:
+    clean, _ = run(tmp_path, "provide-slots", seed=4, loss=0.0)
+    lossy, details = run(tmp_path, "provide-slots", seed=4, loss=0.3)
+    assert_safe_and_complete(lossy, details)
+    assert lossy["messages_per_vehicle"] > clean["messages_per_vehicle"]   # resends
+
+
+@pytest.mark.parametrize("name", ["tee", "grid", "cross2"])
+def test_slots_coordinate_every_junction_of_other_networks(tmp_path: Path, name: str) -> None:
+    summary, details = run(tmp_path, "provide-slots", name=name, seed=1, loss=0.2, duration=30.0)
+    assert_safe_and_complete(summary, details, min_vehicles=10)
+
+
+def test_same_seed_same_summary(tmp_path: Path) -> None:
+    a, _ = run(tmp_path, "provide-slots", seed=7, loss=0.3, duration=25.0, folder="a")
+    b, _ = run(tmp_path, "provide-slots", seed=7, loss=0.3, duration=25.0, folder="b")
+    c, _ = run(tmp_path, "provide-slots", seed=8, loss=0.3, duration=25.0, folder="c")
+
+    def stable(s: dict) -> dict:                          # wall-clock is the only free figure
+        return {k: v for k, v in s.items() if k != "real_time_factor"}
+
+    assert stable(a) == stable(b)
+    assert stable(a) != stable(c)
