@@ -122,10 +122,10 @@ class Mutex:
     lock if its holder vanishes; pick it above the expected time in the critical section and
     :meth:`renew` while holding longer. ``guard`` ends holding that much before the lease
     (the bound on the clock offset between agents). ``settle`` (default three heartbeat
-    periods) delays the first claim after the handle's creation at local time ``now`` (or its first
-    use, if ``now`` is not given), so that an agent that has just
-    arrived first hears the team and the claims it must respect (engagement, 7.5.4) instead of
-    granting itself the lock alone.
+    periods) delays the first claim after the handle's creation at local time ``now`` (or its
+    first use, if ``now`` is not given), so that an agent that has just arrived first hears the
+    team and the claims it must respect (engagement, 7.5.4) instead of granting itself the lock
+    alone.
 
     Non-blocking use (any transport, time as an argument)::
 
