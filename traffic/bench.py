@@ -1,6 +1,8 @@
 """Benchmarks of the traffic side (long runs; the tests only run tens of seconds).
 
     python -m traffic.bench baseline [--seeds 5] [--duration 600] [--jobs 1] [--json]
+    python -m traffic.bench negotiated [--controllers provide-slots,provide-mutex]
+        [--scales 0.5,1,2] [--loss 0,0.1,0.3,0.5] [--seeds 5] [--duration 600] [--jobs 2] [--json]
 
 ``baseline`` reproduces DESIGN.md 6.1 on the single 4-arm junction (the bundled ``cross``
 scenario: 600 veh/h per direction N-S, 400 veh/h per direction E-W, 600 s): SUMO's static and
@@ -14,6 +16,7 @@ the cost of the controller), plus where ``reservation``'s wall time goes. Runs a
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import statistics
 import sys
@@ -70,6 +73,57 @@ def baseline(seeds: int, duration: float, jobs: int, out: Path) -> dict[str, Any
     return report
 
 
+NEGOTIATED_BASELINES = ("sumo-tls-static", "sumo-priority", "reservation")
+"""Run beside the PROViDE controllers at every demand, in the same command."""
+
+
+def negotiated(controllers: list[str], scales: list[float], losses: list[float], seeds: int,
+               duration: float, jobs: int, out: Path) -> dict[str, Any]:
+    """The issue's benchmark: the PROViDE controllers on the single junction at several demands
+    (``scale`` times DESIGN.md 6.1's) and base losses, over seeds, beside SUMO's control and the
+    central reservation manager at the same demand. Figures per (controller, demand, loss): sums
+    of collisions over the seeds, means over the seeds of the rest, and bytes per crossing."""
+    base = load_scenario("cross").with_overrides(duration=duration)
+    rows: list[dict[str, Any]] = []
+    for scale in scales:
+        scenario = dataclasses.replace(base, demand=dataclasses.replace(base.demand, scale=scale))
+        results = compare(scenario, [*controllers, *NEGOTIATED_BASELINES], losses,
+                          [base.seed + i for i in range(seeds)], out / f"scale{scale:g}", jobs)
+        groups: dict[tuple[str, float | None], list[dict[str, Any]]] = {}
+        for run, summary in results:
+            groups.setdefault((run.controller, run.loss), []).append(summary)
+        for (name, loss), summaries in groups.items():
+            mean = {key: round(statistics.fmean(float(s[key]) for s in summaries), 3)
+                    for key in ("mean_time_loss_s", "p95_time_loss_s", "mean_waiting_s",
+                                "near_misses", "throughput_veh_h", "messages_per_vehicle",
+                                "bytes_per_vehicle", "stopped_for_agreement", "real_time_factor")}
+            rows.append({"controller": name, "scale": scale, "loss": loss, "seeds": len(summaries),
+                         "vehicles": sum(s["vehicles"] for s in summaries),
+                         "collisions": sum(s["collisions"] for s in summaries),
+                         "unfinished": sum(s["unfinished"] for s in summaries), **mean})
+    return {"scenario": "cross", "duration_s": duration, "seeds": seeds, "rows": rows}
+
+
+def _print_negotiated(report: dict[str, Any]) -> None:
+    print(f"cross, {report['duration_s']:g} s of demand, {report['seeds']} seeds: collisions and "
+          "unfinished summed, the rest averaged over the seeds")
+    print(f"{'controller':18s} {'demand':>6s} {'loss':>5s} {'coll':>5s} {'unfin':>5s} {'time loss':>9s} "
+          f"{'p95':>6s} {'near':>5s} {'msg/veh':>8s} {'B/veh':>8s} {'stops':>6s} {'rtf':>6s}")
+    for r in report["rows"]:
+        loss = "-" if r["loss"] is None else f"{r['loss']:g}"
+        print(f"{r['controller']:18s} {r['scale']:6g} {loss:>5s} {r['collisions']:5d} {r['unfinished']:5d} "
+              f"{r['mean_time_loss_s']:9.2f} {r['p95_time_loss_s']:6.1f} {r['near_misses']:5.1f} "
+              f"{r['messages_per_vehicle']:8.1f} {r['bytes_per_vehicle']:8.0f} "
+              f"{r['stopped_for_agreement']:6.1f} {r['real_time_factor']:6.1f}")
+
+
+def _floats(text: str, option: str) -> list[float]:
+    try:
+        return [float(x) for x in text.split(",") if x.strip()]
+    except ValueError:
+        raise SystemExit(f"{option}: not a comma-separated list of numbers: {text!r}") from None
+
+
 def _print(report: dict[str, Any]) -> None:
     print(f"cross, {report['duration_s']:g} s of demand, {report['seeds']} seeds "
           "(mean [min..max] over seeds)")
@@ -98,13 +152,30 @@ def main(argv: list[str] | None = None) -> int:
     base.add_argument("--jobs", type=int, default=1)
     base.add_argument("--out", type=Path, help="keep the runs here (default: a temporary folder)")
     base.add_argument("--json", action="store_true", help="print the report as JSON")
+    neg = sub.add_parser("negotiated", help="the PROViDE controllers across demand and loss")
+    neg.add_argument("--controllers", default="provide-slots,provide-mutex")
+    neg.add_argument("--scales", default="0.5,1,2", help="demand, times DESIGN.md 6.1's")
+    neg.add_argument("--loss", default="0,0.1,0.3,0.5", help="base loss rates of the radio")
+    neg.add_argument("--seeds", type=int, default=5)
+    neg.add_argument("--duration", type=float, default=600.0)
+    neg.add_argument("--jobs", type=int, default=2)
+    neg.add_argument("--out", type=Path, help="keep the runs here (default: a temporary folder)")
+    neg.add_argument("--json", action="store_true", help="print the report as JSON")
     args = parser.parse_args(argv)
     with tempfile.TemporaryDirectory() as tmp:
-        report = baseline(args.seeds, args.duration, args.jobs, args.out or Path(tmp))
+        out = args.out or Path(tmp)
+        if args.bench == "baseline":
+            report = baseline(args.seeds, args.duration, args.jobs, out)
+        else:
+            report = negotiated([c for c in args.controllers.split(",") if c],
+                                _floats(args.scales, "--scales"), _floats(args.loss, "--loss"),
+                                args.seeds, args.duration, args.jobs, out)
     if args.json:
         print(json.dumps(report, indent=2))
-    else:
+    elif args.bench == "baseline":
         _print(report)
+    else:
+        _print_negotiated(report)
     return 0
 
 
