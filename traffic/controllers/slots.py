@@ -394,8 +394,10 @@ class ProvideSlots(NegotiatedController):
 
     @dataclass(frozen=True)
     class Params:
-        gap_s: float = 1.0
-        """Minimum time between two conflicting vehicles' occupancies of one conflict area."""
+        gap_s: float = 1.25
+        """Minimum planned time between two conflicting vehicles' occupancies of one conflict
+        area. Above the 1.0 s near-miss threshold by the 0.1-0.2 s that step-wise tracking of a
+        plan can be off, so that planned passages are not measured as near misses."""
         commit_m: float = 100.0
         """A vehicle commits its slot only this close to its stop line (all conflicting vehicles
         are then within radio range of each other)."""
