@@ -134,5 +134,5 @@ def test_progress_line_only_for_runs_longer_than_a_few_seconds() -> None:
     progress.update(60.0, 12, PROGRESS_AFTER_S + 0.5)
     progress.update(61.0, 12, PROGRESS_AFTER_S + 0.7)  # less than a second later: no new line
     progress.done()
-    assert len(out) == 2 and out[0].startswith("\rdemo / reservation / seed 1: t =")
+    assert len(out) == 2 and out[0].startswith("\rdemo / provide-slots / seed 1: t =")
     assert "180 s" in out[0] and out[1] == "\n"
