@@ -72,6 +72,9 @@ class VehicleBeliefs:
     local_now: float = 0.0
     speed_wish: float | None = None
     has_right: bool = False
+    asked_at: float | None = None
+    """Simulation time the vehicle first asked for a right (entered Negotiate): decision latency
+    runs from here to the right."""
     memory: dict[str, Any] = field(default_factory=dict)
     """The strategy's per-vehicle state."""
 
@@ -99,6 +102,11 @@ class Approaching(BasicBehaviour):
 
 
 class Negotiating(BasicBehaviour):
+    def initialise(self, ctx: Context) -> None:
+        b = _beliefs(ctx)
+        if b.asked_at is None:
+            b.asked_at = b.sim_now
+
     def run(self, ctx: Context) -> Status:
         b = _beliefs(ctx)
         b.strategy.negotiate(b, ctx)

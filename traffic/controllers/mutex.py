@@ -40,7 +40,6 @@ class _Claims:
     mutexes: list[Mutex]
     released: set[str] = field(default_factory=set)
     renewed: dict[str, float] = field(default_factory=dict)
-    requested_at: float | None = None
 
 
 class MutexStrategy:
@@ -100,8 +99,6 @@ class MutexStrategy:
                 if span.area not in claims.released:
                     mutex.release(now)
             return
-        if claims.requested_at is None:
-            claims.requested_at = b.sim_now
         for span, mutex in zip(claims.spans, claims.mutexes):
             if span.area in claims.released:
                 continue

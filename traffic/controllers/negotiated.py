@@ -45,6 +45,9 @@ CLOCK_OFFSET_S = 1e-3
 CLOCK_DRIFT = 2e-6
 #: How long a vehicle that left a zone may stay on its medium to finish its last distributions.
 LINGER_S = 2.0
+#: ALICA plan trees every half second: the vehicles share one plan and one task, so the team
+#: observer needs little, and the radio carries heartbeats at the beacon rate anyway.
+PLAN_TREE_PERIOD_S = 0.5
 
 
 class JunctionMedium:
@@ -119,8 +122,6 @@ class CrossingAgent:
     beliefs: VehicleBeliefs
     node: Node
     engine: Engine
-    entered: float
-    """Simulation time the vehicle entered the zone (for decision latencies)."""
 
 
 @dataclass
@@ -146,9 +147,9 @@ class NegotiatedController(Controller):
         }
         self.strategy = self.make_strategy()
         self.program = crossing_program()
-        self.engine_config = EngineConfig(plan_tree_period=self.plan_tree_period())
+        self.engine_config = EngineConfig(plan_tree_period=PLAN_TREE_PERIOD_S)
         self._solver_seed = seeds.randrange(2**31)
-        self._arrivals: list[tuple[float, Approach]] = []
+        self._arrivals: list[Approach] = []
 
     # ------------------------------------------------------------------ for subclasses
 
@@ -162,15 +163,12 @@ class NegotiatedController(Controller):
                           prior_delay=context.radio.delay_mean_s,
                           prior_diversity=context.radio.delay_diversity_s, scopes=("/junction",))
 
-    def plan_tree_period(self) -> float:
-        return 0.5
-
     # ------------------------------------------------------------------ hooks
 
     def on_zone_enter(self, time: float, approach: Approach) -> None:
-        self._arrivals.append((time, approach))
+        self._arrivals.append(approach)
 
-    def _admit(self, time: float, approach: Approach, traffic: Traffic) -> None:
+    def _admit(self, approach: Approach, traffic: Traffic) -> None:
         """Make the vehicle an agent of the junction (at the step, where its position is known)."""
         junction = self.junctions[approach.junction]
         state = traffic.states[approach.vehicle]
@@ -183,10 +181,10 @@ class NegotiatedController(Controller):
         self.strategy.joined(beliefs)
         engine = Engine(self.program, node.id, "vehicle", ProvidePort(node), world=beliefs,
                         config=self.engine_config, solver=CNSMT(seed=self._solver_seed))
-        junction.agents[approach.vehicle] = CrossingAgent(beliefs, node, engine, time)
+        junction.agents[approach.vehicle] = CrossingAgent(beliefs, node, engine)
 
     def on_zone_leave(self, time: float, vehicle: str, junction: str) -> None:
-        self._arrivals = [(t, a) for t, a in self._arrivals if (a.vehicle, a.junction) != (vehicle, junction)]
+        self._arrivals = [a for a in self._arrivals if (a.vehicle, a.junction) != (vehicle, junction)]
         agents = self.junctions[junction]
         agent = agents.agents.pop(vehicle, None)
         if agent is None:
@@ -194,12 +192,11 @@ class NegotiatedController(Controller):
         self.strategy.left(agent.beliefs)
         agents.medium.depart(vehicle, time)
 
-
     # ------------------------------------------------------------------ per step
 
     def step(self, traffic: Traffic) -> None:
-        for time, approach in self._arrivals:
-            self._admit(time, approach, traffic)
+        for approach in self._arrivals:
+            self._admit(approach, traffic)
         self._arrivals.clear()
         recorder = self.context.recorder
         for name, junction in self.junctions.items():
@@ -213,8 +210,8 @@ class NegotiatedController(Controller):
                 had_right = beliefs.has_right
                 beliefs.observe(traffic.time, medium.local_time(vehicle), approach, traffic.leader(approach))
                 agent.engine.tick(beliefs.local_now)
-                if beliefs.has_right and not had_right:
-                    recorder.decision(vehicle, traffic.time - agent.entered)
+                if beliefs.has_right and not had_right and beliefs.asked_at is not None:
+                    recorder.decision(vehicle, traffic.time - beliefs.asked_at)
                 if self.strategy.violates(beliefs):
                     recorder.entered_without_right(vehicle, name)
                 elif approach.speed < STOPPED_SPEED and not beliefs.has_right and not approach.inside:
