@@ -21,6 +21,7 @@ from .terms import (
     Implies,
     Not,
     Or,
+    Param,
     Term,
     Var,
     abs_,
@@ -60,6 +61,6 @@ def __getattr__(name: str):
 
 __all__ = [
     "CNSMT", "GSolver", "Z3Solver", "UnsupportedByZ3", "Problem", "Result", "Solver", "Status", "RpropConfig",
-    "Var", "Term", "Formula", "Atom", "And", "Or", "Not", "Implies", "const",
+    "Var", "Param", "Term", "Formula", "Atom", "And", "Or", "Not", "Implies", "const",
     "sqrt", "sin", "cos", "tan", "exp", "log", "abs_", "min_", "max_", "sum_",
 ]

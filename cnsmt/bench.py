@@ -3,9 +3,11 @@
 Problems: ``sat-sine`` (``--n`` are clause ratios m/n), ``allocation-3``, ``allocation-4``,
 ``allocation-5``, ``chain``, ``optimize`` (30 ms budget, reports utility against the Hungarian
 optimum), plus ``junction`` (a vehicle's entry time and speed among ``n`` other vehicles, a few
-milliseconds' budget), ``trivial`` (two variables: the per-call overhead; ``--n`` ignored) and
-``tick`` (the same two-variable problem solved again by one solver, as an ALICA engine does each
-tick: lowering and last solution cached).
+milliseconds' budget), ``slots`` (the cooperative-intersection controller's query as a template
+with ``n`` other vehicles, built once and bound to new constants and bounds for every call, under
+a work budget; reports the gap to a dense-grid optimum), ``trivial`` (two variables: the per-call
+overhead; ``--n`` ignored) and ``tick`` (the same two-variable problem solved again by one
+solver, as an ALICA engine does each tick: lowering and last solution cached).
 Solvers: ``cnsmt``, ``cnsmt-noip``, ``gsolver``, ``z3`` (qfnra-nlsat tactic) and ``z3-default``
 when the optional extra is installed.
 
@@ -30,11 +32,12 @@ from .gsolver import GSolver
 from .problem import DEFAULT_EQ_TOLERANCE, Problem, Result, Solver, verified
 from .smt import CNSMT
 
-PROBLEMS = ("sat-sine", "allocation-3", "allocation-4", "allocation-5", "chain", "optimize", "junction", "trivial",
-            "tick")
+PROBLEMS = ("sat-sine", "allocation-3", "allocation-4", "allocation-5", "chain", "optimize", "junction", "slots",
+            "trivial", "tick")
 SOLVERS = ("cnsmt", "cnsmt-noip", "gsolver", "z3", "z3-default")
 OPTIMIZE_BUDGET_S = 0.030
 JUNCTION_BUDGET_S = 0.005
+SLOTS_WORK = 8  # work units per slot query: a probe and climbing rounds
 
 
 def make_solver(name: str, seed: int) -> Solver:
@@ -78,8 +81,12 @@ def budget_for(problem: str, timeout: float, budget: float | None = None) -> flo
 
 def run(problem: str, ns: Sequence[float], k: int, solver: str, seed: int, timeout: float,
         compare: str | None = None, progress: Callable[[str], None] | None = None,
-        budget: float | None = None) -> dict:
-    """Run the benchmark and return the JSON-ready report."""
+        budget: float | None = None, work: int | None = None) -> dict:
+    """Run the benchmark and return the JSON-ready report. ``work`` replaces the time budget by
+    a work budget per call (deterministic results); ``slots`` always runs on one (default
+    ``SLOTS_WORK``)."""
+    if problem == "slots":
+        return _run_slots(ns, k, solver, seed, work or SLOTS_WORK, compare, progress)
     limit = budget_for(problem, timeout, budget)
     key = "ratio" if problem == "sat-sine" else "n"
     rows = []
@@ -91,7 +98,7 @@ def run(problem: str, ns: Sequence[float], k: int, solver: str, seed: int, timeo
             # "tick": one solver answers the same query again and again, as an ALICA engine does
             rng = np.random.default_rng([seed, int(round(n * 1000)), 0 if ticking else i])
             prob, optimum = make_instance(problem, n, rng)
-            res = _solve(ticking or make_solver(solver, seed + i), prob, limit)
+            res = _solve(ticking or make_solver(solver, seed + i), prob, limit, work)
             times.append(res.elapsed_s)
             if res.sat:
                 assert res.assignment is not None
@@ -103,7 +110,7 @@ def run(problem: str, ns: Sequence[float], k: int, solver: str, seed: int, timeo
             if optimum is not None:
                 optima.append(optimum)
             if compare is not None:
-                other = _solve(make_solver(compare, seed + i), prob, limit)
+                other = _solve(make_solver(compare, seed + i), prob, limit, work)
                 ratios.append(other.elapsed_s / max(res.elapsed_s, 1e-9))
             if progress:
                 progress(f"{problem} {key}={n:g} instance {i}: {res.status.value} in {res.elapsed_s * 1e3:.1f} ms")
@@ -117,7 +124,52 @@ def run(problem: str, ns: Sequence[float], k: int, solver: str, seed: int, timeo
     return {"problem": problem, "solver": solver, "results": rows}
 
 
-def _solve(solver: Solver, problem: Problem, budget: float) -> Result:
+def _run_slots(ns: Sequence[float], k: int, solver: str, seed: int, work: int, compare: str | None,
+               progress: Callable[[str], None] | None) -> dict:
+    """The slot query as the controller asks it: per number ``n`` of other vehicles, one
+    template and one solver, then ``k`` calls with new constants and bounds. The first call,
+    which lowers the template and compiles its kernels, is timed apart (``first_call_ms``) and
+    not counted. ``gap_*`` compare the utility with a dense grid's optimum over the bounds (a
+    negative gap beats the grid)."""
+    rows = []
+    for n in ns:
+        template = instances.slots_template(int(n))
+        answer = make_solver(solver, seed)
+        other = make_solver(compare, seed) if compare else None
+        first, _ = instances.slots_binding(template, int(n), np.random.default_rng([seed, int(n), 1 << 20]))
+        first_ms = answer.solve(first, work_budget=work).elapsed_s * 1e3
+        if other is not None:
+            other.solve(first, work_budget=work)
+        times, ratios, gaps = [], [], []
+        solved = false = 0
+        for i in range(k):
+            prob, optimum = instances.slots_binding(template, int(n), np.random.default_rng([seed, int(n), i]))
+            res = answer.solve(prob, work_budget=work)
+            times.append(res.elapsed_s)
+            if res.sat:
+                assert res.assignment is not None and res.utility is not None
+                ok, _ = verified(prob, res.assignment, DEFAULT_EQ_TOLERANCE)
+                solved += ok
+                false += not ok
+                gaps.append(optimum - res.utility)
+            if other is not None:
+                ratios.append(other.solve(prob, work_budget=work).elapsed_s / max(res.elapsed_s, 1e-9))
+            if progress:
+                progress(f"slots n={int(n)} instance {i}: {res.status.value} in {res.elapsed_s * 1e3:.2f} ms")
+        g = np.array(gaps) if gaps else None
+        rows.append({"n": int(n), "instances": k, "solved": solved, "median_ms": float(np.median(times) * 1e3),
+                     "p95_ms": float(np.percentile(times, 95) * 1e3), "false_solutions": false,
+                     "ratio_median": float(np.median(ratios)) if ratios else None, "work": work,
+                     "first_call_ms": first_ms,
+                     "gap_mean": None if g is None else float(g.mean()),
+                     "gap_p95": None if g is None else float(np.percentile(g, 95)),
+                     "gap_max": None if g is None else float(g.max())})
+    return {"problem": "slots", "solver": solver, "results": rows}
+
+
+def _solve(solver: Solver, problem: Problem, budget: float, work: int | None = None) -> Result:
+    if work is not None:
+        return solver.solve(problem, work_budget=work)
     return solver.solve(problem, time_budget=budget)
 
 
@@ -152,11 +204,15 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--timeout", type=float, default=10.0, help="seconds per instance (not optimize/junction)")
     ap.add_argument("--budget", type=float, help="seconds per call for optimize/junction (default 0.030/0.005)")
+    ap.add_argument("--work", type=int, help="work budget per call instead of the time budget (deterministic; "
+                                              f"slots always uses one, default {SLOTS_WORK})")
     ap.add_argument("--json", action="store_true", help="print the report as JSON")
     ap.add_argument("--quiet", action="store_true", help="no per-instance progress on stderr")
     args = ap.parse_args(argv)
     if args.instances < 1:
         ap.error("--instances must be at least 1")
+    if args.work is not None and args.work < 1:
+        ap.error("--work must be at least 1")
     try:
         ns = parse_ns(args.n)
     except argparse.ArgumentTypeError as e:
@@ -164,7 +220,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     progress = None if args.quiet else (lambda msg: print(msg, file=sys.stderr, flush=True))
     try:
         report = run(args.problem, ns, args.instances, args.solver, args.seed, args.timeout, args.compare, progress,
-                     args.budget)
+                     args.budget, args.work)
     except ImportError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
@@ -180,8 +236,11 @@ def main(argv: Sequence[str] | None = None) -> int:
             extra = f"  ratio {r['ratio_median']:.2f}" if r["ratio_median"] is not None else ""
             if "utility_mean" in r and r["utility_mean"] is not None:
                 extra += f"  utility {r['utility_mean']:.1f} (optimum {r['optimum_mean']:.1f})"
-            print(f"{key}={r[key]:<6g} solved {r['solved']}/{r['instances']}  median {r['median_ms']:.1f} ms  "
-                  f"p95 {r['p95_ms']:.1f} ms  false {r['false_solutions']}{extra}")
+            if r.get("gap_mean") is not None:
+                extra += (f"  gap mean {r['gap_mean']:.3f} p95 {r['gap_p95']:.3f} max {r['gap_max']:.3f}"
+                          f"  first call {r['first_call_ms']:.1f} ms")
+            print(f"{key}={r[key]:<6g} solved {r['solved']}/{r['instances']}  median {r['median_ms']:.2f} ms  "
+                  f"p95 {r['p95_ms']:.2f} ms  false {r['false_solutions']}{extra}")
     return 0
 
 

@@ -169,12 +169,14 @@ class NNFValuation:
                     self.groups.append((kind == "and", np.array(members, dtype=np.intp), children, starts))
 
     def nodes(self, atom_true: np.ndarray) -> np.ndarray:
-        """Truth of each node (root last) for atom truths ``atom_true``."""
+        """Truth of each node (root last) for atom truths ``atom_true``: one point (a vector over
+        the atoms) or many (a matrix, atoms by points, giving nodes by points)."""
         if self.nnf.constant is not None:
-            return np.array([self.nnf.constant])
-        out = np.zeros(len(self.nnf.nodes), dtype=bool)
-        out[self.lit_nodes] = atom_true[self.lit_atom] == self.lit_pos
+            return np.full((1,) + atom_true.shape[1:], self.nnf.constant)
+        out = np.zeros((len(self.nnf.nodes),) + atom_true.shape[1:], dtype=bool)
+        truth = atom_true[self.lit_atom]
+        out[self.lit_nodes] = truth == (self.lit_pos if truth.ndim == 1 else self.lit_pos[:, None])
         for is_and, members, children, starts in self.groups:
             c = out[children]
-            out[members] = (np.logical_and if is_and else np.logical_or).reduceat(c, starts)
+            out[members] = (np.logical_and if is_and else np.logical_or).reduceat(c, starts, axis=0)
         return out

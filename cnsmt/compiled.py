@@ -1,30 +1,41 @@
 """Compiled evaluation: values and reverse-mode gradients of term DAGs as generated numpy code.
 
 The search evaluates the same few hundred nodes thousands of times, so it never walks the term
-tree. A :class:`Program` lowers terms to a flat node table (sums and constant multiples become one
-linear node, ``x ** 2`` a square, ``a ** b`` ``exp(b * log(a))``, structurally equal nodes are
-merged). A :class:`Kernel` then generates straight-line Python source for a chosen set of root
-nodes: nodes are grouped by DAG level and operator, and each group is one numpy call over all of
-its nodes and all seeds at once (rows are nodes, columns are seeds). The forward pass also stores
-every local partial derivative, so the backward pass is operator-agnostic: per level, one gather,
-one multiply and one segmented sum (``np.add.reduceat``) accumulate the adjoints of that level's
-children. This is the grouping DESIGN.md measured at about 470x a tree walk.
+tree. A :class:`Program` lowers terms to a flat node table: ``x ** 2`` becomes a square,
+``a ** b`` ``exp(b * log(a))``, structurally equal nodes are merged, and every sum with scaled
+terms becomes one *linear* node ``sum_j c_j x_j + c_0``. A node that depends on no variable
+(a constant, a parameter, or anything computed from those only) is *static*: it is computed once
+per set of parameter values, not once per step. So the coefficients of a linear node may be any
+static subterms, not only numbers: ``(sqrt(v*v + 2*acc*s) - v) / acc`` with a parameter ``acc``
+is one linear node over ``sqrt(...)`` and ``v`` with coefficients ``1/acc`` and ``-1/acc``.
+
+A :class:`Kernel` then generates straight-line Python source for a chosen set of root nodes:
+dynamic nodes are grouped by DAG level and operator, and each group is a few numpy calls over all
+of its nodes and all seeds at once (rows are nodes, columns are seeds). A group of linear nodes is
+summed as term-major blocks in one reduction. The forward pass also stores every local
+partial derivative, so the backward pass is operator-agnostic: per level, one gather, one multiply
+and one reduction accumulate the adjoints of that level's children. This is the grouping DESIGN.md
+measured at about 470x a tree walk. A generated ``prelude`` computes the static rows, the
+coefficients and the constant derivatives whenever the parameter values change.
 
 Numerical faults (``log`` of a negative number, ``0/0``) produce NaN values; callers run kernels
-under ``np.errstate(all="ignore")`` and treat NaN memberships as violated. Non-finite local
-derivatives are clamped so a single fault cannot poison the gradients of other seeds.
+under ``np.errstate(all="ignore")`` and treat NaN memberships as violated. Infinite local
+derivatives are clamped to a large finite value, so that multiplying one by a zero adjoint does not
+turn a seed's gradient into NaN.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from typing import NamedTuple, Union
+from itertools import groupby
 
 import numpy as np
 
-from .terms import Op, Term, Var
+from .terms import Op, Param, Term, Var, as_term
 
 _DERIV_CLAMP = 1e150
+BUFFER_SIZES = 8  # numbers of seeds a kernel keeps evaluation buffers for
 
 _UNARY_KINDS = {
     Op.SQRT: "sqrt",
@@ -36,39 +47,99 @@ _UNARY_KINDS = {
     Op.ABS: "abs",
 }
 _BINARY_KINDS = {Op.MUL: "mul", Op.DIV: "div", Op.MIN: "min", Op.MAX: "max"}
+_LEAF_KINDS = ("var", "const", "param")
 
 
-@dataclass(frozen=True)
-class Node:
-    """One node of the lowered DAG. ``param`` is the constant value, the power's exponent, or
-    ``(coefficients, offset)`` of a linear node."""
+class Node(NamedTuple):
+    """One node of the lowered DAG.
+
+    ``param`` is the constant's value, the variable's or parameter's index, the power's exponent,
+    or for a linear node the number ``m`` of its terms: its ``args`` are the terms ``x_1..x_m``,
+    then their (static) coefficients ``c_1..c_m``, then the (static) offset. ``level`` counts
+    dynamic nodes only (0 for variables and static nodes); ``slevel`` orders static nodes.
+    """
 
     kind: str
     args: tuple[int, ...]
     param: object
     level: int
+    static: bool = False
+    slevel: int = 0
+
+
+Coefficient = Union[float, Term]  # a number, or a static term once a parameter is involved
+
+
+def _times(c: Coefficient, t: Term) -> Coefficient:
+    if isinstance(c, float):
+        if t.op is Op.CONST:
+            return c * t.value
+        return t if c == 1.0 else c * t
+    return c * t
+
+
+def _divided(c: Coefficient, t: Term) -> Coefficient:
+    if isinstance(c, float) and t.op is Op.CONST:
+        return c / t.value
+    return c / t
+
+
+def _plus(a: Coefficient, b: Coefficient) -> Coefficient:
+    if isinstance(a, float) and isinstance(b, float):
+        return a + b
+    if isinstance(a, float) and a == 0.0:
+        return b
+    if isinstance(b, float) and b == 0.0:
+        return a
+    return as_term(a) + b
+
+
+def _negated(c: Coefficient) -> Coefficient:
+    return -c
 
 
 class Program:
     """The lowered node table of a problem's terms over a fixed variable order.
 
-    Variables are nodes ``0 .. n_vars-1``. Terms are lowered on demand with :meth:`node_of`, which
-    returns the node id of a term; equal terms and equal lowered nodes share one id.
+    Variables are nodes ``0 .. n_vars-1``, parameters the next ``n_params`` nodes. Terms are
+    lowered on demand with :meth:`node_of`, which returns the node id of a term; equal terms and
+    equal lowered nodes share one id. Parameter values are not part of the code: kernels read
+    them from :attr:`param_values`, set per solve with :meth:`set_parameters`.
     """
 
-    def __init__(self, variables: Sequence[Var]) -> None:
+    def __init__(self, variables: Sequence[Var], parameters: Sequence[Param] = ()) -> None:
         self.variables = tuple(variables)
-        self.nodes: list[Node] = [Node("var", (), i, 0) for i in range(len(self.variables))]
-        self._support: list[frozenset[int]] = [frozenset((i,)) for i in range(len(self.variables))]
+        self.parameters = tuple(parameters)
+        nv = len(self.variables)
+        self.nodes: list[Node] = [Node("var", (), i, 0) for i in range(nv)]
+        self.nodes += [Node("param", (), k, 0, static=True) for k in range(len(self.parameters))]
+        self._support: list[frozenset[int]] = [frozenset((i,)) for i in range(nv)]
+        self._support += [frozenset()] * len(self.parameters)
         self._var_index = {id(v): i for i, v in enumerate(self.variables)}
+        self._param_node = {id(p): nv + k for k, p in enumerate(self.parameters)}
+        # without parameters the only static terms are numbers (and the rare constant term that
+        # did not fold, such as log(-1)), so lowering need not look for static subterms
+        self._has_params = bool(self.parameters)
+        self.param_values = np.zeros(len(self.parameters))
+        self.param_generation = 0
         self._by_key: dict[tuple, int] = {}
         self._by_term: dict[int, int] = {}
+        self._static_term: dict[int, bool] = {}
         self._keep: list[Term] = []  # terms memoised by id must stay alive
         self._kernels: dict[tuple[int, ...], Kernel] = {}
+        self._static_values: tuple[tuple[int, int], np.ndarray] | None = None
 
     @property
     def n_vars(self) -> int:
         return len(self.variables)
+
+    def set_parameters(self, values: np.ndarray) -> None:
+        """The parameter values every kernel and interval propagation reads from now on."""
+        if len(values) != len(self.parameters):
+            raise ValueError(f"{len(self.parameters)} parameter values needed, got {len(values)}")
+        if not np.array_equal(values, self.param_values):
+            self.param_values = np.array(values, dtype=float)
+            self.param_generation += 1
 
     # lowering -----------------------------------------------------------------------------
     def _add(self, kind: str, args: tuple[int, ...], param: object) -> int:
@@ -76,55 +147,119 @@ class Program:
         found = self._by_key.get(key)
         if found is not None:
             return found
-        level = 1 + max((self.nodes[a].level for a in args), default=-1)
-        self._support.append(frozenset().union(*(self._support[a] for a in args)))
-        self.nodes.append(Node(kind, args, param, level))
-        self._by_key[key] = len(self.nodes) - 1
-        return len(self.nodes) - 1
+        nodes = self.nodes
+        level = slevel = 0
+        static = True
+        for a in args:
+            nd = nodes[a]
+            if nd.static:
+                slevel = max(slevel, nd.slevel + 1)
+            else:
+                static = False
+                level = max(level, nd.level + 1)
+        if static:
+            level = 0
+        else:
+            slevel = 0
+        support = self._support
+        self._support.append(frozenset().union(*[support[a] for a in args]) if args else frozenset())
+        nodes.append(Node(kind, args, param, level, static, slevel))
+        self._by_key[key] = len(nodes) - 1
+        return len(nodes) - 1
 
     def constant(self, value: float) -> int:
         return self._add("const", (), float(value))
 
+    def is_static(self, term: Term) -> bool:
+        """Whether ``term`` contains no variable (iterative: no recursion limit on deep terms)."""
+        memo = self._static_term
+        found = memo.get(id(term))
+        if found is not None:
+            return found
+        stack = [term]
+        while stack:
+            t = stack[-1]
+            if id(t) in memo:
+                stack.pop()
+                continue
+            if t.op is Op.VAR:
+                value = False
+            elif not t.args:
+                value = True
+            else:
+                pending = [a for a in t.args if id(a) not in memo]
+                if pending:
+                    stack.extend(pending)
+                    continue
+                value = all(memo[id(a)] for a in t.args)
+            memo[id(t)] = value
+            self._keep.append(t)
+            stack.pop()
+        return memo[id(term)]
+
     def node_of(self, term: Term) -> int:
         """The node id computing ``term``."""
-        coefs, offset = self._linear_form(term)
+        static = self._has_params and self.is_static(term)
+        coefs, offset = self._linear_form(term, static)
         if not coefs:
-            return self.constant(offset)
-        if len(coefs) == 1 and offset == 0.0:
+            return self._coefficient(offset)
+        if len(coefs) == 1 and isinstance(offset, float) and offset == 0.0:
             (n, c), = coefs.items()
-            if c == 1.0:
+            if isinstance(c, float) and c == 1.0:
                 return n
-        items = tuple(coefs.items())
-        return self._add("lin", tuple(n for n, _ in items), (tuple(c for _, c in items), offset))
+        xs = tuple(coefs)
+        cs = tuple(self._coefficient(c) for c in coefs.values())
+        return self._add("lin", xs + cs + (self._coefficient(offset),), len(xs))
 
-    def _linear_form(self, term: Term) -> tuple[dict[int, float], float]:
-        """``term`` as ``sum(c_i * node_i) + offset`` through + - neg and constant factors."""
-        coefs: dict[int, float] = {}
-        offset = 0.0
-        stack: list[tuple[Term, float]] = [(term, 1.0)]
+    def _coefficient(self, c: Coefficient) -> int:
+        if isinstance(c, float):
+            return self.constant(c)
+        return self.constant(c.value) if c.op is Op.CONST else self._nonlinear(c)
+
+    def _linear_form(self, term: Term, static: bool) -> tuple[dict[int, Coefficient], Coefficient]:
+        """``term`` as ``sum(c_i * node_i) + offset`` through ``+ - neg`` and scaling.
+
+        For a dynamic term, every static factor is a coefficient and every static summand part
+        of the offset; a static term is split over numeric factors only, so that its nonlinear
+        parts become nodes of their own."""
+        coefs: dict[int, Coefficient] = {}
+        offset: Coefficient = 0.0
+        memo = self._static_term
+        numbers_only = static or not self._has_params
+
+        def is_coefficient(t: Term) -> bool:
+            if t.op is Op.CONST:
+                return True
+            if numbers_only:
+                return False
+            found = memo.get(id(t))
+            return self.is_static(t) if found is None else found
+
+        stack: list[tuple[Term, Coefficient]] = [(term, 1.0)]
         while stack:
             t, c = stack.pop()
             op = t.op
-            if op is Op.CONST:
-                offset += c * t.value
+            if is_coefficient(t):
+                offset = _plus(offset, _times(c, t))
             elif op is Op.ADD:
                 stack.append((t.args[1], c))
                 stack.append((t.args[0], c))
             elif op is Op.SUB:
-                stack.append((t.args[1], -c))
+                stack.append((t.args[1], _negated(c)))
                 stack.append((t.args[0], c))
             elif op is Op.NEG:
-                stack.append((t.args[0], -c))
-            elif op is Op.MUL and t.args[0].op is Op.CONST:
-                stack.append((t.args[1], c * t.args[0].value))
-            elif op is Op.MUL and t.args[1].op is Op.CONST:
-                stack.append((t.args[0], c * t.args[1].value))
-            elif op is Op.DIV and t.args[1].op is Op.CONST and t.args[1].value != 0.0:
-                stack.append((t.args[0], c / t.args[1].value))
+                stack.append((t.args[0], _negated(c)))
+            elif op is Op.MUL and is_coefficient(t.args[0]):
+                stack.append((t.args[1], _times(c, t.args[0])))
+            elif op is Op.MUL and is_coefficient(t.args[1]):
+                stack.append((t.args[0], _times(c, t.args[1])))
+            elif (op is Op.DIV and is_coefficient(t.args[1])
+                  and not (t.args[1].op is Op.CONST and t.args[1].value == 0.0)):
+                stack.append((t.args[0], _divided(c, t.args[1])))
             else:
                 n = self._nonlinear(t)
-                coefs[n] = coefs.get(n, 0.0) + c
-        return {n: c for n, c in coefs.items() if c != 0.0}, offset
+                coefs[n] = _plus(coefs[n], c) if n in coefs else c
+        return {n: c for n, c in coefs.items() if not (isinstance(c, float) and c == 0.0)}, offset
 
     def _nonlinear(self, t: Term) -> int:
         found = self._by_term.get(id(t))
@@ -142,8 +277,16 @@ class Program:
                 return self._var_index[id(t)]
             except KeyError:
                 raise ValueError(f"variable {t.name!r} occurs in a term but not in the problem's variables") from None
+        if op is Op.PARAM:
+            try:
+                return self._param_node[id(t)]
+            except KeyError:
+                raise ValueError(f"parameter {t.name!r} occurs in a term but not in the problem's parameters") from None
         if op is Op.CONST:
             return self.constant(t.value)
+        if op in (Op.ADD, Op.SUB, Op.NEG) or (op is Op.MUL and (t.args[0].op is Op.CONST or t.args[1].op is Op.CONST)) \
+                or (op is Op.DIV and t.args[1].op is Op.CONST and t.args[1].value != 0.0):
+            return self.node_of(t)  # a static linear combination reached as a coefficient
         if op in _UNARY_KINDS:
             return self._add(_UNARY_KINDS[op], (self.node_of(t.args[0]),), None)
         if op is Op.MUL and t.args[0] is t.args[1]:
@@ -170,6 +313,34 @@ class Program:
         """The variables (indices) a node depends on."""
         return self._support[node]
 
+    def cone(self, roots: Sequence[int]) -> set[int]:
+        """The nodes the given roots depend on, roots included."""
+        nodes = self.nodes
+        seen = bytearray(len(nodes))
+        stack = list(roots)
+        out = []
+        while stack:
+            n = stack.pop()
+            if not seen[n]:
+                seen[n] = 1
+                out.append(n)
+                stack.extend(nodes[n].args)
+        return set(out)
+
+    def static_values(self) -> np.ndarray:
+        """The value of every static node at the current parameter values (NaN for dynamic
+        nodes), as the kernels compute them."""
+        key = (self.param_generation, len(self.nodes))
+        if self._static_values is None or self._static_values[0] != key:
+            ids = [i for i, nd in enumerate(self.nodes) if nd.static]
+            values = np.full(len(self.nodes), np.nan)
+            if ids:
+                k = self.kernel(ids)
+                V = k._buffers_for(1)[0]
+                values[ids] = V[[k.row[i] for i in ids], 0]
+            self._static_values = (key, values)
+        return self._static_values[1]
+
     # kernels ------------------------------------------------------------------------------
     def kernel(self, roots: Sequence[int]) -> Kernel:
         """The compiled evaluator of the given root nodes (cached per root set)."""
@@ -179,6 +350,20 @@ class Program:
             k = Kernel(self, key)
             self._kernels[key] = k
         return k
+
+
+def _runs(first: int, end: int, key) -> list[tuple[int, int]]:
+    """``(start, stop)`` of the maximal runs of rows ``first .. end-1`` with equal ``key``."""
+    out = []
+    start = first
+    while start < end:
+        stop = start
+        k = key(start)
+        while stop < end and key(stop) == k:
+            stop += 1
+        out.append((start, stop))
+        start = stop
+    return out
 
 
 class Kernel:
@@ -195,185 +380,315 @@ class Kernel:
         self.roots = roots
         nodes = program.nodes
         nv = program.n_vars
-        cone: set[int] = set()
-        stack = list(roots)
-        while stack:
-            n = stack.pop()
-            if n in cone:
-                continue
-            cone.add(n)
-            stack.extend(nodes[n].args)
+        cone = program.cone(roots)
         consts = sorted(n for n in cone if nodes[n].kind == "const")
-        inner = sorted((n for n in cone if n >= nv and nodes[n].kind != "const"),
-                       key=lambda n: (nodes[n].level, nodes[n].kind, n))
-        order = list(range(nv)) + consts + inner
+        params = sorted(n for n in cone if nodes[n].kind == "param")
+        static = sorted((n for n in cone if nodes[n].static and nodes[n].kind not in _LEAF_KINDS),
+                        key=lambda n: (nodes[n].slevel, nodes[n].kind, n))
+        dynamic = sorted((n for n in cone if not nodes[n].static and nodes[n].kind != "var"),
+                         key=lambda n: (nodes[n].level, nodes[n].kind, n))
+        order = list(range(nv)) + consts + params + static + dynamic
         self.row = {n: r for r, n in enumerate(order)}
         self.n_rows = len(order)
         self.const_rows = np.array([self.row[n] for n in consts], dtype=np.intp)
         self.const_values = np.array([nodes[n].param for n in consts], dtype=float)[:, None]
+        self.param_rows = np.array([self.row[n] for n in params], dtype=np.intp)
+        self.param_index = np.array([nodes[n].param for n in params], dtype=np.intp)
         self.root_rows = np.array([self.row[n] for n in roots], dtype=np.intp)
         self.var_mask = np.zeros(nv, dtype=bool)
         for n in cone:
             if n < nv:
                 self.var_mask[n] = True
-        self._buffers: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
-        self._d_const: list[tuple[int, np.ndarray]] = []
-        self._generate(order, nodes)
+        # per number of seeds: value, derivative and adjoint buffers, and the parameter
+        # generation their static rows and coefficients were computed for
+        self._buffers: dict[int, list] = {}
+        self._master: list | None = None  # a one-column buffer the prelude runs on
+        self._pending = 0
+        first_static = nv + len(consts) + len(params)
+        self._generate(order, nodes, first_static, first_static + len(static))
 
     # code generation ----------------------------------------------------------------------
-    def _generate(self, order: list[int], nodes: list[Node]) -> None:
+    def _generate(self, order: list[int], nodes: list[Node], static_start: int, dynamic_start: int) -> None:
+        """Emit ``prelude`` (static rows and coefficients, once per parameter values),
+        ``forward`` and ``backward``. Value and adjoint matrices carry two extra rows after the
+        nodes, always 0 and 1 (``ZERO``, ``ONE``): padding and offset terms read them; the
+        derivative matrix carries one extra row always 0."""
         ns: dict[str, object] = {"np": np, "CLAMP": _DERIV_CLAMP}
-        fwd: list[str] = []
-        # slots: (d_row, parent_row, child_row)
-        slots: list[tuple[int, int, int]] = []
-        n_d = 0
         row = self.row
+        zero_row, one_row = self.n_rows, self.n_rows + 1
         counter = [0]
 
-        def arr(values, dtype=np.intp, column=False) -> str:
+        def arr(values, dtype=np.intp) -> str:
             name = f"a{counter[0]}"
             counter[0] += 1
-            a = np.asarray(values, dtype=dtype)
-            ns[name] = a[:, None] if column else a
+            ns[name] = np.asarray(values, dtype=dtype)
             return name
 
-        def idx(rows: list[int]) -> str:
-            """A slice expression for contiguous rows, else a named index array."""
-            if rows and rows == list(range(rows[0], rows[0] + len(rows))):
-                return f"{rows[0]}:{rows[0] + len(rows)}"
-            return arr(rows)
+        def rows(rs: list[int], src: str = "V") -> str:
+            """``src`` restricted to rows ``rs``: a slice view when contiguous, else a gather."""
+            if rs and rs == list(range(rs[0], rs[0] + len(rs))):
+                return f"{src}[{rs[0]}:{rs[0] + len(rs)}]"
+            return f"{src}.take({arr(rs)}, 0)"
 
-        start = self.program.n_vars + len(self.const_rows)
-        while start < len(order):
-            first = nodes[order[start]]
-            end = start
-            while end < len(order) and (nodes[order[end]].level, nodes[order[end]].kind) == (first.level, first.kind):
-                end += 1
+        def span(rs: list[int]) -> str:
+            """An index expression for rows ``rs`` on the left of an assignment."""
+            if rs and rs == list(range(rs[0], rs[0] + len(rs))):
+                return f"{rs[0]}:{rs[0] + len(rs)}"
+            return arr(rs)
+
+        def summed(terms: list[list[tuple[int, int]]], src: str, weights: str | None) -> tuple[str, list[int]]:
+            """An expression summing, per output row, the ``(row, weight row)`` pairs of
+            ``terms[i]``: term-major blocks padded with the zero row and one reduction over the
+            block axis when padding is cheap, else a segmented sum. Returns the expression and
+            the order of the pairs in it (the weight rows to gather into ``weights``)."""
+            g, width = len(terms), max(len(t) for t in terms)
+            total = sum(len(t) for t in terms)
+            if width * g <= 2 * total + 16:
+                pairs = [t[j] if j < len(t) else (zero_row, zero_row) for j in range(width) for t in terms]
+                prod = rows([p for p, _ in pairs], src) + (f" * {weights}" if weights else "")
+                expr = prod if width == 1 else f"np.add.reduce(({prod}).reshape({width}, {g}, -1), 0)"
+            else:
+                pairs = [p for t in terms for p in t]
+                prod = rows([p for p, _ in pairs], src) + (f" * {weights}" if weights else "")
+                starts = np.cumsum([0] + [len(t) for t in terms[:-1]])
+                expr = f"np.add.reduceat({prod}, {arr(starts)}, axis=0)"
+            return expr, [w for _, w in pairs]
+
+        # rows whose value is a number known now: constants, and the zero and one rows
+        numeric = {row[n]: float(nodes[n].param) for n in order if nodes[n].kind == "const"}  # type: ignore[arg-type]
+        numeric[zero_row], numeric[one_row] = 0.0, 1.0
+        prelude: list[str] = []  # static rows, coefficients, constant derivatives
+        fixed_d: list[int] = []  # derivative rows the prelude sets
+        d_const: list[tuple[int, np.ndarray]] = []  # derivative rows that are numbers
+        fwd: list[str] = []
+        slots: list[tuple[int, int, int]] = []  # (derivative row, parent row, child row)
+        n_d = 0
+
+        def linear(group: list[Node], start: int, lines: list[str], derivatives: bool) -> None:
+            nonlocal n_d
+            terms = [[(row[g.args[j]], row[g.args[g.param + j]]) for j in range(g.param)]  # type: ignore[operator]
+                     + [(one_row, row[g.args[-1]])] for g in group]
+            coef = f"a{counter[0]}"
+            counter[0] += 1
+            expr, weight_rows = summed(terms, "V", coef)
+            numbers = [numeric.get(r) for r in weight_rows]
+            if all(v is not None for v in numbers):  # numeric coefficients: part of the code
+                ns[coef] = np.array(numbers, dtype=float)[:, None]
+            else:  # static rows: refreshed with them (before use, for static groups)
+                ns[coef] = np.zeros((len(weight_rows), 1))
+                (lines if not derivatives else prelude).append(f"{coef}[:, 0] = V[{arr(weight_rows)}, 0]")
+            lines.append(f"V[{start}:{start + len(group)}] = {expr}")
+            if derivatives:
+                d0 = n_d
+                for k, g in enumerate(group):
+                    for j in range(g.param):  # type: ignore[arg-type]
+                        slots.append((n_d, start + k, row[g.args[j]]))
+                        n_d += 1
+                dc = [row[g.args[g.param + j]] for g in group for j in range(g.param)]  # type: ignore[operator]
+                known = [numeric.get(r) for r in dc]
+                if all(v is not None for v in known):  # set once, when the buffers are made
+                    d_const.append((d0, np.array(known, dtype=float)[:, None]))
+                else:
+                    prelude.append(f"D[{d0}:{n_d}] = V[{arr(dc)}, 0:1]")
+                    fixed_d.extend(range(d0, n_d))
+
+        def group_code(start: int, end: int, lines: list[str], derivatives: bool) -> None:
+            nonlocal n_d
             group = [nodes[n] for n in order[start:end]]
-            out = f"{start}:{end}"
+            first = group[0]
             kind = first.kind
+            if kind == "lin":
+                linear(group, start, lines, derivatives)
+                return
             m = end - start
             parents = list(range(start, end))
-            if kind == "lin":
-                child_rows = [row[a] for g in group for a in g.args]
-                coefs = [c for g in group for c in g.param[0]]  # type: ignore[index]
-                offsets = [g.param[1] for g in group]  # type: ignore[index]
-                starts = np.cumsum([0] + [len(g.args) for g in group[:-1]])
-                d0 = n_d
-                for p, g in zip(parents, group):
-                    for a in g.args:
-                        slots.append((n_d, p, row[a]))
-                        n_d += 1
-                self._d_const.append((d0, np.asarray(coefs, dtype=float)[:, None]))
-                prod = f"V[{idx(child_rows)}] * {arr(coefs, float, True)}"
-                if all(len(g.args) == 1 for g in group):
-                    expr = prod
-                else:
-                    expr = f"np.add.reduceat({prod}, {arr(starts)}, axis=0)"
-                if any(o != 0.0 for o in offsets):
-                    expr += f" + {arr(offsets, float, True)}"
-                fwd.append(f"V[{out}] = {expr}")
-                start = end
-                continue
             a_rows = [row[g.args[0]] for g in group]
-            fwd.append(f"A = V[{idx(a_rows)}]")
-            da = f"{n_d}:{n_d + m}"
-            for p, r in zip(parents, a_rows):
-                slots.append((n_d, p, r))
-                n_d += 1
-            if len(first.args) == 2:
-                b_rows = [row[g.args[1]] for g in group]
-                fwd.append(f"B = V[{idx(b_rows)}]")
-                db = f"{n_d}:{n_d + m}"
-                for p, r in zip(parents, b_rows):
+            lines.append(f"A = {rows(a_rows)}")
+            da = db = ""
+            if derivatives:
+                da = f"D[{n_d}:{n_d + m}]"
+                for p, r in zip(parents, a_rows):
                     slots.append((n_d, p, r))
                     n_d += 1
+            if len(first.args) == 2:
+                b_rows = [row[g.args[1]] for g in group]
+                lines.append(f"B = {rows(b_rows)}")
+                if derivatives:
+                    db = f"D[{n_d}:{n_d + m}]"
+                    for p, r in zip(parents, b_rows):
+                        slots.append((n_d, p, r))
+                        n_d += 1
+            o = f"V[{start}:{end}]"
             if kind == "mul":
-                fwd += [f"V[{out}] = A * B", f"D[{da}] = B", f"D[{db}] = A"]
+                lines.append(f"np.multiply(A, B, out={o})")
+                if derivatives:
+                    lines += [f"{da} = B", f"{db} = A"]
             elif kind == "div":
-                fwd += ["Q = A / B", f"V[{out}] = Q",
-                        f"D[{da}] = np.clip(1.0 / B, -CLAMP, CLAMP)", f"D[{db}] = np.clip(-Q / B, -CLAMP, CLAMP)"]
+                lines.append(f"np.divide(A, B, out={o})")
+                if derivatives:
+                    lines += [f"np.minimum(np.maximum(1.0 / B, -CLAMP), CLAMP, out={da})",
+                              f"np.minimum(np.maximum(-{o} / B, -CLAMP), CLAMP, out={db})"]
             elif kind in ("min", "max"):
-                cmp = "<=" if kind == "min" else ">="
-                fwd += [f"M = A {cmp} B", f"V[{out}] = np.where(M, A, B)", f"D[{da}] = M", f"D[{db}] = ~M"]
+                # NaN in either argument gives NaN, as in exact evaluation
+                lines.append(f"np.{'minimum' if kind == 'min' else 'maximum'}(A, B, out={o})")
+                if derivatives:
+                    lines += [f"np.{'less_equal' if kind == 'min' else 'greater_equal'}(A, B, out={da})",
+                              f"np.subtract(1.0, {da}, out={db})"]
             elif kind == "sqr":
-                fwd += [f"V[{out}] = A * A", f"D[{da}] = 2.0 * A"]
+                lines.append(f"np.multiply(A, A, out={o})")
+                if derivatives:
+                    lines.append(f"np.multiply(A, 2.0, out={da})")
             elif kind == "powc":
-                p = arr([g.param for g in group], float, True)
-                fwd += [f"V[{out}] = A ** {p}", f"D[{da}] = np.clip({p} * A ** ({p} - 1.0), -CLAMP, CLAMP)"]
+                p = f"{arr([g.param for g in group], float)}[:, None]"
+                lines.append(f"np.power(A, {p}, out={o})")
+                if derivatives:
+                    lines.append(f"np.minimum(np.maximum({p} * A ** ({p} - 1.0), -CLAMP), CLAMP, out={da})")
             elif kind == "sqrt":
-                fwd += ["R = np.sqrt(A)", f"V[{out}] = R", f"D[{da}] = np.clip(0.5 / R, -CLAMP, CLAMP)"]
+                lines.append(f"np.sqrt(A, out={o})")
+                if derivatives:
+                    lines.append(f"np.minimum(0.5 / {o}, CLAMP, out={da})")
             elif kind == "sin":
-                fwd += [f"V[{out}] = np.sin(A)", f"D[{da}] = np.cos(A)"]
+                lines.append(f"np.sin(A, out={o})")
+                if derivatives:
+                    lines.append(f"np.cos(A, out={da})")
             elif kind == "cos":
-                fwd += [f"V[{out}] = np.cos(A)", f"D[{da}] = -np.sin(A)"]
+                lines.append(f"np.cos(A, out={o})")
+                if derivatives:
+                    lines.append(f"np.negative(np.sin(A), out={da})")
             elif kind == "tan":
-                fwd += ["T = np.tan(A)", f"V[{out}] = T", f"D[{da}] = np.clip(1.0 + T * T, -CLAMP, CLAMP)"]
+                lines.append(f"np.tan(A, out={o})")
+                if derivatives:
+                    lines.append(f"np.minimum(1.0 + {o} * {o}, CLAMP, out={da})")
             elif kind == "exp":
-                fwd += ["E = np.exp(A)", f"V[{out}] = E", f"D[{da}] = np.clip(E, -CLAMP, CLAMP)"]
+                lines.append(f"np.exp(A, out={o})")
+                if derivatives:
+                    lines.append(f"np.minimum({o}, CLAMP, out={da})")
             elif kind == "log":
-                fwd += [f"V[{out}] = np.log(A)", f"D[{da}] = np.clip(1.0 / A, -CLAMP, CLAMP)"]
+                lines.append(f"np.log(A, out={o})")
+                if derivatives:
+                    lines.append(f"np.minimum(np.maximum(1.0 / A, -CLAMP), CLAMP, out={da})")
             elif kind == "abs":
-                fwd += [f"V[{out}] = np.abs(A)", f"D[{da}] = np.sign(A)"]
+                lines.append(f"np.abs(A, out={o})")
+                if derivatives:
+                    lines.append(f"np.sign(A, out={da})")
             else:  # pragma: no cover - every lowered kind is handled above
                 raise AssertionError(kind)
-            start = end
-        self.n_slots = n_d
 
-        # backward: per level of the children, top-down; constants take no adjoint
-        const_set = set(self.const_rows.tolist())
+        def group_key(level_attr: str):
+            return lambda r: (getattr(nodes[order[r]], level_attr), nodes[order[r]].kind)
+
+        static_lines: list[str] = []
+        for s, e in _runs(static_start, dynamic_start, group_key("slevel")):
+            group_code(s, e, static_lines, derivatives=False)
+        for s, e in _runs(dynamic_start, len(order), group_key("level")):
+            group_code(s, e, fwd, derivatives=True)
+        prelude[:0] = static_lines  # static rows first: coefficients and derivatives read them
+        self.n_slots = n_d
+        self._fixed_rows = slice(self.program.n_vars, dynamic_start)
+        self._fixed_d = np.array(fixed_d, dtype=np.intp)
+        self._d_const = d_const
+        self._has_prelude = bool(prelude)
+
+        # backward: per level of the children, top-down; static rows take no adjoint
         level_of_row = [nodes[n].level for n in order]
+        nv = self.program.n_vars
         by_level: dict[int, list[tuple[int, int, int]]] = {}
         for d, p, c in slots:
-            if c not in const_set:
+            if not (nv <= c < dynamic_start):
                 by_level.setdefault(level_of_row[c], []).append((c, d, p))
         bwd: list[str] = []
         for level in sorted(by_level, reverse=True):
             entries = sorted(by_level[level])
-            children = [c for c, _, _ in entries]
-            unique = sorted(set(children))
-            contrib = f"D[{idx([d for _, d, _ in entries])}] * G[{idx([p for _, _, p in entries])}]"
-            if len(unique) == len(children):
-                bwd.append(f"G[{idx(unique)}] += {contrib}")
+            unique = sorted({c for c, _, _ in entries})
+            per_child = [[(d, p) for _, d, p in same] for _, same in groupby(entries, key=lambda e: e[0])]
+            if all(len(t) == 1 for t in per_child):
+                contrib = f"{rows([t[0][0] for t in per_child], 'D')} * {rows([t[0][1] for t in per_child], 'G')}"
             else:
-                seg = [0] + [k for k in range(1, len(children)) if children[k] != children[k - 1]]
-                bwd.append(f"G[{idx(unique)}] += np.add.reduceat({contrib}, {arr(seg)}, axis=0)")
-        src = ["def forward(V, D):"] + ["    " + s for s in fwd or ["pass"]]
+                # the padding pairs read the zero rows of D and G, so they add exactly 0
+                g, width = len(per_child), max(len(t) for t in per_child)
+                if width * g <= 2 * len(entries) + 16:
+                    pad = (n_d, zero_row)
+                    pairs = [t[j] if j < len(t) else pad for j in range(width) for t in per_child]
+                    prod = f"{rows([d for d, _ in pairs], 'D')} * {rows([p for _, p in pairs], 'G')}"
+                    contrib = f"np.add.reduce(({prod}).reshape({width}, {g}, -1), 0)"
+                else:
+                    pairs = [p for t in per_child for p in t]
+                    prod = f"{rows([d for d, _ in pairs], 'D')} * {rows([p for _, p in pairs], 'G')}"
+                    starts = np.cumsum([0] + [len(t) for t in per_child[:-1]])
+                    contrib = f"np.add.reduceat({prod}, {arr(starts)}, axis=0)"
+            bwd.append(f"G[{span(unique)}] += {contrib}")
+        src = ["def prelude(V, D):"] + ["    " + s for s in prelude or ["pass"]]
+        src += ["def forward(V, D):"] + ["    " + s for s in fwd or ["pass"]]
         src += ["def backward(V, D, G):"] + ["    " + s for s in bwd or ["pass"]]
         self.source = "\n".join(src) + "\n"
         code = compile(self.source, "<cnsmt kernel>", "exec")
         exec(code, ns)  # noqa: S102 - the source is generated above from the node table
+        self._prelude = ns["prelude"]
         self._forward = ns["forward"]
         self._backward = ns["backward"]
 
     # evaluation ---------------------------------------------------------------------------
-    def _buffers_for(self, seeds: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def _new_buffers(self, seeds: int) -> list:
+        V = np.zeros((self.n_rows + 2, seeds))
+        V[self.const_rows] = self.const_values
+        V[self.n_rows + 1] = 1.0
+        D = np.zeros((self.n_slots + 1, seeds))
+        for d0, values in self._d_const:
+            D[d0: d0 + len(values)] = values
+        return [V, D, np.zeros((self.n_rows + 2, seeds)), -1 if self._has_prelude or len(self.param_rows) else 0]
+
+    def _buffers_for(self, seeds: int) -> list:
         bufs = self._buffers.get(seeds)
         if bufs is None:
-            V = np.empty((self.n_rows, seeds))
-            V[self.const_rows] = self.const_values
-            D = np.zeros((max(self.n_slots, 1), seeds))
-            for d0, coefs in self._d_const:
-                D[d0:d0 + len(coefs)] = coefs
-            G = np.zeros((self.n_rows, seeds))
-            bufs = (V, D, G)
+            bufs = self._new_buffers(seeds)
             self._buffers[seeds] = bufs
+            if len(self._buffers) > BUFFER_SIZES:  # the oldest size goes (dicts keep insertion order)
+                del self._buffers[next(iter(self._buffers))]
+        generation = self.program.param_generation
+        if bufs[3] != generation:
+            # the prelude runs once per set of parameter values, on one column; every buffer
+            # copies its rows
+            if self._master is None or self._master[3] != generation:
+                master = self._master or self._new_buffers(1)
+                master[0][self.param_rows] = self.program.param_values[self.param_index][:, None]
+                with np.errstate(all="ignore"):
+                    self._prelude(master[0], master[1])
+                master[3] = generation
+                self._master = master
+            V, D = bufs[0], bufs[1]
+            V[self._fixed_rows] = self._master[0][self._fixed_rows]
+            if len(self._fixed_d):
+                D[self._fixed_d] = self._master[1][self._fixed_d]
+            bufs[3] = generation
         return bufs
 
     def forward(self, X: np.ndarray) -> np.ndarray:
-        """Values of every node of the cone for the seeds in the columns of ``X``.
+        """Values of every node of the cone for the seeds in the columns of ``X``, with the
+        program's current parameter values.
 
         The returned matrix is a buffer reused by the next call with the same number of seeds.
         """
-        V, D, _ = self._buffers_for(X.shape[1])
+        V, D, _, _ = self._buffers_for(X.shape[1])
         V[: X.shape[0]] = X
         self._forward(V, D)
         return V
 
     def backward(self, root_adjoint: np.ndarray) -> np.ndarray:
         """Gradient of ``sum(root_adjoint * roots)`` with respect to the variables (after forward)."""
-        V, D, G = self._buffers_for(root_adjoint.shape[1])
-        G.fill(0.0)
+        G = self.adjoints(root_adjoint.shape[1])
         G[self.root_rows] = root_adjoint  # kernel roots are distinct
+        return self.backpropagate()
+
+    def adjoints(self, seeds: int) -> np.ndarray:
+        """The zeroed adjoint matrix for ``seeds`` seeds, to be filled at root rows and then
+        passed on by :meth:`backpropagate` (after a forward call with as many seeds)."""
+        G = self._buffers_for(seeds)[2]
+        G.fill(0.0)
+        self._pending = seeds
+        return G
+
+    def backpropagate(self) -> np.ndarray:
+        """Gradient of the adjoints set in :meth:`adjoints` with respect to the variables."""
+        V, D, G, _ = self._buffers[self._pending]
         self._backward(V, D, G)
         return G[: self.program.n_vars]

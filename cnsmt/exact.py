@@ -65,8 +65,10 @@ def compare(a: float, rel: Rel, b: float, eq_tolerance: float) -> bool:
 class Evaluator:
     """Evaluates terms and formulas at one point, memoising shared subterms (the DAG)."""
 
-    def __init__(self, point: Mapping[str, float], eq_tolerance: float) -> None:
+    def __init__(self, point: Mapping[str, float], eq_tolerance: float,
+                 params: Mapping[str, float] | None = None) -> None:
         self._point = point
+        self._params = {} if params is None else params
         self._eq_tolerance = eq_tolerance
         self._values: dict[int, float] = {}
         self._keep: list[Term] = []  # keeps memoised terms alive so their ids stay unique
@@ -83,6 +85,11 @@ class Evaluator:
                     v = float(self._point[s.name])
                 except KeyError:
                     raise KeyError(f"assignment has no value for variable {s.name!r}") from None
+            elif s.op is Op.PARAM:
+                try:
+                    v = float(self._params[s.name])  # type: ignore[attr-defined]
+                except KeyError:
+                    raise KeyError(f"no value for parameter {s.name!r} (bind the problem first)") from None
             elif s.op is Op.CONST:
                 v = s.value
             else:
@@ -108,16 +115,154 @@ class Evaluator:
         raise TypeError(f"not a formula: {f!r}")
 
 
-def holds(f: Formula, point: Mapping[str, float], eq_tolerance: float = 0.0) -> bool:
-    """Whether ``f`` is true at ``point`` (variable name -> value), evaluated exactly."""
-    return Evaluator(point, eq_tolerance).formula(f)
+def holds(f: Formula, point: Mapping[str, float], eq_tolerance: float = 0.0,
+          params: Mapping[str, float] | None = None) -> bool:
+    """Whether ``f`` is true at ``point`` (variable name -> value, parameter name -> value in
+    ``params``), evaluated exactly."""
+    return Evaluator(point, eq_tolerance, params).formula(f)
 
 
-def value(t: Term, point: Mapping[str, float]) -> float:
+def value(t: Term, point: Mapping[str, float], params: Mapping[str, float] | None = None) -> float:
     """The value of ``t`` at ``point``, evaluated exactly (NaN where undefined)."""
-    return Evaluator(point, 0.0).term(t)
+    return Evaluator(point, 0.0, params).term(t)
 
 
-def within_domains(variables: tuple[Var, ...], point: Mapping[str, float]) -> bool:
-    """Whether every variable's value lies in its domain (part of a valid solution)."""
-    return all(v.lo <= point[v.name] <= v.hi for v in variables)
+def within_domains(variables: tuple[Var, ...], point: Mapping[str, float],
+                   bounds: Mapping[str, tuple[float, float]] | None = None) -> bool:
+    """Whether every variable's value lies in its domain, or in its entry of ``bounds`` where it
+    has one (part of a valid solution)."""
+    if not bounds:
+        return all(v.lo <= point[v.name] <= v.hi for v in variables)
+    for v in variables:
+        lo, hi = bounds.get(v.name, (v.lo, v.hi))
+        if not lo <= point[v.name] <= hi:
+            return False
+    return True
+
+
+# --------------------------------------------------------------------------------------------
+# compiled exact checks
+
+_NAN = math.nan
+
+
+def _sqrt(a: float) -> float:
+    return math.sqrt(a) if a >= 0.0 else _NAN
+
+
+def _periodic(fn):
+    def f(a: float) -> float:
+        return fn(a) if a - a == 0.0 else _NAN  # finite (sin(inf) raises, sin(nan) is nan)
+    return f
+
+
+def _exp(a: float) -> float:
+    try:
+        return math.exp(a)
+    except OverflowError:
+        return _NAN
+
+
+def _log(a: float) -> float:
+    return math.log(a) if a > 0.0 else _NAN
+
+
+def _min(a: float, b: float) -> float:
+    return min(a, b) if not math.isnan(a + b) else _NAN
+
+
+def _max(a: float, b: float) -> float:
+    return max(a, b) if not math.isnan(a + b) else _NAN
+
+
+def _pow(a: float, b: float) -> float:
+    return apply_op(Op.POW, (a, b))
+
+
+_FUNCTIONS = {Op.SQRT: "_sqrt", Op.SIN: "_sin", Op.COS: "_cos", Op.TAN: "_tan", Op.EXP: "_exp", Op.LOG: "_log",
+              Op.ABS: "abs", Op.MIN: "_min", Op.MAX: "_max", Op.POW: "_pow"}
+_INFIX = {Op.ADD: "+", Op.SUB: "-", Op.MUL: "*"}
+
+
+class CompiledCheck:
+    """The exact evaluation of a constraint and a utility, generated as straight-line Python.
+
+    The same float semantics as :class:`Evaluator` (``math`` functions, NaN where an operator is
+    undefined, so every comparison with it is false), generated from the original terms rather
+    than from the search's lowered program, so the check stays independent of it; it only saves
+    the interpretive overhead of walking the terms for every candidate solution.
+    ``check(x, p)`` takes the variable values and the parameter values as sequences in the given
+    orders and returns whether the constraint holds and the utility (None without one).
+    """
+
+    def __init__(self, constraint: Formula, utility: Term | None, variables: tuple[Var, ...],
+                 parameters: tuple, eq_tolerance: float) -> None:
+        ns: dict[str, object] = {"_sqrt": _sqrt, "_sin": _periodic(math.sin), "_cos": _periodic(math.cos),
+                                 "_tan": _periodic(math.tan), "_exp": _exp, "_log": _log, "_min": _min,
+                                 "_max": _max, "_pow": _pow, "NAN": _NAN, "TOL": eq_tolerance}
+        var_index = {id(v): i for i, v in enumerate(variables)}
+        param_index = {id(p): i for i, p in enumerate(parameters)}
+        formulas = _formulas_of(constraint)
+        atoms = [f for f in formulas if isinstance(f, Atom)]
+        roots: list[Term] = [t for a in atoms for t in (a.lhs, a.rhs)] + ([utility] if utility is not None else [])
+        name: dict[int, str] = {}
+        lines: list[str] = []
+        for i, t in enumerate(walk_terms(roots)):
+            n = f"t{i}"
+            name[id(t)] = n
+            a = [name[id(c)] for c in t.args]
+            op = t.op
+            if op is Op.VAR:
+                expr = f"x[{var_index[id(t)]}]"
+            elif op is Op.PARAM:
+                expr = f"p[{param_index[id(t)]}]"
+            elif op is Op.CONST:
+                ns[f"c{i}"] = t.value
+                expr = f"c{i}"
+            elif op in _INFIX:
+                expr = f"{a[0]} {_INFIX[op]} {a[1]}"
+            elif op is Op.NEG:
+                expr = f"-{a[0]}"
+            elif op is Op.DIV:
+                expr = f"({a[0]} / {a[1]} if {a[1]} else NAN)"  # x / 0 is undefined, as in apply_op
+            else:
+                expr = f"{_FUNCTIONS[op]}({', '.join(a)})"
+            lines.append(f"{n} = {expr}")
+        fname: dict[int, str] = {}
+        for i, f in enumerate(formulas):
+            n = f"f{i}"
+            fname[id(f)] = n
+            if isinstance(f, BoolConst):
+                expr = repr(f.value)
+            elif isinstance(f, Atom):
+                lhs, rhs = name[id(f.lhs)], name[id(f.rhs)]
+                expr = f"abs({lhs} - {rhs}) <= TOL" if f.rel is Rel.EQ else f"{lhs} {f.rel.value} {rhs}"
+            elif isinstance(f, Not):
+                expr = f"not {fname[id(f.arg)]}"
+            else:
+                joiner = " and " if isinstance(f, And) else " or "
+                expr = joiner.join(fname[id(g)] for g in f.args)  # type: ignore[attr-defined]
+            lines.append(f"{n} = {expr}")
+        result = f"{fname[id(constraint)]}, " + (name[id(utility)] if utility is not None else "None")
+        src = "def check(x, p):\n" + "".join(f"    {line}\n" for line in lines) + f"    return {result}\n"
+        exec(compile(src, "<cnsmt exact check>", "exec"), ns)  # noqa: S102 - generated from the terms above
+        self.check = ns["check"]
+
+
+def _formulas_of(f: Formula) -> list[Formula]:
+    """The distinct subformulas of ``f``, children before parents (iterative)."""
+    order: list[Formula] = []
+    seen: set[int] = set()
+    stack: list[tuple[Formula, bool]] = [(f, False)]
+    while stack:
+        g, expanded = stack.pop()
+        if id(g) in seen:
+            continue
+        children = [g.arg] if isinstance(g, Not) else list(g.args) if isinstance(g, (And, Or)) else []
+        if expanded or not children:
+            seen.add(id(g))
+            order.append(g)
+        else:
+            stack.append((g, True))
+            stack.extend((c, False) for c in reversed(children) if id(c) not in seen)
+    return order

@@ -33,14 +33,14 @@ class GSolver(SearchSolver):
     def solve(self, problem: Problem, time_budget: float | None = None,
               seeds: Sequence[Mapping[str, float]] = (), *, work_budget: int | None = None) -> Result:
         call = self._begin(problem, time_budget, seeds, work_budget)
-        budget, low = call.budget, call.low
+        budget, low, lo, hi = call.budget, call.low, call.lo, call.hi
         rng = np.random.default_rng(self.seed)
-        ranked = rank_by_support(call.seeds, low.hi - low.lo)
+        ranked = rank_by_support(call.seeds, hi - lo)
         stats = dict(restarts=0, ls_steps=0)
         if low.nnf.constant is not None:
             if not low.nnf.constant:
                 return self._finish(call, Status.UNSAT, None, None, stats)
-            return self._checked(call, (low.lo + low.hi) / 2, stats)
+            return self._checked(call, (lo + hi) / 2, stats)
         key = id(low)
         obj = self._objectives.get(key)
         if obj is None:
@@ -49,12 +49,12 @@ class GSolver(SearchSolver):
         free = np.ones(low.n_vars, dtype=bool)
         best: tuple[float, np.ndarray] | None = None
         while not budget.exhausted():
-            X = low.lo[:, None] + (low.hi - low.lo)[:, None] * rng.random((low.n_vars, self.n_seeds))
+            X = lo[:, None] + (hi - lo)[:, None] * rng.random((low.n_vars, self.n_seeds))
             if stats["restarts"] == 0:
                 for j, s in enumerate(ranked[: self.n_seeds]):
                     X[:, j] = s
             stats["restarts"] += 1
-            res = rprop(obj, X, low.lo, low.hi, free, self.rprop, budget)
+            res = rprop(obj, X, lo, hi, free, self.rprop, budget)
             stats["ls_steps"] += res.steps
             if res.solution is None:
                 continue
@@ -65,7 +65,7 @@ class GSolver(SearchSolver):
                 return self._finish(call, Status.SAT, res.solution, None, stats)
             candidates = [(u, res.solution)]
             Xu = np.repeat(res.solution[:, None], min(self.n_seeds, 8), axis=1)
-            bx, _ = ascend_utility(obj, Xu, low.lo, low.hi, free, self.rprop, budget, self.utility_steps)
+            bx, _ = ascend_utility(obj, Xu, lo, hi, free, self.rprop, budget, self.utility_steps)
             if bx is not None:
                 ok, ub = verified(problem, dict(zip(problem.names, map(float, bx))), self.eq_tolerance)
                 if ok:
@@ -79,7 +79,7 @@ class GSolver(SearchSolver):
 
     def _checked(self, call: Call, point: np.ndarray, stats: dict[str, int]) -> Result:
         """A result for ``point`` after the exact check (UNKNOWN if it fails)."""
-        problem = call.low.problem
+        problem = call.problem
         ok, utility = verified(problem, dict(zip(problem.names, map(float, point))), self.eq_tolerance)
         if not ok:
             return self._finish(call, Status.UNKNOWN, None, None, stats)

@@ -19,6 +19,9 @@ Every generator takes a numpy ``Generator`` so an instance is a function of its 
   ``y < m x + b`` of the dissertation, which needed its slopes clamped.
 - :func:`optimize` - 10.4: formulation 10.4 plus the utility 10.9,
   ``n c_max - sum_i |t_i - x_i|`` for current robot positions ``x_i``.
+- :func:`slots_template`, :func:`slots_binding` - the cooperative-intersection controller's
+  query: a vehicle's entry time and speed among ``k`` other vehicles' occupancy windows, built once
+  with parameters and bound with new constants and bounds for every call.
 """
 
 from __future__ import annotations
@@ -28,7 +31,7 @@ import math
 import numpy as np
 
 from .problem import Problem
-from .terms import And, Formula, Not, Or, Term, Var, sin, sqrt, sum_
+from .terms import And, Formula, Not, Or, Param, Term, TermLike, Var, max_, min_, sin, sqrt, sum_
 
 AREA = 10_000.0
 EPS = 50.0
@@ -184,3 +187,71 @@ def trivial(rng: np.random.Generator) -> Problem:
     x, y = Var("x", -10.0, 10.0), Var("y", -10.0, 10.0)
     c = float(rng.uniform(-1.0, 1.0))
     return Problem(And(x + y < 3.0 + c, x - y > 1.0))
+
+
+SLOTS_SPEED_WEIGHT = 0.05  # utility per m/s of entry speed, against 1 per second of entry time
+SLOTS_HORIZON = 40.0  # seconds of entry times a call may choose from
+
+
+def travel_time(s: TermLike, v: TermLike, acc: TermLike, vc: TermLike) -> Term:
+    """Time to cover ``s`` metres from speed ``v``, accelerating at ``acc`` up to the link speed
+    ``vc`` and holding it: ``r = (vc^2 - v^2) / (2 acc)`` metres of acceleration, then cruise."""
+    r = (vc * vc - v * v) / (2 * acc)
+    return (sqrt(v * v + 2 * acc * min_(s, r)) - v) / acc + max_(0, s - r) / vc
+
+
+def _travel_time_np(s, v, acc, vc):
+    r = (vc * vc - v * v) / (2 * acc)
+    return (np.sqrt(v * v + 2 * acc * np.minimum(s, r)) - v) / acc + np.maximum(0.0, s - r) / vc
+
+
+def slots_template(k: int) -> Problem:
+    """The slot query with ``k`` other vehicles as a template. Variables: entry time ``t`` and
+    entry speed ``v`` (bounds per call). Parameters: vehicle length ``L``, acceleration ``acc``,
+    link speed ``vc``, safety gap ``gap``, and per other vehicle ``i`` its occupancy window
+    ``[a{i}, b{i}]`` of a conflict area that starts ``s_in{i}`` and ends ``s_out{i}`` metres after
+    the entry: either this vehicle has cleared the area ``gap`` before ``a{i}``, or it reaches the
+    area ``gap`` after ``b{i}``. Utility: ``-t + 0.05 v``."""
+    t, v = Var("t", 0.0, SLOTS_HORIZON), Var("v", 0.0, 20.0)
+    length, acc, vc, gap = Param("L"), Param("acc"), Param("vc"), Param("gap")
+    parts: list[Formula] = []
+    for i in range(k):
+        a, b, s_in, s_out = Param(f"a{i}"), Param(f"b{i}"), Param(f"s_in{i}"), Param(f"s_out{i}")
+        parts.append(Or(t + travel_time(s_out + length, v, acc, vc) + gap <= a,
+                        b + gap <= t + travel_time(s_in, v, acc, vc)))
+    return Problem(And(parts), utility=-t + SLOTS_SPEED_WEIGHT * v, variables=[t, v])
+
+
+def slots_binding(template: Problem, k: int, rng: np.random.Generator,
+                  grid: tuple[int, int] = (4001, 61)) -> tuple[Problem, float]:
+    """``template`` (from :func:`slots_template`) bound to a random situation: an earliest entry
+    ``t_lo`` 1-8 s ahead, entry speeds within a reachable range below the link speed, and ``k``
+    windows of 0.5-2.5 s starting up to ``k + 4`` s after ``t_lo``. Returns the bound problem and
+    the best utility on a ``grid`` over the bounds (a reference optimum, slightly below the true
+    one)."""
+    vc = float(rng.uniform(10.0, 14.0))
+    values = {"L": float(rng.uniform(4.0, 5.5)), "acc": float(rng.uniform(1.5, 3.0)), "vc": vc,
+              "gap": float(rng.uniform(0.8, 1.2))}
+    t_lo = float(rng.uniform(1.0, 8.0))
+    v_lo = float(rng.uniform(0.0, 4.0))
+    v_hi = float(rng.uniform(v_lo + 3.0, vc))
+    windows = []
+    for i in range(k):
+        a = float(rng.uniform(t_lo - 2.0, t_lo + k + 4.0))
+        s_in = float(rng.uniform(0.0, 20.0))
+        w = {f"a{i}": a, f"b{i}": a + float(rng.uniform(0.5, 2.5)), f"s_in{i}": s_in,
+             f"s_out{i}": s_in + float(rng.uniform(2.0, 6.0))}
+        values.update(w)
+        windows.append(w)
+    bounds = {"t": (t_lo, t_lo + SLOTS_HORIZON), "v": (v_lo, v_hi)}
+    T, V = np.meshgrid(np.linspace(t_lo, t_lo + SLOTS_HORIZON, grid[0]), np.linspace(v_lo, v_hi, grid[1]),
+                       indexing="ij")
+    ok = np.ones_like(T, dtype=bool)
+    acc, gap, length = values["acc"], values["gap"], values["L"]
+    for i, w in enumerate(windows):
+        out = _travel_time_np(w[f"s_out{i}"] + length, V, acc, vc)
+        into = _travel_time_np(w[f"s_in{i}"], V, acc, vc)
+        ok &= (T + out + gap <= w[f"a{i}"]) | (w[f"b{i}"] + gap <= T + into)
+    u = np.where(ok, -T + SLOTS_SPEED_WEIGHT * V, -np.inf)
+    used = set(template.parameter_names)  # without windows, L, acc, vc and gap occur nowhere
+    return template.bind({n: x for n, x in values.items() if n in used}, bounds=bounds), float(u.max())

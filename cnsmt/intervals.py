@@ -68,6 +68,17 @@ def _div(al, ah, bl, bh) -> tuple[np.ndarray, np.ndarray]:
     return np.where(zero, -_INF, rl), np.where(zero, _INF, rh)
 
 
+def _scaled(cl, ch, xl, xh) -> tuple[np.ndarray, np.ndarray]:
+    """``c * x`` for linear terms: coefficients are mostly points, where this is two products
+    (rounding is left to the caller's sum slack); otherwise the general product."""
+    if not np.array_equal(cl, ch):
+        return _mul(cl, ch, xl, xh)
+    with np.errstate(invalid="ignore"):
+        a, b = cl * xl, cl * xh
+    lo, hi = np.minimum(a, b), np.maximum(a, b)  # NaN where 0 * inf: that term is 0
+    return np.where(np.isnan(lo), 0.0, lo), np.where(np.isnan(hi), 0.0, hi)
+
+
 def _even_inverse(ol, oh, xl, xh, root) -> tuple[np.ndarray, np.ndarray]:
     """Project ``out = f(x)`` for an even function with inverse ``root`` on ``[0, inf)``."""
     with np.errstate(invalid="ignore"):
@@ -86,16 +97,53 @@ def _even_inverse(ol, oh, xl, xh, root) -> tuple[np.ndarray, np.ndarray]:
 class _Group:
     kind: str
     nodes: np.ndarray
-    args: tuple[np.ndarray, ...]  # child node ids per argument position (lin: flattened)
-    coefs: np.ndarray | None = None
-    offsets: np.ndarray | None = None
+    args: tuple[np.ndarray, ...]  # child node ids per argument position (lin: the terms, flattened)
+    coefs: np.ndarray | None = None  # lin: the coefficient node of each term
+    offsets: np.ndarray | None = None  # lin: the offset node of each member
     starts: np.ndarray | None = None
     owner: np.ndarray | None = None
+    terms: np.ndarray | None = None  # lin: number of terms of each member
     param: np.ndarray | None = None
 
 
+def _groups(nodes: list, members_sorted: list[int], level_attr: str) -> list[_Group]:
+    """The nodes grouped by level and operator, with their argument index arrays."""
+    plan = []
+    i = 0
+    while i < len(members_sorted):
+        j = i
+        key = (getattr(nodes[members_sorted[i]], level_attr), nodes[members_sorted[i]].kind)
+        while j < len(members_sorted) and (getattr(nodes[members_sorted[j]], level_attr),
+                                           nodes[members_sorted[j]].kind) == key:
+            j += 1
+        members = members_sorted[i:j]
+        kind = key[1]
+        ids = np.array(members, dtype=np.intp)
+        if kind == "lin":
+            sizes = [nodes[n].param for n in members]
+            plan.append(_Group(
+                kind, ids, (np.array([a for n in members for a in nodes[n].args[: nodes[n].param]], dtype=np.intp),),
+                coefs=np.array([a for n in members for a in nodes[n].args[nodes[n].param: 2 * nodes[n].param]],
+                               dtype=np.intp),
+                offsets=np.array([nodes[n].args[-1] for n in members], dtype=np.intp),
+                starts=np.cumsum([0] + sizes[:-1]).astype(np.intp),
+                owner=np.repeat(np.arange(len(members)), sizes),
+                terms=np.array(sizes, dtype=float)))
+        else:
+            arity = len(nodes[members[0]].args)
+            args = tuple(np.array([nodes[n].args[k] for n in members], dtype=np.intp) for k in range(arity))
+            param = np.array([nodes[n].param for n in members], dtype=float) if kind == "powc" else None
+            plan.append(_Group(kind, ids, args, param=param))
+        i = j
+    return plan
+
+
 class IntervalPropagator:
-    """Interval propagation for sets of asserted atom roots of one :class:`Program`."""
+    """Interval propagation for sets of asserted atom roots of one :class:`Program`.
+
+    Static nodes (constants, parameters and what depends on them only) get their intervals once
+    per set of parameter values; propagation then narrows the variables and dynamic nodes only.
+    """
 
     def __init__(self, program: Program, roots: list[int] | None = None, max_rounds: int = 4,
                  threshold: float = 1e-2) -> None:
@@ -105,6 +153,8 @@ class IntervalPropagator:
         self.max_rounds = max_rounds
         self.threshold = threshold
         self._plans: dict[tuple[int, ...], list[_Group]] = {}
+        # (parameter generation, node count) and the node intervals with the static ones set
+        self._static: tuple[tuple[int, int], np.ndarray, np.ndarray] | None = None
 
     def _all_roots(self, roots: list[int]) -> tuple[int, ...]:
         """The plan key: the registered root set when ``roots`` are many of them (one plan per
@@ -118,50 +168,26 @@ class IntervalPropagator:
         if plan is not None:
             return plan
         nodes = self.program.nodes
-        cone: set[int] = set()
-        stack = list(roots)
-        while stack:
-            n = stack.pop()
-            if n not in cone:
-                cone.add(n)
-                stack.extend(nodes[n].args)
-        inner = sorted((n for n in cone if nodes[n].kind not in ("var", "const")),
+        inner = sorted((n for n in self.program.cone(roots) if not nodes[n].static and nodes[n].kind != "var"),
                        key=lambda n: (nodes[n].level, nodes[n].kind, n))
-        plan = []
-        i = 0
-        while i < len(inner):
-            j = i
-            key = (nodes[inner[i]].level, nodes[inner[i]].kind)
-            while j < len(inner) and (nodes[inner[j]].level, nodes[inner[j]].kind) == key:
-                j += 1
-            members = inner[i:j]
-            kind = key[1]
-            ids = np.array(members, dtype=np.intp)
-            if kind == "lin":
-                sizes = [len(nodes[n].args) for n in members]
-                plan.append(_Group(
-                    kind, ids, (np.array([a for n in members for a in nodes[n].args], dtype=np.intp),),
-                    coefs=np.array([c for n in members for c in nodes[n].param[0]], dtype=float),  # type: ignore[index]
-                    offsets=np.array([nodes[n].param[1] for n in members], dtype=float),  # type: ignore[index]
-                    starts=np.cumsum([0] + sizes[:-1]).astype(np.intp),
-                    owner=np.repeat(np.arange(len(members)), sizes)))
-            else:
-                arity = len(nodes[members[0]].args)
-                args = tuple(np.array([nodes[n].args[k] for n in members], dtype=np.intp) for k in range(arity))
-                param = np.array([nodes[n].param for n in members], dtype=float) if kind == "powc" else None
-                plan.append(_Group(kind, ids, args, param=param))
-            i = j
+        plan = _groups(nodes, inner, "level")
         self._plans[roots] = plan
         return plan
 
     def initial(self, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Node intervals for variable boxes ``lo``/``hi``: constants exact, the rest unbounded."""
-        n = len(self.program.nodes)
-        L, H = np.full(n, -_INF), np.full(n, _INF)
-        L[: len(lo)], H[: len(hi)] = lo, hi
-        for i, nd in enumerate(self.program.nodes):
-            if nd.kind == "const":
-                L[i] = H[i] = nd.param  # type: ignore[assignment]
+        """Node intervals for variable boxes ``lo``/``hi``: static nodes are the points the
+        kernels compute for the current parameter values (a static subterm is a constant of the
+        problem, as a folded constant is), the rest unbounded."""
+        program = self.program
+        key = (program.param_generation, len(program.nodes))
+        if self._static is None or self._static[0] != key:
+            values = program.static_values()
+            L = np.where(np.isnan(values), -_INF, values)
+            H = np.where(np.isnan(values), _INF, values)
+            self._static = (key, L, H)
+        L, H = self._static[1].copy(), self._static[2].copy()
+        nv = len(lo)
+        L[:nv], H[:nv] = lo, hi
         return L, H
 
     def ranges(self, var_lo: np.ndarray, var_hi: np.ndarray, roots: list[int]) -> tuple[np.ndarray, np.ndarray]:
@@ -211,14 +237,10 @@ class IntervalPropagator:
         k = g.kind
         al, ah = L[g.args[0]], H[g.args[0]]
         if k == "lin":
-            c = g.coefs
-            tl = np.where(c > 0, c * al, c * ah)
-            th = np.where(c > 0, c * ah, c * al)
-            tl = np.where(np.isnan(tl), -_INF, tl)
-            th = np.where(np.isnan(th), _INF, th)
-            lo = np.add.reduceat(tl, g.starts) + g.offsets
-            hi = np.add.reduceat(th, g.starts) + g.offsets
-            n = np.bincount(g.owner).astype(float)  # one rounding per addition
+            tl, th = _scaled(L[g.coefs], H[g.coefs], al, ah)
+            lo = np.add.reduceat(tl, g.starts) + L[g.offsets]
+            hi = np.add.reduceat(th, g.starts) + H[g.offsets]
+            n = g.terms + 1.0  # one rounding per product and per addition
             return _down(lo - np.abs(lo) * 2.3e-16 * n), _up(hi + np.abs(hi) * 2.3e-16 * n)
         if k in ("mul", "div", "min", "max"):
             bl, bh = L[g.args[1]], H[g.args[1]]
@@ -286,20 +308,22 @@ class IntervalPropagator:
         a = g.args[0]
         al, ah = L[a], H[a]
         if k == "lin":
-            c = g.coefs
-            tl = np.where(c > 0, c * al, c * ah)
-            th = np.where(c > 0, c * ah, c * al)
+            cl, ch = L[g.coefs], H[g.coefs]
+            tl, th = _scaled(cl, ch, al, ah)
             sl = np.add.reduceat(tl, g.starts)[g.owner]
             sh = np.add.reduceat(th, g.starts)[g.owner]
             # the other terms' sum, computed by subtraction (valid while all finite)
             others_l, others_h = sl - tl, sh - th
             finite = np.isfinite(others_l) & np.isfinite(others_h)
-            slack = (np.abs(sl) + np.abs(sh) + 1.0) * 1e-15 * np.bincount(g.owner)[g.owner]
-            off = g.offsets[g.owner]
-            t_lo = ol[g.owner] - off - others_h - slack
-            t_hi = oh[g.owner] - off - others_l + slack
-            x_lo = np.where(c > 0, t_lo / c, t_hi / c)
-            x_hi = np.where(c > 0, t_hi / c, t_lo / c)
+            slack = (np.abs(sl) + np.abs(sh) + 1.0) * 1e-15 * g.terms[g.owner]
+            t_lo = ol[g.owner] - H[g.offsets][g.owner] - others_h - slack
+            t_hi = oh[g.owner] - L[g.offsets][g.owner] - others_l + slack
+            if np.array_equal(cl, ch):  # numeric coefficients: divide, none where 0
+                c = cl
+                x_lo = np.where(c > 0, t_lo / c, np.where(c < 0, t_hi / c, -_INF))
+                x_hi = np.where(c > 0, t_hi / c, np.where(c < 0, t_lo / c, _INF))
+            else:
+                x_lo, x_hi = _div(t_lo, t_hi, cl, ch)
             self._narrow(L, H, a, np.where(finite, x_lo, -_INF), np.where(finite, x_hi, _INF))
             return
         if k in ("mul", "div", "min", "max"):

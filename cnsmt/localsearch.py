@@ -78,30 +78,41 @@ UTILITY_WEIGHT = 0.5  # weight of the utility's gradient at infeasible points of
 class _Steps:
     """Per-variable, per-seed Rprop step sizes and the update rule (iRprop-)."""
 
-    def __init__(self, X: np.ndarray, lo: np.ndarray, hi: np.ndarray, free: np.ndarray, config: RpropConfig) -> None:
+    def __init__(self, X: np.ndarray, lo: np.ndarray, hi: np.ndarray, free: np.ndarray, config: RpropConfig,
+                 scales: np.ndarray | None = None) -> None:
         width = np.maximum(hi - lo, 1e-300)[:, None]
         self.config = config
         self.step = np.broadcast_to(width * config.initial_step, X.shape).copy()
+        if scales is not None:
+            self.step *= scales
         self.smin, self.smax = width * config.min_step, width * config.max_step
         self.prev = np.zeros_like(X)
-        self.free = free[:, None]
+        self.free = None if free.all() else free[:, None]
         self.lo, self.hi = lo[:, None], hi[:, None]
-        self.factors = np.array([1.0, config.eta_plus, config.eta_minus])
+        # the step factor for a sign product (turn) t in {-1, 0, 1} is 1 + t (a + b t): eta_minus
+        # where the sign flipped, eta_plus where it persisted, 1 otherwise
+        self._a = (config.eta_plus - config.eta_minus) / 2.0
+        self._b = (config.eta_plus + config.eta_minus) / 2.0 - 1.0
 
     def move(self, X: np.ndarray, grad: np.ndarray) -> None:
         """One ascent step of ``X`` (in place) along the signs of ``grad``."""
         # the sign of the gradient, 0 where it is 0 or NaN (a NaN gradient must not move a seed)
         s = np.subtract(grad > 0, grad < 0, dtype=float)
-        s *= self.free
+        if self.free is not None:
+            s *= self.free
         turn = s * self.prev
         # grow where the sign persists, shrink where it flipped (and then skip the move)
-        self.step *= self.factors[(turn > 0) + 2 * (turn < 0)]
-        np.minimum(self.step, self.smax, out=self.step)
-        np.maximum(self.step, self.smin, out=self.step)
+        factor = turn * self._b
+        factor += self._a
+        factor *= turn
+        factor += 1.0
+        self.step *= factor
+        np.clip(self.step, self.smin, self.smax, out=self.step)
         s *= turn >= 0
-        X += s * self.step
-        np.minimum(X, self.hi, out=X)
-        np.maximum(X, self.lo, out=X)
+        s *= self.step
+        X += s
+        np.clip(X, self.lo, self.hi, out=X)
+        np.sign(s, out=s)
         self.prev = s
 
 
@@ -115,7 +126,7 @@ def rprop(objective: Objective, X: np.ndarray, lo: np.ndarray, hi: np.ndarray, f
     """
     steps = _Steps(X, lo, hi, free, config)
     best_fit, best_x, stall = -np.inf, X[:, 0].copy(), 0
-    seed_best = np.full(X.shape[1], -np.inf)
+    seed_best = None
     n = 0
     with np.errstate(all="ignore"):
         while True:
@@ -129,11 +140,19 @@ def rprop(objective: Objective, X: np.ndarray, lo: np.ndarray, hi: np.ndarray, f
             k = int(np.argmax(fitness))
             if fitness[k] > best_fit:
                 best_fit, best_x = float(fitness[k]), X[:, k].copy()
-            # stalled when no seed improves on its own best (the sum-based fitness of one seed
-            # may worsen on its way to a solution, so the overall best is the wrong yardstick)
-            improved = fitness > seed_best + 1e-12 + 1e-3 * np.abs(np.where(np.isfinite(seed_best), seed_best, 0.0))
-            seed_best = np.fmax(seed_best, fitness)
-            stall = 0 if improved.any() else stall + 1
+            # stalled when no seed improves on its own best by 0.1 % (the sum-based fitness of
+            # one seed may worsen on its way to a solution, so the overall best is the wrong
+            # yardstick); a seed's first finite fitness is an improvement
+            if seed_best is None:
+                seed_best, improved = np.maximum(fitness, -1e300), True  # finite: a NaN seed may recover
+            else:
+                target = np.abs(seed_best)
+                target *= 1e-3
+                target += seed_best
+                target += 1e-12
+                improved = bool((fitness > target).any())
+                np.maximum(seed_best, fitness, out=seed_best)
+            stall = 0 if improved else stall + 1
             if n >= config.max_steps or stall >= config.patience or budget.exhausted():
                 return SearchResult(None, best_x, best_fit, n)
             steps.move(X, grad)
@@ -144,29 +163,32 @@ def ascend_utility(objective: Objective, X: np.ndarray, lo: np.ndarray, hi: np.n
     """Improve a utility while staying feasible (6.5.5): at feasible seeds follow the utility's
     gradient, at infeasible ones the constraints' gradient, and keep the best feasible point seen.
 
+    Seed ``j`` starts with ``2^-j`` times the configured initial step, so that seeds started at
+    one point fan out: in the first steps they probe how far the utility's direction stays
+    feasible at every scale at once, and the smallest ones refine near the start. Stops when the
+    best feasible utility has not moved (relative 1e-6) for ``config.patience // 2`` steps.
+
     ``objective`` must carry a utility root. Returns ``(best feasible point, its utility)`` or
     ``(None, -inf)`` when no seed was ever feasible.
     """
     block = objective.block
-    steps = _Steps(X, lo, hi, free, config)
+    steps = _Steps(X, lo, hi, free, config, scales=0.5 ** np.arange(X.shape[1]))
     best_u, best_x, stall = -np.inf, None, 0
     with np.errstate(all="ignore"):
         for _ in range(n_steps):
-            _, feasible, cgrad, V = objective.evaluate(X)
+            # outside, the constraints' gradient plus the damped utility's (6.5.5 adds the utility
+            # to the fitness): the signs then slide along the boundary towards the constrained
+            # optimum instead of bouncing straight back
+            _, feasible, grad, V = objective.evaluate(X, ascent=(1.0, UTILITY_WEIGHT))
             budget.spend()
             u = np.fmax(np.where(feasible, block.utility(V), -np.inf), -np.inf)
             k = int(np.argmax(u))
             gain = u[k] - best_u
             if u[k] > best_u:
                 best_u, best_x = float(u[k]), X[:, k].copy()
-            # converged when the best feasible utility stops moving (relative 1e-6)
             stall = stall + 1 if not gain > 1e-6 * (1.0 + abs(best_u)) else 0
             if budget.exhausted() or stall >= config.patience // 2:
                 break
-            cgrad = cgrad.copy()  # the next backward pass reuses the kernel's buffer
-            ugrad = block.gradient(np.zeros((len(block.literals), X.shape[1])), np.ones(X.shape[1]))
-            # outside, the constraints' gradient plus the damped utility's (6.5.5 adds the utility
-            # to the fitness): the signs then slide along the boundary towards the constrained
-            # optimum instead of bouncing straight back
-            steps.move(X, np.where(feasible, ugrad, cgrad + UTILITY_WEIGHT * ugrad))
+            steps.move(X, grad)
     return best_x, best_u
+

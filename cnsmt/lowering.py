@@ -1,8 +1,11 @@
 """A problem lowered once for search: compiled program, atom table, NNF, CNF and domain box.
 
-Lowering costs far more than a small solve, and ALICA asks the same question every tick; thanks
-to hash-consing, a rebuilt constraint is the same object as long as one copy is alive, so solvers
-keep a small cache of lowered problems keyed by identity (:class:`LoweringCache`).
+Lowering costs far more than a small solve, and ALICA asks the same question every tick. A
+problem keeps its lowered forms (shared with every binding of a template, and with every
+solver), and thanks to hash-consing a rebuilt constraint is the same object as long as one copy
+is alive, so solvers also keep a small cache of lowered problems keyed by identity
+(:class:`LoweringCache`). Nothing here depends on parameter values or bounds: those are read per
+solve (:meth:`~cnsmt.compiled.Program.set_parameters`).
 """
 
 from __future__ import annotations
@@ -12,10 +15,15 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .cnf import CNF, NNF, negation_normal_form, tseitin
+from .cnf import CNF, NNF, NNFValuation, negation_normal_form, tseitin
 from .compiled import Program
-from .membership import AtomTable, Literal, LiteralBlock
+from .intervals import IntervalPropagator
+from .membership import AtomTable, Conjunction, Literal, LiteralBlock
 from .problem import Problem
+from .refine import Clauses
+
+
+OBJECTIVE_CACHE = 256  # local-search objectives a lowered problem keeps
 
 
 @dataclass
@@ -32,18 +40,56 @@ class Lowered:
     hi: np.ndarray
     all_atoms: LiteralBlock  # every atom, positive, for valuations of the model
     atom_vars: list[np.ndarray]  # variable indices each atom depends on
-    # CNSMT's level-0 interval propagation: the narrowed box (None: empty) and decided atoms
-    level0: tuple[tuple[np.ndarray, np.ndarray] | None, list[tuple[int, bool]]] | None = None
+    valuation: NNFValuation
+    clause_lits: np.ndarray  # the CNF's clauses as rows, padded with the literal 2 * n_vars
+    clauses: Clauses  # the same over atoms, for the climb's repairs
+    # CNSMT's level-0 interval propagation per binding (parameter values and box): the narrowed
+    # box (None: empty) and the atoms it decides
+    level0: OrderedDict[bytes, tuple[tuple[np.ndarray, np.ndarray] | None, list[tuple[int, bool]]]] = field(
+        default_factory=OrderedDict)
     # per set of moving variables: kernel roots (None: the full kernel) and the atoms touched
     touching: dict[bytes, tuple[tuple[int, ...] | None, frozenset[int]]] = field(default_factory=dict)
+    # local-search objectives by literal set and kernel roots, the most recent last
+    objectives: OrderedDict[tuple, Conjunction] = field(default_factory=OrderedDict)
+    _intervals: IntervalPropagator | None = None
+    _probe: LiteralBlock | None = None
 
     @property
     def n_vars(self) -> int:
         return len(self.lo)
 
+    @property
+    def intervals(self) -> IntervalPropagator:
+        """Interval propagation over the atoms (plans and static intervals kept across calls)."""
+        if self._intervals is None:
+            self._intervals = IntervalPropagator(self.program, self.table.root)
+        return self._intervals
+
+    @property
+    def probe(self) -> LiteralBlock:
+        """Every atom, positive, and the utility (if any): batched probes and the model's utility
+        (compiled on first use)."""
+        if self._probe is None:
+            self._probe = (LiteralBlock(self.table, self.all_atoms.literals, self.utility_root)
+                           if self.utility_root is not None else self.all_atoms)
+        return self._probe
+
+    def objective(self, literals: tuple[Literal, ...], roots: tuple[int, ...] | None) -> Conjunction:
+        """The conjunction of ``literals`` over the kernel of ``roots`` (None: every atom)."""
+        key = (literals, roots)
+        obj = self.objectives.get(key)
+        if obj is None:
+            obj = Conjunction(self.table, literals, self.utility_root, roots)
+            self.objectives[key] = obj
+            if len(self.objectives) > OBJECTIVE_CACHE:
+                self.objectives.popitem(last=False)
+        else:
+            self.objectives.move_to_end(key)
+        return obj
+
 
 def lower(problem: Problem, eq_tolerance: float) -> Lowered:
-    program = Program(problem.variables)
+    program = Program(problem.variables, problem.parameters)
     nnf = negation_normal_form(problem.constraint)
     table = AtomTable(program, nnf.atoms, eq_tolerance)
     utility_root = None if problem.utility is None else program.node_of(problem.utility)
@@ -51,7 +97,13 @@ def lower(problem: Problem, eq_tolerance: float) -> Lowered:
     hi = np.array([v.hi for v in problem.variables], dtype=float)
     all_atoms = LiteralBlock(table, [Literal(i, True) for i in range(len(nnf.atoms))])
     atom_vars = [np.array(sorted(program.support(r)), dtype=np.intp) for r in table.root]
-    return Lowered(problem, program, table, nnf, tseitin(nnf), utility_root, lo, hi, all_atoms, atom_vars)
+    cnf = tseitin(nnf)
+    width = max((len(c) for c in cnf.clauses), default=1)
+    clause_lits = np.full((len(cnf.clauses), width), 2 * cnf.n_vars, dtype=np.intp)
+    for i, c in enumerate(cnf.clauses):
+        clause_lits[i, : len(c)] = c
+    return Lowered(problem, program, table, nnf, cnf, utility_root, lo, hi, all_atoms, atom_vars,
+                   NNFValuation(nnf), clause_lits, Clauses.of(clause_lits, len(nnf.atoms)))
 
 
 class LoweringCache:
@@ -62,12 +114,20 @@ class LoweringCache:
         self._items: OrderedDict[tuple, tuple[Problem, Lowered]] = OrderedDict()
 
     def get(self, problem: Problem, eq_tolerance: float) -> Lowered:
+        shared = problem._memo.get(("lowered", eq_tolerance))  # type: ignore[attr-defined]
+        if shared is not None:
+            return shared
+        low = self._get(problem, eq_tolerance)
+        problem._memo[("lowered", eq_tolerance)] = low  # type: ignore[attr-defined]
+        return low
+
+    def _get(self, problem: Problem, eq_tolerance: float) -> Lowered:
         key = (id(problem.constraint), id(problem.utility), tuple(map(id, problem.variables)), eq_tolerance)
         hit = self._items.get(key)
         if hit is not None:
             self._items.move_to_end(key)
             return hit[1]
-        low = lower(problem, eq_tolerance)
+        low = lower(problem.template, eq_tolerance)
         self._items[key] = (problem, low)  # holding the problem keeps the ids in the key valid
         while len(self._items) > self.size:
             self._items.popitem(last=False)

@@ -15,6 +15,7 @@ Everything is evaluated through a compiled :class:`~cnsmt.compiled.Kernel` for a
 
 from __future__ import annotations
 
+import copy
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -90,39 +91,78 @@ class LiteralBlock:
         # between -5e-324 (the least subnormal) and -0.0, so m >= 0 iff m > -5e-324
         self.threshold = np.where(strict, 0.0, -5e-324)
         self.unique_roots = len(set(self.root_pos.tolist())) == len(self.root_pos)
+        self.has_offsets = bool(np.any(self.offset != 0.0))
+        self.utility_row = None if utility_root is None else int(self.kernel.root_rows[self.utility_pos])
 
     def memberships(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """``(V, m, holds)``: node values, memberships and truth of every literal, per seed."""
         V = self.kernel.forward(X)
-        m = V[self.rows] * self.sign + self.offset
+        m = V.take(self.rows, 0)
+        m *= self.sign
+        if self.has_offsets:
+            m += self.offset
         return V, m, m > self.threshold
 
     def utility(self, V: np.ndarray) -> np.ndarray:
-        assert self.utility_pos is not None
-        return V[self.kernel.root_rows[self.utility_pos]]
+        assert self.utility_row is not None
+        return V[self.utility_row]
 
     def gradient(self, literal_adjoint: np.ndarray, utility_adjoint: np.ndarray | None = None) -> np.ndarray:
         """Gradient of ``sum(adj * m) + uadj * utility`` w.r.t. the variables (after memberships)."""
-        S = literal_adjoint.shape[1]
-        adj = np.zeros((len(self.kernel.roots), S))
+        G = self.kernel.adjoints(literal_adjoint.shape[1])
         contrib = literal_adjoint * self.sign
         if self.unique_roots:
-            adj[self.root_pos] = contrib
+            G[self.rows] = contrib
         else:
-            np.add.at(adj, self.root_pos, contrib)
-        if utility_adjoint is not None and self.utility_pos is not None:
-            adj[self.utility_pos] += utility_adjoint
-        return self.kernel.backward(adj)
+            np.add.at(G, self.rows, contrib)
+        if utility_adjoint is not None and self.utility_row is not None:
+            G[self.utility_row] += utility_adjoint
+        return self.kernel.backpropagate()
 
 
 class Objective:
-    """A fitness to maximise by local search: 1 at a solution, <= 0 elsewhere."""
+    """A fitness to maximise by local search: 1 at a solution, <= 0 elsewhere.
+
+    With a ``floor``, the utility must also reach it (branch and bound, 6.5.5): the literal
+    ``utility >= floor`` joins the sum-based conjunction, its membership ``utility - floor``.
+    """
 
     block: LiteralBlock
+    floor: float | None = None
 
-    def evaluate(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """``(fitness, feasible, gradient, V)`` for the seeds in the columns of ``X``."""
+    def evaluate(self, X: np.ndarray, ascent: tuple[float, float] | None = None
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """``(fitness, feasible, gradient, V)`` for the seeds in the columns of ``X``.
+
+        With ``ascent = (w_in, w_out)`` the gradient also carries the utility's, weighted
+        ``w_in`` at feasible seeds and ``w_out`` elsewhere (one backward pass for both)."""
         raise NotImplementedError
+
+    def _utility_adjoint(self, feasible: np.ndarray, floor_adjoint: np.ndarray | None,
+                         ascent: tuple[float, float] | None) -> np.ndarray | None:
+        if ascent is None:
+            return floor_adjoint
+        weight = np.where(feasible, ascent[0], ascent[1])
+        return weight if floor_adjoint is None else weight + floor_adjoint
+
+    def with_floor(self, floor: float | None) -> Objective:
+        """This objective with the utility floor ``floor`` (None: without one); shares the
+        compiled evaluation. Needs an objective built with a utility."""
+        if floor is not None and self.block.utility_row is None:
+            raise ValueError("a utility floor needs an objective with a utility")
+        out = copy.copy(self)
+        out.floor = floor
+        return out
+
+    def _floored(self, V: np.ndarray, fitness: np.ndarray, feasible: np.ndarray) -> np.ndarray | None:
+        """Add the floor literal to ``fitness`` and ``feasible`` (in place); its adjoint."""
+        if self.floor is None:
+            return None
+        mu = V[self.block.utility_row] - self.floor
+        above = mu >= 0.0
+        fitness += np.minimum(mu, 0.0)
+        feasible &= above
+        return ~above
 
 
 class Conjunction(Objective):
@@ -132,13 +172,15 @@ class Conjunction(Objective):
                  roots: Sequence[int] | None = None) -> None:
         self.block = LiteralBlock(table, literals, utility_root, roots)
 
-    def evaluate(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    def evaluate(self, X: np.ndarray, ascent: tuple[float, float] | None = None
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         V, m, holds = self.block.memberships(X)
-        violated = ~holds
-        fitness = np.minimum(m, 0.0).sum(axis=0)  # literals that hold have m >= 0
-        feasible = holds.all(axis=0)
+        fitness = np.add.reduce(np.minimum(m, 0.0), 0)  # literals that hold have m >= 0
+        feasible = np.logical_and.reduce(holds, 0)
+        floor_adjoint = self._floored(V, fitness, feasible)
         fitness[feasible] = 1.0
-        grad = self.block.gradient(violated.astype(float))
+        # the violated literals' memberships pull
+        grad = self.block.gradient(~holds, self._utility_adjoint(feasible, floor_adjoint, ascent))
         return fitness, feasible, grad, V
 
 
@@ -178,7 +220,8 @@ class FormulaFitness(Objective):
                 starts = np.cumsum([0] + [len(nodes[i].children) for i in members[:-1]]).astype(np.intp)
                 self.groups.append((kind, np.array(members, dtype=np.intp), children, owner, starts))
 
-    def evaluate(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    def evaluate(self, X: np.ndarray, ascent: tuple[float, float] | None = None
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         V, m, holds = self.block.memberships(X)
         S = X.shape[1]
         B = np.empty((len(self.nodes), S))
@@ -206,7 +249,7 @@ class FormulaFitness(Objective):
             np.add.at(A, children, contrib)
         lit_adj = np.zeros((len(self.block.literals), S))
         np.add.at(lit_adj, self.lit_index, A[self.lit_nodes] * ~holds[self.lit_index])
-        grad = self.block.gradient(lit_adj)
+        grad = self.block.gradient(lit_adj, self._utility_adjoint(feasible, None, ascent))
         return fitness, feasible, grad, V
 
 
@@ -216,22 +259,25 @@ class ConjunctionWithClause(Objective):
     general Boolean machinery (this runs at every decision)."""
 
     def __init__(self, table: AtomTable, asserted: Sequence[Literal], clause: Sequence[Literal],
-                 roots: Sequence[int] | None = None) -> None:
-        self.block = LiteralBlock(table, list(asserted) + list(clause), roots=roots)
+                 roots: Sequence[int] | None = None, utility_root: int | None = None) -> None:
+        self.block = LiteralBlock(table, list(asserted) + list(clause), utility_root, roots)
         self.n_asserted = len(asserted)
 
-    def evaluate(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    def evaluate(self, X: np.ndarray, ascent: tuple[float, float] | None = None
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         V, m, holds = self.block.memberships(X)
         k = self.n_asserted
         violated = ~holds[:k]
-        fitness = np.minimum(m[:k], 0.0).sum(axis=0)  # literals that hold have m >= 0
+        fitness = np.add.reduce(np.minimum(m[:k], 0.0), 0)  # literals that hold have m >= 0
         cm = np.fmax(m[k:], -np.inf)
-        clause_holds = holds[k:].any(axis=0)
+        clause_holds = np.logical_or.reduce(holds[k:], 0)
         best = np.argmax(cm, axis=0)
-        fitness += np.where(clause_holds, 0.0, np.minimum(cm[best, np.arange(X.shape[1])], 0.0))
-        feasible = ~violated.any(axis=0) & clause_holds
+        columns = np.arange(X.shape[1])
+        fitness += np.where(clause_holds, 0.0, np.minimum(cm[best, columns], 0.0))
+        feasible = ~np.logical_or.reduce(violated, 0) & clause_holds
+        floor_adjoint = self._floored(V, fitness, feasible)
         fitness[feasible] = 1.0
         adj = np.zeros_like(m)
         adj[:k] = violated
-        adj[k + best, np.arange(X.shape[1])] = ~clause_holds
-        return fitness, feasible, self.block.gradient(adj), V
+        adj[k + best, columns] = ~clause_holds
+        return fitness, feasible, self.block.gradient(adj, self._utility_adjoint(feasible, floor_adjoint, ascent)), V

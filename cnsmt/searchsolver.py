@@ -19,12 +19,16 @@ DEFAULT_WORK_BUDGET = 50_000
 
 @dataclass
 class Call:
-    """The start of one ``solve`` call: its clock, budget, lowered problem and seed vectors
-    (the caller's seeds, then the cached last solution)."""
+    """The start of one ``solve`` call: its clock, budget, problem (bound, if it has parameters),
+    lowered problem, search box and seed vectors (the caller's seeds, then the cached last
+    solution)."""
 
     t0: float
     budget: Budget
+    problem: Problem
     low: Lowered
+    lo: np.ndarray
+    hi: np.ndarray
     seeds: list[np.ndarray]
 
 
@@ -55,20 +59,23 @@ class SearchSolver:
                work_budget: int | None) -> Call:
         t0 = time.perf_counter()
         check_budgets(time_budget, work_budget)
+        problem.require_bound()
         if work_budget is None and time_budget is None:
             work_budget = self.default_work_budget
         budget = Budget(work_budget, time_budget)
         low = self._lowerings.get(problem, self.eq_tolerance)
+        low.program.set_parameters(problem.parameter_values)
+        lo, hi = problem.lower_bounds, problem.upper_bounds
         given = list(seeds)
         cached = self._solutions.get(problem.names) if self.cache else None
         if cached is not None:
             given.append(cached)
-        return Call(t0, budget, low, seed_matrix(problem.variables, given))
+        return Call(t0, budget, problem, low, lo, hi, seed_matrix(problem.variables, given, lo, hi))
 
     def _finish(self, call: Call, status: Status, point: np.ndarray | None, utility: float | None,
                 stats: Mapping[str, int]) -> Result:
         """The result; ``point`` must already have passed the exact check."""
-        problem = call.low.problem
+        problem = call.problem
         assignment = None if point is None else dict(zip(problem.names, map(float, point)))
         if assignment is not None and self.cache:
             self._solutions[problem.names] = assignment

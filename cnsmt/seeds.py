@@ -17,10 +17,15 @@ import numpy as np
 from .terms import Var
 
 
-def seed_matrix(variables: Sequence[Var], seeds: Sequence[Mapping[str, float]]) -> list[np.ndarray]:
+def seed_matrix(variables: Sequence[Var], seeds: Sequence[Mapping[str, float]],
+                lo: np.ndarray | None = None, hi: np.ndarray | None = None) -> list[np.ndarray]:
     """Seeds as vectors over ``variables``. Names a seed lacks take the domain's midpoint; names
     the problem lacks are ignored (another agent's problem may have more variables); values are
-    clipped to the domain. A non-finite value is an error naming the seed and the variable."""
+    clipped to the domain (to ``[lo, hi]`` when given: a bound problem's bounds). A non-finite
+    value is an error naming the seed and the variable."""
+    if lo is None or hi is None:
+        lo = np.array([v.lo for v in variables], dtype=float)
+        hi = np.array([v.hi for v in variables], dtype=float)
     out = []
     for k, s in enumerate(seeds):
         if not isinstance(s, Mapping):
@@ -29,7 +34,7 @@ def seed_matrix(variables: Sequence[Var], seeds: Sequence[Mapping[str, float]]) 
         for i, v in enumerate(variables):
             val = s.get(v.name)
             if val is None:
-                x[i] = 0.5 * (v.lo + v.hi)
+                x[i] = 0.5 * (lo[i] + hi[i])
                 continue
             try:
                 f = float(val)
@@ -37,7 +42,7 @@ def seed_matrix(variables: Sequence[Var], seeds: Sequence[Mapping[str, float]]) 
                 raise ValueError(f"seed {k}: value of {v.name!r} is not a number: {val!r}") from None
             if not math.isfinite(f):
                 raise ValueError(f"seed {k}: value of {v.name!r} is not finite: {val!r}")
-            x[i] = min(max(f, v.lo), v.hi)
+            x[i] = min(max(f, lo[i]), hi[i])
         out.append(x)
     return out
 

@@ -18,11 +18,20 @@ or all variables, on a retry). If it succeeds, the model moves there and the lit
 decided at no cost to the theory; only otherwise is the ranked literal decided blind. Literals
 already true at the model need no decision at all.
 
-Optimisation (6.5.5): each propositional solution is improved by Rprop on the utility while staying
-feasible; then a *blocking* clause excludes that propositional cell and the search continues until
-the cells are exhausted (the best found is then optimal at the propositional level) or the budget
-ends. Work units: one batched Rprop step, one SAT conflict, one interval propagation or one exact
-check of a candidate solution.
+Optimisation (6.5.5) takes one of two forms. With many variables, as in the dissertation, each
+propositional solution is improved by Rprop on the utility while staying feasible; then a
+*blocking* clause excludes that propositional cell and the search continues until the cells are
+exhausted (the best found is then optimal at the propositional level) or the budget ends. With
+few variables (``CLIMB_VARIABLES``), where every point's gradients cost only a few more columns
+of one batched evaluation, the search starts with a probe of the box that climbs at once
+(:func:`~cnsmt.refine.climb`: gradient projection along the boundaries, Newton repairs of
+infeasible samples), and is then branch and bound: each solution raises a floor on the utility
+that every later theory call, clause search and interval propagation includes, and a conflict
+at level 0 ends the search with the best solution.
+
+Interval propagation at level 0 waits until the search first needs a theory call or a decision.
+Work units: one batched evaluation (an Rprop step, a probe or climbing round), one SAT conflict,
+one interval propagation or one exact check of a candidate solution.
 """
 
 from __future__ import annotations
@@ -31,15 +40,18 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
-from .cnf import NNFValuation
-from .intervals import IntervalPropagator
-from .localsearch import Budget, RpropConfig, ascend_utility, rprop
-from .lowering import Lowered
+from .localsearch import RpropConfig, ascend_utility, rprop
 from .membership import Conjunction, ConjunctionWithClause, Literal
 from .problem import DEFAULT_EQ_TOLERANCE, Problem, Result, Status, verified
+from .refine import CANDIDATES, climb
 from .sat import CDCL, Taint
-from .searchsolver import DEFAULT_WORK_BUDGET, SearchSolver
+from .searchsolver import DEFAULT_WORK_BUDGET, Call, SearchSolver
 from .seeds import rank_by_support
+
+
+CLIMB_VARIABLES = 4  # up to this many variables, optimisation climbs by batched gradient projection
+LEVEL0_CACHE = 4
+PROBE_CORNERS = 5  # up to this many variables, the first probe includes every corner of the box  # bindings whose level-0 interval propagation a lowering remembers
 
 
 class CNSMT(SearchSolver):
@@ -52,18 +64,25 @@ class CNSMT(SearchSolver):
     def __init__(self, seed: int = 0, interval_propagation: bool = True, *, n_seeds: int = 8, clause_seeds: int = 32,
                  restarts: int = 1, rprop: RpropConfig = RpropConfig(max_steps=150, patience=15),
                  eq_tolerance: float = DEFAULT_EQ_TOLERANCE, cache: bool = True,
-                 utility_steps: int = 40, default_work_budget: int = DEFAULT_WORK_BUDGET) -> None:
+                 utility_steps: int = 40, default_work_budget: int = DEFAULT_WORK_BUDGET,
+                 probe_seeds: int = 64, utility_tolerance: float = 1e-3, refine_rounds: int = 12) -> None:
         super().__init__(seed, n_seeds, rprop, eq_tolerance, cache, utility_steps, default_work_budget)
-        if restarts < 0 or clause_seeds < 1:
-            raise ValueError(f"CNSMT needs restarts >= 0 and clause_seeds >= 1, got {restarts}, {clause_seeds}")
+        if restarts < 0 or clause_seeds < 1 or probe_seeds < 0:
+            raise ValueError(f"CNSMT needs restarts >= 0, clause_seeds >= 1 and probe_seeds >= 0, "
+                             f"got {restarts}, {clause_seeds}, {probe_seeds}")
+        if not utility_tolerance >= 0.0:
+            raise ValueError(f"utility_tolerance must be >= 0, got {utility_tolerance!r}")
         self.interval_propagation = interval_propagation
         self.clause_seeds = clause_seeds
         self.restarts = restarts
+        self.probe_seeds = probe_seeds
+        self.utility_tolerance = utility_tolerance
+        self.refine_rounds = refine_rounds
 
     def solve(self, problem: Problem, time_budget: float | None = None,
               seeds: Sequence[Mapping[str, float]] = (), *, work_budget: int | None = None) -> Result:
         call = self._begin(problem, time_budget, seeds, work_budget)
-        search = _Search(self, call.low, call.budget, call.seeds)
+        search = _Search(self, call)
         status, point, utility = search.run()
         return self._finish(call, status, point, utility, search.stats())
 
@@ -71,26 +90,29 @@ class CNSMT(SearchSolver):
 class _Search:
     """The state of one CNSMT call."""
 
-    def __init__(self, cfg: CNSMT, low: Lowered, budget: Budget, seeds: list[np.ndarray]) -> None:
+    def __init__(self, cfg: CNSMT, call: Call) -> None:
+        low = call.low
         self.cfg = cfg
+        self.problem = call.problem
         self.low = low
-        self.budget = budget
+        self.budget = call.budget
+        self.domain = (call.lo, call.hi)
         self.rng = np.random.default_rng(cfg.seed)
         self.n_atoms = len(low.nnf.atoms)
         self.sat = CDCL(low.cnf.n_vars, seed=cfg.seed)
-        self.valuation = NNFValuation(low.nnf)
-        self.ip = IntervalPropagator(low.program, low.table.root) if cfg.interval_propagation else None
-        self.seeds = rank_by_support(seeds, low.hi - low.lo)
-        self.x = self.seeds[0].copy() if self.seeds else self._random(low.lo, low.hi, 1)[:, 0]
-        self.box = (low.lo.copy(), low.hi.copy())
-        self.objectives: dict[tuple, Conjunction] = {}
+        self.valuation = low.valuation
+        self.ip = low.intervals if cfg.interval_propagation else None
+        self.seeds = rank_by_support(call.seeds, call.hi - call.lo)
+        self.x = self.seeds[0].copy() if self.seeds else self._random(call.lo, call.hi, 1)[:, 0]
+        self.box = (call.lo.copy(), call.hi.copy())
         self.best: tuple[float, np.ndarray] | None = None
+        self.floor: float | None = None  # branch and bound: later solutions must reach it
+        self.level0_done = False  # level-0 interval propagation has run
+        self.tightened_floor: float | None = None  # the floor level-0 propagation last ran with
+        self.climbed: np.ndarray | None = None  # the point the last climb returned
         self.counts = dict(ls_calls=0, ls_steps=0, theory_conflicts=0, ip_conflicts=0, ip_units=0,
-                           unsafe_deletions=0, solutions=0, clause_searches=0)
-        width = max((len(c) for c in low.cnf.clauses), default=1)
-        self.clause_lits = np.full((len(low.cnf.clauses), width), 2 * low.cnf.n_vars, dtype=np.intp)
-        for i, c in enumerate(low.cnf.clauses):
-            self.clause_lits[i, : len(c)] = c
+                           unsafe_deletions=0, solutions=0, clause_searches=0, bound_units=0)
+        self.clause_lits = low.clause_lits
         self._evaluate_model()
 
     # helpers --------------------------------------------------------------------------------
@@ -104,8 +126,11 @@ class _Search:
 
     def _evaluate_model(self) -> None:
         """Membership of every atom's positive literal at the model point, and its truth."""
+        # with a floor (small problems only) the model's utility counts too
+        block = self.low.probe if self.low.n_vars <= CLIMB_VARIABLES else self.low.all_atoms
         with np.errstate(all="ignore"):
-            _, m, holds = self.low.all_atoms.memberships(self.x[:, None])
+            V, m, holds = block.memberships(self.x[:, None])
+            self.u = float(block.utility(V)[0]) if block.utility_row is not None else 0.0
         self.m = m[:, 0]
         self.atom_true = holds[:, 0]
         self.node_true = self.valuation.nodes(self.atom_true)
@@ -135,12 +160,7 @@ class _Search:
         if free is not None and not free.all():
             roots, touching = self._touching(free)
             lits = [lit for lit in lits if lit.atom in touching]
-        key = (tuple(lits), roots)
-        obj = self.objectives.get(key)
-        if obj is None:
-            obj = Conjunction(self.low.table, lits, self.low.utility_root, roots)
-            self.objectives[key] = obj
-        return obj
+        return self.low.objective(tuple(lits), roots).with_floor(self.floor)
 
     def _touching(self, free: np.ndarray) -> tuple[tuple[int, ...] | None, frozenset[int]]:
         """The kernel roots for moving the ``free`` variables (None: the full kernel) and the
@@ -165,10 +185,17 @@ class _Search:
         for c in low.cnf.clauses:
             if not sat.add_clause(c):
                 return Status.UNSAT, None, None
-        if not self._level0_intervals():
-            return Status.UNSAT, None, None
-        if low.utility_root is not None and not self.seeds:
-            self._utility_start()
+        if low.utility_root is not None:
+            if self.cfg.probe_seeds and low.n_vars <= CLIMB_VARIABLES:
+                found, _ = self._climb(self._probe_points())
+                if found is not None:
+                    self.x = found
+                    self._evaluate_model()
+            elif not self.seeds:
+                outcome = self._prepare_intervals()  # the utility start stays in the narrowed box
+                if outcome is not None:
+                    return outcome
+                self._utility_start()
         while not self.budget.exhausted():
             confl = sat.propagate()
             if confl is not None:
@@ -179,12 +206,19 @@ class _Search:
                         return outcome
                 continue
             lits = self._asserted()
-            if not all(self._literal_holds(lit) for lit in lits):
+            below = self.floor is not None and not self.u >= self.floor
+            solved = not below and self.node_true[-1] and all(self._literal_holds(lit) for lit in lits)
+            if not solved and self._intervals_pending():
+                outcome = self._prepare_intervals()
+                if outcome is not None:
+                    return outcome
+                continue
+            if below or not all(self._literal_holds(lit) for lit in lits):
                 clause = self._theory(lits)
                 if clause is not None:
                     confl = sat.add_conflict_clause(clause[0], clause[1])
                     if confl is None:  # nothing decided: the level-0 facts themselves conflict
-                        if clause[1] == Taint.UNSAFE:
+                        if clause[1] == Taint.UNSAFE and self.floor is None:
                             # the level-0 facts may rest on unsafe conclusions: drop them (else
                             # the local search simply retries with new seeds)
                             if any(t == Taint.UNSAFE for t in sat.level0_taint):
@@ -213,12 +247,44 @@ class _Search:
         constraints, so that model-guided decisions choose the propositional cells near it."""
         lo, hi = self.box
         X = np.concatenate([np.clip(self.x, lo, hi)[:, None], self._random(lo, hi, self.cfg.n_seeds - 1)], axis=1)
-        obj = Conjunction(self.low.table, [], self.low.utility_root, roots=())
+        obj = self.low.objective((), ())
         bx, _ = ascend_utility(obj, X, lo, hi, np.ones(self.low.n_vars, dtype=bool), self.cfg.rprop,
                                self.budget, max(1, self.cfg.utility_steps // 8))
         if bx is not None:
             self.x = bx
             self._evaluate_model()
+
+    def _probe_points(self) -> np.ndarray:
+        """The seeds, the model point, the box's corners (up to ``PROBE_CORNERS`` variables) and
+        a Latin-hypercube sample of the box, ``probe_seeds`` points in all (or more)."""
+        lo, hi = self.box
+        given = [np.clip(s, lo, hi) for s in self.seeds] + [np.clip(self.x, lo, hi)]
+        if len(lo) <= PROBE_CORNERS:  # where a utility's optimum often lies
+            bits = (np.arange(2 ** len(lo))[:, None] >> np.arange(len(lo))) & 1
+            given += list(np.where(bits, hi, lo))
+        return np.concatenate([np.array(given).T, self._latin(lo, hi, max(self.cfg.probe_seeds - len(given), 0))],
+                              axis=1)
+
+    def _climb(self, X0: np.ndarray) -> tuple[np.ndarray | None, float]:
+        """Batched climbing from the points in the columns of ``X0`` (:func:`~cnsmt.refine.climb`)
+        above the floor; remembers the point it returns."""
+        lo, hi = self.box
+        low = self.low
+        found, u = climb(low.probe, low.valuation, low.clauses, X0, lo, hi, self.budget, self.cfg.refine_rounds,
+                         lambda k: self._latin(lo, hi, k), -np.inf if self.floor is None else self.floor)
+        self.climbed = found
+        if found is not None:  # checked at once: the climb may have used up the budget
+            ok, exact = verified(self.problem, dict(zip(self.problem.names, map(float, found))),
+                                 low.table.eq_tolerance)
+            if ok:
+                self._record(found, exact)
+        return found, u
+
+    def _latin(self, lo: np.ndarray, hi: np.ndarray, k: int) -> np.ndarray:
+        """``k`` points of a Latin-hypercube sample of the box: each variable's range cut into
+        ``k`` strata, one point in each."""
+        strata = np.argsort(self.rng.random((len(lo), k)), axis=1) + self.rng.random((len(lo), k))
+        return lo[:, None] + (hi - lo)[:, None] * strata / max(k, 1)
 
     def _give_up(self) -> tuple[Status, np.ndarray | None, float | None]:
         if self.best is not None:
@@ -228,6 +294,11 @@ class _Search:
     def _level0_conflict(self, taint: Taint) -> tuple[Status, np.ndarray | None, float | None] | None:
         """A conflict at level 0: UNSAT if it rests on safe clauses only, the end of the
         enumeration if it rests on blocking clauses, otherwise delete unsafe clauses and go on."""
+        if self.floor is not None:
+            # branch and bound: nothing left can beat the floor (cells the local search could not
+            # enter count as empty, as in a satisfiability search that ends on its budget)
+            assert self.best is not None
+            return Status.SAT, self.best[1], self.best[0]
         if taint == Taint.UNSAFE:
             self.counts["unsafe_deletions"] += 1
             self.sat.delete_tainted(Taint.UNSAFE)
@@ -238,6 +309,24 @@ class _Search:
             return Status.SAT, self.best[1], self.best[0]
         return Status.UNSAT, None, None
 
+    def _intervals_pending(self) -> bool:
+        """Whether level-0 interval propagation (or its repetition under a raised floor) is due.
+        It waits until the search needs a theory call or a decision: a probe that finds the
+        answer within the budget needs none."""
+        return self.ip is not None and (not self.level0_done or self.floor != self.tightened_floor)
+
+    def _prepare_intervals(self) -> tuple[Status, np.ndarray | None, float | None] | None:
+        """Run the pending level-0 interval propagation (at level 0: nothing is decided yet, or
+        the floor's rise restarted the search). Returns an outcome when it ends the search."""
+        if not self.level0_done:
+            self.level0_done = True
+            if not self._level0_intervals():
+                return self._give_up() if self.best is not None else (Status.UNSAT, None, None)
+        if self.floor != self.tightened_floor:
+            self.tightened_floor = self.floor
+            return self._tighten()
+        return None
+
     def _level0_intervals(self) -> bool:
         """Interval propagation in the initialisation phase: narrow the box under the level-0
         literals and turn atoms whose truth the box decides into safe unit clauses."""
@@ -246,10 +335,16 @@ class _Search:
         if self.sat.propagate() is not None:
             return False
         low = self.low
-        if low.level0 is None:  # a function of the problem alone: computed once per lowering
-            box = self._propagate(self._asserted(), (low.lo, low.hi))
-            low.level0 = (box, [] if box is None else self._decided_atoms(box))
-        box, decided = low.level0
+        lo, hi = self.domain
+        key = low.program.param_values.tobytes() + lo.tobytes() + hi.tobytes()
+        found = low.level0.get(key)
+        if found is None:  # a function of the problem and its binding: computed once for each
+            box = self._propagate(self._asserted(), (lo, hi), None)
+            found = (box, [] if box is None else self._decided_atoms(box))
+            low.level0[key] = found
+            while len(low.level0) > LEVEL0_CACHE:
+                low.level0.popitem(last=False)
+        box, decided = found
         if box is None:
             return False
         self.box = box
@@ -260,7 +355,9 @@ class _Search:
                     return False
         return self.sat.propagate() is None
 
-    def _propagate(self, lits: list[Literal], box: tuple[np.ndarray, np.ndarray]) -> tuple[np.ndarray, np.ndarray] | None:
+    def _propagate(self, lits: list[Literal], box: tuple[np.ndarray, np.ndarray],
+                   floor: float | None) -> tuple[np.ndarray, np.ndarray] | None:
+        """Interval propagation of ``lits`` (and of the utility floor, if any) in ``box``."""
         assert self.ip is not None
         table = self.low.table
         roots, rlo, rhi = [], [], []
@@ -273,6 +370,10 @@ class _Search:
             else:  # d <= offset
                 rlo.append(-np.inf)
                 rhi.append(offset)
+        if floor is not None:
+            roots.append(self.low.utility_root)
+            rlo.append(floor)
+            rhi.append(np.inf)
         if not roots:
             return box
         return self.ip.propagate(box[0], box[1], roots, np.array(rlo), np.array(rhi))
@@ -311,7 +412,7 @@ class _Search:
         box = self.box
         if self.ip is not None:
             self.budget.spend()
-            narrowed = self._propagate(lits, box)
+            narrowed = self._propagate(lits, box, self.floor)
             if narrowed is None:
                 self.counts["ip_conflicts"] += 1
                 return blame, self._trail_taint()
@@ -416,7 +517,8 @@ class _Search:
             free[low.atom_vars[lit >> 1]] = True
         roots, touching = self._touching(free)
         asserted = [lit for lit in self._asserted() if lit.atom in touching]
-        obj = ConjunctionWithClause(low.table, asserted, [Literal(lit >> 1, not (lit & 1)) for lit in cand], roots)
+        obj = ConjunctionWithClause(low.table, asserted, [Literal(lit >> 1, not (lit & 1)) for lit in cand], roots,
+                                    low.utility_root).with_floor(self.floor)
         lo, hi = self.box
         self.counts["clause_searches"] += 1
         S = self.cfg.clause_seeds
@@ -431,7 +533,8 @@ class _Search:
                 if free.all():
                     continue
                 obj = ConjunctionWithClause(low.table, self._asserted(),
-                                            [Literal(lit >> 1, not (lit & 1)) for lit in cand])
+                                            [Literal(lit >> 1, not (lit & 1)) for lit in cand],
+                                            utility_root=low.utility_root).with_floor(self.floor)
             X = np.repeat(np.clip(self.x, lo, hi)[:, None], n_seeds, axis=1)
             X[mask, 1:] = self._random(lo, hi, n_seeds - 1)[mask]
             res = rprop(obj, X, lo, hi, mask, self.cfg.rprop, self.budget)
@@ -453,8 +556,8 @@ class _Search:
         utility. Returns the final outcome, or None to continue the search."""
         low = self.low
         self.budget.spend()  # every exact check is work: a loop of rejected points must end
-        point = dict(zip(low.problem.names, map(float, self.x)))
-        ok, utility = verified(low.problem, point, low.table.eq_tolerance)
+        point = dict(zip(self.problem.names, map(float, self.x)))
+        ok, utility = verified(self.problem, point, low.table.eq_tolerance)
         if not ok:  # rounding at a boundary: treat as a theory failure of this assignment
             self.counts["theory_conflicts"] += 1
             clause = [lit ^ 1 for lit in self._decisions()]
@@ -468,22 +571,29 @@ class _Search:
         if low.utility_root is None:
             return Status.SAT, self.x.copy(), None
         self._record(self.x, utility)
-        # improve within this propositional cell: the asserted literals plus the literals of
-        # the atoms the model currently relies on
+        if low.n_vars <= CLIMB_VARIABLES:
+            if self.climbed is None or not np.array_equal(self.climbed, self.x):
+                lo, hi = self.box
+                self._climb(np.concatenate([self.x[:, None], self._latin(lo, hi, CANDIDATES - 1)], axis=1))
+            assert self.best is not None
+            self.x = self.best[1].copy()  # the search goes on from the best point
+            self._evaluate_model()
+            self._raise_floor()
+            return None
+        # the dissertation's enumeration: improve within this propositional cell (the asserted
+        # literals plus the literals of the atoms the model currently relies on), then block it
         cell = list(dict.fromkeys(lits + [Literal(i, bool(t)) for i, t in enumerate(self.atom_true)
                                           if self.sat.val[2 * i] == 0]))
         obj = self._objective(cell)
         X = np.repeat(self.x[:, None], self.cfg.n_seeds, axis=1)
-        free = np.ones(low.n_vars, dtype=bool)
-        bx, _ = ascend_utility(obj, X, self.box[0], self.box[1], free, self.cfg.rprop, self.budget,
-                               self.cfg.utility_steps)
+        bx, _ = ascend_utility(obj, X, self.box[0], self.box[1], np.ones(low.n_vars, dtype=bool), self.cfg.rprop,
+                               self.budget, self.cfg.utility_steps)
         if bx is not None:
-            p = dict(zip(low.problem.names, map(float, bx)))
-            ok, u = verified(low.problem, p, low.table.eq_tolerance)
+            p = dict(zip(self.problem.names, map(float, bx)))
+            ok, u = verified(self.problem, p, low.table.eq_tolerance)
             if ok:
                 self._record(bx, u)
-        # block this cell: assert the literals it rests on, then exclude the decisions
-        for lit in cell:
+        for lit in cell:  # block the cell: assert the literals it rests on, exclude the decisions
             code = 2 * lit.atom + (0 if lit.positive else 1)
             if self.sat.val[code] == 0:
                 self.sat.decide(code)
@@ -493,6 +603,36 @@ class _Search:
         confl = self.sat.add_conflict_clause(clause, Taint.BLOCKING)
         if confl is None or not self.sat.resolve_conflict(confl):
             return self._level0_conflict(Taint.BLOCKING if confl is not None else Taint.SAFE)
+        return None
+
+    def _raise_floor(self) -> None:
+        """Branch and bound (6.5.5): from now on a solution must beat the best by the utility
+        tolerance. The floor, not a blocking clause, excludes what was found, so a better point of
+        the same propositional cell stays reachable; every theory call and clause search takes
+        the floor as one more literal, and the search restarts from level 0, where interval
+        propagation of the floor is due (:meth:`_tighten`)."""
+        assert self.best is not None
+        best = self.best[0]
+        self.floor = best + self.cfg.utility_tolerance * (1.0 + abs(best))
+        self.sat.backtrack(0)
+
+    def _tighten(self) -> tuple[Status, np.ndarray | None, float | None] | None:
+        """Interval propagation of the floor at level 0: it narrows the box for all later theory
+        calls and turns the atoms it decides into unit clauses (tainted *blocking*: valid while
+        the floor holds, and it only rises). An empty box ends the search: nothing can improve
+        on the best."""
+        assert self.best is not None
+        sat = self.sat
+        self.budget.spend()
+        box = self._propagate(self._asserted(), self.domain, self.floor)
+        if box is None:
+            return Status.SAT, self.best[1], self.best[0]
+        self.box = box
+        for atom, truth in self._decided_atoms(box):
+            if sat.val[2 * atom] == 0:
+                self.counts["bound_units"] += 1
+                if not sat.add_clause([2 * atom + (0 if truth else 1)], Taint.BLOCKING):
+                    return Status.SAT, self.best[1], self.best[0]
         return None
 
     def _record(self, x: np.ndarray, utility: float | None) -> None:

@@ -30,6 +30,7 @@ class Op(enum.Enum):
 
     VAR = "var"
     CONST = "const"
+    PARAM = "param"
     ADD = "+"
     SUB = "-"
     NEG = "neg"
@@ -164,6 +165,29 @@ class Var(Term):
             obj.name, obj.lo, obj.hi = name, lo_f, hi_f
 
         return _intern(cls, ("var", name, lo_f, hi_f), init)  # type: ignore[return-value]
+
+
+class Param(Term):
+    """A named constant whose value is given per solve, not when the term is built.
+
+    A problem with parameters is a *template*: it is lowered (compiled kernels, atom table,
+    Tseitin CNF) once, and each call binds new values with :meth:`cnsmt.Problem.bind`, which costs
+    no lowering. Parameters are hash-consed by name, so ``Param("a") is Param("a")``; within one
+    problem a name denotes either a parameter or a variable, not both.
+    """
+
+    __slots__ = ("name",)
+    name: str
+
+    def __new__(cls, name: str) -> Param:  # type: ignore[misc]
+        if not isinstance(name, str) or not name:
+            raise ValueError(f"parameter name must be a non-empty string, got {name!r}")
+
+        def init(obj: Param) -> None:
+            obj.op, obj.args, obj.value = Op.PARAM, (), math.nan
+            obj.name = name
+
+        return _intern(cls, ("param", name), init)  # type: ignore[return-value]
 
 
 def _const_key(value: float) -> tuple:
@@ -517,8 +541,20 @@ def variables_of(roots: Iterable[Term]) -> list[Var]:
     return [t for t in walk_terms(roots) if isinstance(t, Var)]
 
 
+def leaves_of(roots: Iterable[Term]) -> tuple[list[Var], list[Param]]:
+    """The distinct variables and parameters occurring in ``roots``, each in first-occurrence order."""
+    vs: list[Var] = []
+    ps: list[Param] = []
+    for t in walk_terms(roots):
+        if t.op is Op.VAR:
+            vs.append(t)  # type: ignore[arg-type]
+        elif t.op is Op.PARAM:
+            ps.append(t)  # type: ignore[arg-type]
+    return vs, ps
+
+
 def format_term(t: Term) -> str:
-    if isinstance(t, Var):
+    if isinstance(t, (Var, Param)):
         return t.name
     if t.op is Op.CONST:
         return repr(t.value)

@@ -1,6 +1,6 @@
 """z3 behind the solver interface, for comparisons (the optional ``bench`` extra).
 
-Terms map to z3 real arithmetic: ``+ - * /``, integer powers, ``sqrt`` as a fresh ``s >= 0`` with
+Terms map to z3 real arithmetic (bound parameters as exact constants): ``+ - * /``, integer powers, ``sqrt`` as a fresh ``s >= 0`` with
 ``s * s == arg``, ``abs``/``min``/``max`` as if-then-else. z3 has no ``sin``, ``cos``, ``tan``,
 ``exp`` or ``log``; problems using them raise :class:`UnsupportedByZ3`. A utility is evaluated at
 the solution but not optimised (z3's optimiser handles linear objectives only). ``work_budget``
@@ -15,7 +15,7 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from .problem import DEFAULT_EQ_TOLERANCE, Problem, Result, Status, check_budgets, verified
-from .terms import And, Atom, BoolConst, Formula, Not, Op, Or, Rel, Term, Var, walk_terms
+from .terms import And, Atom, BoolConst, Formula, Not, Op, Or, Param, Rel, Term, Var, walk_terms
 
 
 class UnsupportedByZ3(ValueError):
@@ -46,6 +46,7 @@ class Z3Solver:
               seeds: Sequence[Mapping[str, float]] = (), *, work_budget: int | None = None) -> Result:
         t0 = time.perf_counter()
         check_budgets(time_budget, work_budget)
+        problem.require_bound()
         z3 = self._z3
         ctx = z3.Context()
         solver = z3.Tactic(self.tactic, ctx=ctx).solver() if self.tactic else z3.Solver(ctx=ctx)
@@ -53,11 +54,13 @@ class Z3Solver:
             solver.set("timeout", max(1, int(time_budget * 1000)))
         if work_budget is not None:
             solver.set("rlimit", work_budget)
+        # variables and (bound) parameters by name; a problem never uses one name for both
         vars_ = {v.name: z3.Real(v.name, ctx) for v in problem.variables}
+        vars_.update({name: z3.RealVal(repr(val), ctx) for name, val in problem.values.items()})
         side: list[Any] = []
         memo: dict[int, Any] = {}
-        for v in problem.variables:
-            solver.add(vars_[v.name] >= v.lo, vars_[v.name] <= v.hi)
+        for v, (lo, hi) in zip(problem.variables, problem.domains):
+            solver.add(vars_[v.name] >= lo, vars_[v.name] <= hi)
         solver.add(self._formula(problem.constraint, vars_, memo, side, ctx))
         for s in side:
             solver.add(s)
@@ -105,7 +108,7 @@ class Z3Solver:
                 continue
             a = [memo[id(c)] for c in s.args]
             op = s.op
-            if isinstance(s, Var):
+            if isinstance(s, (Var, Param)):
                 r = vars_[s.name]
             elif op is Op.CONST:
                 r = z3.RealVal(repr(s.value), ctx)

@@ -29,3 +29,12 @@ def test_bench_ranges_and_errors(capsys):
     # a clear message and exit code 2, never a traceback
     assert main(["sat-sine", "--n", "1", "--instances", "1", "--solver", "z3", "--quiet"]) == 2
     assert "z3" in capsys.readouterr().err
+
+
+def test_bench_slots_reuses_one_template_and_reports_the_gap(capsys):
+    assert main(["slots", "--n", "0", "4", "--instances", "3", "--json", "--quiet", "--work", "8"]) == 0
+    rows = json.loads(capsys.readouterr().out)["results"]
+    for r in rows:
+        assert r["solved"] == 3 and r["false_solutions"] == 0 and r["work"] == 8
+        assert r["gap_max"] < 1.0 and r["first_call_ms"] > 0
+    assert rows[0]["gap_max"] == 0.0  # without other vehicles: the earliest entry at the highest speed
