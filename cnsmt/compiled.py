@@ -332,12 +332,17 @@ class Program:
         nodes), as the kernels compute them."""
         key = (self.param_generation, len(self.nodes))
         if self._static_values is None or self._static_values[0] != key:
-            ids = [i for i, nd in enumerate(self.nodes) if nd.static]
             values = np.full(len(self.nodes), np.nan)
-            if ids:
-                k = self.kernel(ids)
+            computed = []
+            for i, nd in enumerate(self.nodes):
+                if nd.kind == "const":
+                    values[i] = nd.param  # type: ignore[assignment]
+                elif nd.static:
+                    computed.append(i)
+            if computed:  # parameters and what depends on them: a kernel's prelude computes them
+                k = self.kernel(computed)
                 V = k._buffers_for(1)[0]
-                values[ids] = V[[k.row[i] for i in ids], 0]
+                values[computed] = V[[k.row[i] for i in computed], 0]
             self._static_values = (key, values)
         return self._static_values[1]
 

@@ -9,9 +9,9 @@ values and gradients of every atom membership and of the utility at all points a
 backward pass is needed. Each round evaluates a fixed number of candidates:
 
 - the incumbent's *ladder*: steps of halving length along the utility's gradient and along its
-  projection onto the tangent space of the *critical* literals near the incumbent (those that
-  alone satisfy their clause, Rosen's gradient projection), holding at their bound the variables
-  the direction would push out of the box;
+  projection onto the tangent space of the nearest *critical* literal (one that alone satisfies
+  its clause; Rosen's gradient projection), holding at their bound the variables the direction
+  would push out of the box;
 - *repairs*: infeasible points moved by a Newton step onto the nearest literal of their most
   violated clause (for a sample inside a forbidden region, the nearest edge of that region), the
   way samples reach small feasible regions that random sampling misses;
@@ -23,6 +23,7 @@ the caller checks the result exactly.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -48,6 +49,7 @@ class Clauses:
     sign: np.ndarray
     flat: np.ndarray  # atom.ravel()
     sign3: np.ndarray  # sign[:, :, None]
+    usable: np.ndarray  # sign != 0
     usable3: np.ndarray  # sign[:, :, None] != 0
     rows: np.ndarray  # arange(clauses)[:, None]
 
@@ -57,7 +59,7 @@ class Clauses:
         on_atom = var < n_atoms
         sign = np.where(on_atom, 1.0 - 2.0 * (clause_lits & 1), 0.0)
         atom = np.where(on_atom, var, 0)
-        return Clauses(atom, sign, atom.ravel(), sign[:, :, None], on_atom[:, :, None],
+        return Clauses(atom, sign, atom.ravel(), sign[:, :, None], on_atom, on_atom[:, :, None],
                        np.arange(len(atom))[:, None])
 
 
@@ -71,7 +73,8 @@ def climb(block: LiteralBlock, valuation: NNFValuation, clauses: Clauses, X0: np
 
     Ladder steps are fractions of the box (in coordinates scaled by each variable's width): a
     quarter at first, then four times the step that last improved, or an eighth of the previous
-    largest after a round without improvement. Stops after ``rounds`` rounds or on the budget.
+    largest after a round without improvement. Stops after ``rounds`` rounds, on the budget, or
+    when the incumbent has no ascent direction left and no candidate needs a repair.
     """
     n = len(lo)
     width = np.where(hi > lo, hi - lo, 1.0)
@@ -110,6 +113,8 @@ def climb(block: LiteralBlock, valuation: NNFValuation, clauses: Clauses, X0: np
                 directions = _directions(*best, clauses, best_x, lo, hi, width, alpha)
             elif best is not None:
                 alpha /= 8.0
+            if r == rounds - 1 or budget.exhausted():
+                break  # no round left to evaluate more candidates
             C = np.empty((n, CANDIDATES))
             steps = np.zeros(CANDIDATES)
             used = 0
@@ -123,6 +128,8 @@ def climb(block: LiteralBlock, valuation: NNFValuation, clauses: Clauses, X0: np
             repaired = _repairs(X[:, :k], base, grad_m, base_u, feasible, clauses, width, room)
             C[:, used: used + repaired.shape[1]] = repaired
             used += repaired.shape[1]
+            if used == 0 and best_x is not None:
+                break  # no way up from the incumbent and nothing to repair: converged
             if used < CANDIDATES:
                 C[:, used:] = fresh(CANDIDATES - used) if r < REPAIR_ROUNDS or best_x is None else best_x[:, None]
             np.clip(C, lo_c, hi_c, out=C)
@@ -162,41 +169,40 @@ def _repairs(C: np.ndarray, m: np.ndarray, grad: np.ndarray, u: np.ndarray, feas
 
 def _directions(g: np.ndarray, m: np.ndarray, J: np.ndarray, clauses: Clauses, x: np.ndarray, lo: np.ndarray,
                 hi: np.ndarray, width: np.ndarray, reach: float) -> np.ndarray:
-    """Unit ascent directions at ``x`` as columns (scaled coordinates): the utility gradient ``g``, then
-    ``g`` projected onto the tangent space of the nearest critical literal it would cross (``m``
-    and ``J`` are the atoms' memberships and gradients), then of the two nearest, ... up to
-    ``n - 1``, each holding at their bound the variables it would push out of the box. A literal
-    is critical when it alone satisfies a clause; only those within ``reach`` count."""
+    """Unit ascent directions at ``x`` as columns (scaled coordinates): the utility gradient
+    ``g``, and ``g`` projected onto the tangent space of the nearest critical literal it would
+    cross (``m`` and ``J`` are the atoms' memberships and gradients). Each holds at their bound
+    the variables it would push out of the box. A literal is critical when it alone satisfies a
+    clause; only one within ``reach`` counts. (The problems are small: beyond selecting the
+    literal, plain floats beat numpy here.)"""
     n = len(g)
-    out: list[np.ndarray] = []
-    at_lo, at_hi = (x - lo) <= 1e-9 * width, (hi - x) <= 1e-9 * width
-    scale = 1e-12 * max(float(np.sqrt(g @ g)), 1e-300)
-    order = np.empty(0, dtype=np.intp)
-    rows = np.empty((0, n))
-    Jg = np.empty(0)
+    rows: list[list[float]] = []
     if clauses.atom.size and n > 1:
-        lit = m[clauses.atom] * clauses.sign
-        true = (lit >= 0) & (clauses.sign != 0)
+        true = (m[clauses.atom] * clauses.sign >= 0) & clauses.usable
         sole = true & (true.sum(axis=1) == 1)[:, None]
         atoms, signs = clauses.atom[sole], clauses.sign[sole]
-        rows = J[atoms] * signs[:, None]  # the critical literals' gradients
-        Jg = rows @ g
-        norms = np.sqrt(np.einsum("ij,ij->i", rows, rows))
-        distance = np.full(len(atoms), np.inf)
-        np.divide(m[atoms] * signs, norms, out=distance, where=(norms > 0) & (Jg < 0.0))
-        order = np.argsort(distance, kind="stable")[: n - 1]
-        order = order[distance[order] < reach]
-    for count in range(len(order) + 1):
-        if count == 0:
-            d = g.copy()
-        elif count == 1:  # the common case in closed form
-            r = rows[order[0]]
-            d = g - (Jg[order[0]] / (r @ r)) * r
-        else:
-            A = rows[order[:count]]
-            d = g - A.T @ np.linalg.lstsq(A @ A.T, Jg[order[:count]], rcond=None)[0]
-        d[(at_lo & (d < 0)) | (at_hi & (d > 0))] = 0.0  # a variable at a bound stays there
-        norm = float(np.sqrt(d @ d))
+        grads = J[atoms] * signs[:, None]  # the critical literals' gradients
+        towards = grads @ g
+        norms = np.sqrt(np.einsum("ij,ij->i", grads, grads))
+        blocking = np.flatnonzero((towards < 0) & (norms > 0))
+        if len(blocking):
+            distance = m[atoms[blocking]] * signs[blocking] / norms[blocking]
+            near = np.argsort(distance, kind="stable")[:1]
+            rows = [grads[blocking[i]].tolist() for i in near if distance[i] < reach]
+    gl = g.tolist()
+    out_lo = ((x - lo) <= 1e-9 * width).tolist()
+    out_hi = ((hi - x) <= 1e-9 * width).tolist()
+    scale = 1e-12 * max(math.sqrt(sum(v * v for v in gl)), 1e-300)
+    out = []
+    for r in [None] + rows:
+        if r is None:
+            d = gl
+        else:  # along the literal's boundary
+            f = sum(a * b for a, b in zip(r, gl)) / sum(a * a for a in r)
+            d = [a - f * b for a, b in zip(gl, r)]
+        # a variable at a bound that the direction pushes out stays there
+        d = [0.0 if (out_lo[i] and v < 0) or (out_hi[i] and v > 0) else v for i, v in enumerate(d)]
+        norm = math.sqrt(sum(v * v for v in d))
         if norm > scale:
-            out.append(d / norm)
+            out.append([v / norm for v in d])
     return np.array(out).T if out else np.empty((n, 0))

@@ -113,7 +113,6 @@ class _Search:
         self.counts = dict(ls_calls=0, ls_steps=0, theory_conflicts=0, ip_conflicts=0, ip_units=0,
                            unsafe_deletions=0, solutions=0, clause_searches=0, bound_units=0)
         self.clause_lits = low.clause_lits
-        self._evaluate_model()
 
     # helpers --------------------------------------------------------------------------------
     def _random(self, lo: np.ndarray, hi: np.ndarray, k: int) -> np.ndarray:
@@ -182,20 +181,22 @@ class _Search:
         low, sat = self.low, self.sat
         if low.cnf.unsatisfiable:
             return Status.UNSAT, None, None
+        climbing = low.utility_root is not None and self.cfg.probe_seeds > 0 and low.n_vars <= CLIMB_VARIABLES
+        if climbing:
+            found, _ = self._climb(self._probe_points())
+            if found is not None:
+                self.x = found
+            if self.budget.exhausted():  # the usual end of a small query: no search set up
+                return self._give_up()
         for c in low.cnf.clauses:
             if not sat.add_clause(c):
                 return Status.UNSAT, None, None
-        if low.utility_root is not None:
-            if self.cfg.probe_seeds and low.n_vars <= CLIMB_VARIABLES:
-                found, _ = self._climb(self._probe_points())
-                if found is not None:
-                    self.x = found
-                    self._evaluate_model()
-            elif not self.seeds:
-                outcome = self._prepare_intervals()  # the utility start stays in the narrowed box
-                if outcome is not None:
-                    return outcome
-                self._utility_start()
+        self._evaluate_model()
+        if low.utility_root is not None and not climbing and not self.seeds:
+            outcome = self._prepare_intervals()  # the utility start stays in the narrowed box
+            if outcome is not None:
+                return outcome
+            self._utility_start()
         while not self.budget.exhausted():
             confl = sat.propagate()
             if confl is not None:
