@@ -54,9 +54,10 @@ class Node(NamedTuple):
     """One node of the lowered DAG.
 
     ``param`` is the constant's value, the variable's or parameter's index, the power's exponent,
-    or for a linear node the number ``m`` of its terms: its ``args`` are the terms ``x_1..x_m``,
-    then their (static) coefficients ``c_1..c_m``, then the (static) offset. ``level`` counts
-    dynamic nodes only (0 for variables and static nodes); ``slevel`` orders static nodes.
+    or for a linear node ``(m, specs)``: its ``args`` are the terms ``x_1..x_m`` followed by the
+    static nodes its coefficients use, and ``specs`` holds the ``m`` coefficients and the offset,
+    each a number or ``(node,)``, a static node's value (see :func:`linear_parts`). ``level``
+    counts dynamic nodes only (0 for variables and static nodes); ``slevel`` orders static nodes.
     """
 
     kind: str
@@ -68,6 +69,13 @@ class Node(NamedTuple):
 
 
 Coefficient = Union[float, Term]  # a number, or a static term once a parameter is involved
+Spec = Union[float, tuple[int]]  # a linear node's coefficient: a number, or (static node,)
+
+
+def linear_parts(node: Node) -> tuple[tuple[int, ...], tuple[Spec, ...], Spec]:
+    """A linear node's terms, their coefficients and its offset."""
+    m, specs = node.param  # type: ignore[misc]
+    return node.args[:m], specs[:m], specs[m]
 
 
 def _times(c: Coefficient, t: Term) -> Coefficient:
@@ -208,8 +216,14 @@ class Program:
             if isinstance(c, float) and c == 1.0:
                 return n
         xs = tuple(coefs)
-        cs = tuple(self._coefficient(c) for c in coefs.values())
-        return self._add("lin", xs + cs + (self._coefficient(offset),), len(xs))
+        specs = tuple(self._spec(c) for c in (*coefs.values(), offset))
+        static = tuple(dict.fromkeys(sp[0] for sp in specs if isinstance(sp, tuple)))
+        return self._add("lin", xs + static, (len(xs), specs))
+
+    def _spec(self, c: Coefficient) -> Spec:
+        if isinstance(c, float):
+            return c
+        return c.value if c.op is Op.CONST else (self._nonlinear(c),)
 
     def _coefficient(self, c: Coefficient) -> int:
         if isinstance(c, float):
@@ -441,27 +455,24 @@ class Kernel:
                 return f"{rs[0]}:{rs[0] + len(rs)}"
             return arr(rs)
 
-        def summed(terms: list[list[tuple[int, int]]], src: str, weights: str | None) -> tuple[str, list[int]]:
-            """An expression summing, per output row, the ``(row, weight row)`` pairs of
+        def summed(terms: list[list[tuple[int, Spec]]], src: str, weights: str) -> tuple[str, list[Spec]]:
+            """An expression summing, per output row, the ``(row, coefficient)`` pairs of
             ``terms[i]``: term-major blocks padded with the zero row and one reduction over the
             block axis when padding is cheap, else a segmented sum. Returns the expression and
-            the order of the pairs in it (the weight rows to gather into ``weights``)."""
+            the order of the coefficients in it (the column ``weights`` must hold)."""
             g, width = len(terms), max(len(t) for t in terms)
             total = sum(len(t) for t in terms)
             if width * g <= 2 * total + 16:
-                pairs = [t[j] if j < len(t) else (zero_row, zero_row) for j in range(width) for t in terms]
-                prod = rows([p for p, _ in pairs], src) + (f" * {weights}" if weights else "")
+                pairs = [t[j] if j < len(t) else (zero_row, 0.0) for j in range(width) for t in terms]
+                prod = rows([p for p, _ in pairs], src) + f" * {weights}"
                 expr = prod if width == 1 else f"np.add.reduce(({prod}).reshape({width}, {g}, -1), 0)"
             else:
                 pairs = [p for t in terms for p in t]
-                prod = rows([p for p, _ in pairs], src) + (f" * {weights}" if weights else "")
+                prod = rows([p for p, _ in pairs], src) + f" * {weights}"
                 starts = np.cumsum([0] + [len(t) for t in terms[:-1]])
                 expr = f"np.add.reduceat({prod}, {arr(starts)}, axis=0)"
             return expr, [w for _, w in pairs]
 
-        # rows whose value is a number known now: constants, and the zero and one rows
-        numeric = {row[n]: float(nodes[n].param) for n in order if nodes[n].kind == "const"}  # type: ignore[arg-type]
-        numeric[zero_row], numeric[one_row] = 0.0, 1.0
         prelude: list[str] = []  # static rows, coefficients, constant derivatives
         fixed_d: list[int] = []  # derivative rows the prelude sets
         d_const: list[tuple[int, np.ndarray]] = []  # derivative rows that are numbers
@@ -469,32 +480,39 @@ class Kernel:
         slots: list[tuple[int, int, int]] = []  # (derivative row, parent row, child row)
         n_d = 0
 
+        def weights(specs: list[Spec], name: str, setup: list[str], target: str = "{name}[{idx}, 0]") -> str:
+            """A column of the given coefficients: numbers are part of the code; static nodes'
+            values are copied in by ``setup`` lines (the prelude, or before use for static
+            groups)."""
+            ns[name] = np.array([sp if isinstance(sp, float) else 0.0 for sp in specs], dtype=float)[:, None]
+            dyn = [(i, row[sp[0]]) for i, sp in enumerate(specs) if isinstance(sp, tuple)]
+            if dyn:
+                setup.append(f"{target.format(name=name, idx=arr([i for i, _ in dyn]))} = V[{arr([r for _, r in dyn])}, 0]")
+            return name
+
         def linear(group: list[Node], start: int, lines: list[str], derivatives: bool) -> None:
             nonlocal n_d
-            terms = [[(row[g.args[j]], row[g.args[g.param + j]]) for j in range(g.param)]  # type: ignore[operator]
-                     + [(one_row, row[g.args[-1]])] for g in group]
+            parts = [linear_parts(g) for g in group]
+            terms = [[(row[x], sp) for x, sp in zip(xs, cs)] + [(one_row, off)] for xs, cs, off in parts]
             coef = f"a{counter[0]}"
             counter[0] += 1
-            expr, weight_rows = summed(terms, "V", coef)
-            numbers = [numeric.get(r) for r in weight_rows]
-            if all(v is not None for v in numbers):  # numeric coefficients: part of the code
-                ns[coef] = np.array(numbers, dtype=float)[:, None]
-            else:  # static rows: refreshed with them (before use, for static groups)
-                ns[coef] = np.zeros((len(weight_rows), 1))
-                (lines if not derivatives else prelude).append(f"{coef}[:, 0] = V[{arr(weight_rows)}, 0]")
+            expr, specs = summed(terms, "V", coef)
+            weights(specs, coef, lines if not derivatives else prelude)
             lines.append(f"V[{start}:{start + len(group)}] = {expr}")
             if derivatives:
                 d0 = n_d
-                for k, g in enumerate(group):
-                    for j in range(g.param):  # type: ignore[arg-type]
-                        slots.append((n_d, start + k, row[g.args[j]]))
+                for k, (xs, _, _) in enumerate(parts):
+                    for x in xs:
+                        slots.append((n_d, start + k, row[x]))
                         n_d += 1
-                dc = [row[g.args[g.param + j]] for g in group for j in range(g.param)]  # type: ignore[operator]
-                known = [numeric.get(r) for r in dc]
-                if all(v is not None for v in known):  # set once, when the buffers are made
-                    d_const.append((d0, np.array(known, dtype=float)[:, None]))
+                dc = [sp for _, cs, _ in parts for sp in cs]
+                if all(isinstance(sp, float) for sp in dc):  # set once, when the buffers are made
+                    d_const.append((d0, np.array(dc, dtype=float)[:, None]))
                 else:
-                    prelude.append(f"D[{d0}:{n_d}] = V[{arr(dc)}, 0:1]")
+                    const = f"a{counter[0]}"
+                    counter[0] += 1
+                    weights(dc, const, prelude)
+                    prelude.append(f"D[{d0}:{n_d}] = {const}")
                     fixed_d.extend(range(d0, n_d))
 
         def group_code(start: int, end: int, lines: list[str], derivatives: bool) -> None:

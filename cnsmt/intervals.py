@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .compiled import Program
+from .compiled import Program, linear_parts
 
 _INF = np.inf
 _TWO_PI = 2.0 * np.pi
@@ -94,12 +94,33 @@ def _even_inverse(ol, oh, xl, xh, root) -> tuple[np.ndarray, np.ndarray]:
 
 
 @dataclass(frozen=True)
+class _Specs:
+    """Linear coefficients: numbers, or static nodes' values (``node >= 0``)."""
+
+    value: np.ndarray
+    node: np.ndarray | None  # None: all numbers
+
+    def points(self, L: np.ndarray, H: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        if self.node is None:
+            return self.value, self.value
+        at = np.maximum(self.node, 0)
+        use = self.node >= 0
+        return np.where(use, L[at], self.value), np.where(use, H[at], self.value)
+
+
+def _specs(specs: list) -> _Specs:
+    nodes = np.array([sp[0] if isinstance(sp, tuple) else -1 for sp in specs], dtype=np.intp)
+    values = np.array([0.0 if isinstance(sp, tuple) else sp for sp in specs], dtype=float)
+    return _Specs(values, nodes if (nodes >= 0).any() else None)
+
+
+@dataclass(frozen=True)
 class _Group:
     kind: str
     nodes: np.ndarray
     args: tuple[np.ndarray, ...]  # child node ids per argument position (lin: the terms, flattened)
-    coefs: np.ndarray | None = None  # lin: the coefficient node of each term
-    offsets: np.ndarray | None = None  # lin: the offset node of each member
+    coefs: _Specs | None = None  # lin: each term's coefficient
+    offsets: _Specs | None = None  # lin: each member's offset
     starts: np.ndarray | None = None
     owner: np.ndarray | None = None
     terms: np.ndarray | None = None  # lin: number of terms of each member
@@ -120,12 +141,13 @@ def _groups(nodes: list, members_sorted: list[int], level_attr: str) -> list[_Gr
         kind = key[1]
         ids = np.array(members, dtype=np.intp)
         if kind == "lin":
-            sizes = [nodes[n].param for n in members]
+            parts = [linear_parts(nodes[n]) for n in members]
+            sizes = [len(xs) for xs, _, _ in parts]
+            coefs = [sp for _, cs, _ in parts for sp in cs]
+            offsets = [off for _, _, off in parts]
             plan.append(_Group(
-                kind, ids, (np.array([a for n in members for a in nodes[n].args[: nodes[n].param]], dtype=np.intp),),
-                coefs=np.array([a for n in members for a in nodes[n].args[nodes[n].param: 2 * nodes[n].param]],
-                               dtype=np.intp),
-                offsets=np.array([nodes[n].args[-1] for n in members], dtype=np.intp),
+                kind, ids, (np.array([x for xs, _, _ in parts for x in xs], dtype=np.intp),),
+                coefs=_specs(coefs), offsets=_specs(offsets),
                 starts=np.cumsum([0] + sizes[:-1]).astype(np.intp),
                 owner=np.repeat(np.arange(len(members)), sizes),
                 terms=np.array(sizes, dtype=float)))
@@ -237,9 +259,10 @@ class IntervalPropagator:
         k = g.kind
         al, ah = L[g.args[0]], H[g.args[0]]
         if k == "lin":
-            tl, th = _scaled(L[g.coefs], H[g.coefs], al, ah)
-            lo = np.add.reduceat(tl, g.starts) + L[g.offsets]
-            hi = np.add.reduceat(th, g.starts) + H[g.offsets]
+            tl, th = _scaled(*g.coefs.points(L, H), al, ah)
+            ol, oh = g.offsets.points(L, H)
+            lo = np.add.reduceat(tl, g.starts) + ol
+            hi = np.add.reduceat(th, g.starts) + oh
             n = g.terms + 1.0  # one rounding per product and per addition
             return _down(lo - np.abs(lo) * 2.3e-16 * n), _up(hi + np.abs(hi) * 2.3e-16 * n)
         if k in ("mul", "div", "min", "max"):
@@ -308,7 +331,7 @@ class IntervalPropagator:
         a = g.args[0]
         al, ah = L[a], H[a]
         if k == "lin":
-            cl, ch = L[g.coefs], H[g.coefs]
+            cl, ch = g.coefs.points(L, H)
             tl, th = _scaled(cl, ch, al, ah)
             sl = np.add.reduceat(tl, g.starts)[g.owner]
             sh = np.add.reduceat(th, g.starts)[g.owner]
@@ -316,8 +339,9 @@ class IntervalPropagator:
             others_l, others_h = sl - tl, sh - th
             finite = np.isfinite(others_l) & np.isfinite(others_h)
             slack = (np.abs(sl) + np.abs(sh) + 1.0) * 1e-15 * g.terms[g.owner]
-            t_lo = ol[g.owner] - H[g.offsets][g.owner] - others_h - slack
-            t_hi = oh[g.owner] - L[g.offsets][g.owner] - others_l + slack
+            off_l, off_h = g.offsets.points(L, H)
+            t_lo = ol[g.owner] - off_h[g.owner] - others_h - slack
+            t_hi = oh[g.owner] - off_l[g.owner] - others_l + slack
             if np.array_equal(cl, ch):  # numeric coefficients: divide, none where 0
                 c = cl
                 x_lo = np.where(c > 0, t_lo / c, np.where(c < 0, t_hi / c, -_INF))
