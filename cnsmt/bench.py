@@ -81,12 +81,12 @@ def budget_for(problem: str, timeout: float, budget: float | None = None) -> flo
 
 def run(problem: str, ns: Sequence[float], k: int, solver: str, seed: int, timeout: float,
         compare: str | None = None, progress: Callable[[str], None] | None = None,
-        budget: float | None = None, work: int | None = None) -> dict:
+        budget: float | None = None, work: int | None = None, rebuild: bool = False) -> dict:
     """Run the benchmark and return the JSON-ready report. ``work`` replaces the time budget by
     a work budget per call (deterministic results); ``slots`` always runs on one (default
-    ``SLOTS_WORK``)."""
+    ``SLOTS_WORK``), and with ``rebuild`` compares against the same queries built afresh."""
     if problem == "slots":
-        return _run_slots(ns, k, solver, seed, work or SLOTS_WORK, compare, progress)
+        return _run_slots(ns, k, solver, seed, work or SLOTS_WORK, compare, progress, rebuild)
     limit = budget_for(problem, timeout, budget)
     key = "ratio" if problem == "sat-sine" else "n"
     rows = []
@@ -125,12 +125,14 @@ def run(problem: str, ns: Sequence[float], k: int, solver: str, seed: int, timeo
 
 
 def _run_slots(ns: Sequence[float], k: int, solver: str, seed: int, work: int, compare: str | None,
-               progress: Callable[[str], None] | None) -> dict:
+               progress: Callable[[str], None] | None, rebuild: bool = False) -> dict:
     """The slot query as the controller asks it: per number ``n`` of other vehicles, one
     template and one solver, then ``k`` calls with new constants and bounds. The first call,
     which lowers the template and compiles its kernels, is timed apart (``first_call_ms``) and
     not counted. ``gap_*`` compare the utility with a dense grid's optimum over the bounds (a
-    negative gap beats the grid)."""
+    negative gap beats the grid). ``compare`` solves the same bound problems with another
+    solver; ``rebuild`` instead solves each query built afresh with its numbers by the same
+    solver (``ratio_median``: rebuilt time / template time, ``rebuilt_gap_mean``)."""
     rows = []
     for n in ns:
         template = instances.slots_template(int(n))
@@ -140,7 +142,7 @@ def _run_slots(ns: Sequence[float], k: int, solver: str, seed: int, work: int, c
         first_ms = answer.solve(first, work_budget=work).elapsed_s * 1e3
         if other is not None:
             other.solve(first, work_budget=work)
-        times, ratios, gaps = [], [], []
+        times, ratios, gaps, rebuilt_gaps = [], [], [], []
         solved = false = 0
         for i in range(k):
             prob, optimum = instances.slots_binding(template, int(n), np.random.default_rng([seed, int(n), i]))
@@ -154,6 +156,11 @@ def _run_slots(ns: Sequence[float], k: int, solver: str, seed: int, work: int, c
                 gaps.append(optimum - res.utility)
             if other is not None:
                 ratios.append(other.solve(prob, work_budget=work).elapsed_s / max(res.elapsed_s, 1e-9))
+            if rebuild:
+                fresh = answer.solve(instances.slots_rebuilt(prob), work_budget=work)
+                ratios.append(fresh.elapsed_s / max(res.elapsed_s, 1e-9))
+                if fresh.sat and fresh.utility is not None:
+                    rebuilt_gaps.append(optimum - fresh.utility)
             if progress:
                 progress(f"slots n={int(n)} instance {i}: {res.status.value} in {res.elapsed_s * 1e3:.2f} ms")
         g = np.array(gaps) if gaps else None
@@ -164,6 +171,8 @@ def _run_slots(ns: Sequence[float], k: int, solver: str, seed: int, work: int, c
                      "gap_mean": None if g is None else float(g.mean()),
                      "gap_p95": None if g is None else float(np.percentile(g, 95)),
                      "gap_max": None if g is None else float(g.max())})
+        if rebuild:
+            rows[-1]["rebuilt_gap_mean"] = float(np.mean(rebuilt_gaps)) if rebuilt_gaps else None
     return {"problem": "slots", "solver": solver, "results": rows}
 
 
@@ -206,6 +215,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument("--budget", type=float, help="seconds per call for optimize/junction (default 0.030/0.005)")
     ap.add_argument("--work", type=int, help="work budget per call instead of the time budget (deterministic; "
                                               f"slots always uses one, default {SLOTS_WORK})")
+    ap.add_argument("--rebuild", action="store_true",
+                    help="slots: also solve each query built afresh (no template); ratio = rebuilt / template time")
     ap.add_argument("--json", action="store_true", help="print the report as JSON")
     ap.add_argument("--quiet", action="store_true", help="no per-instance progress on stderr")
     args = ap.parse_args(argv)
@@ -220,7 +231,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     progress = None if args.quiet else (lambda msg: print(msg, file=sys.stderr, flush=True))
     try:
         report = run(args.problem, ns, args.instances, args.solver, args.seed, args.timeout, args.compare, progress,
-                     args.budget, args.work)
+                     args.budget, args.work, args.rebuild)
     except ImportError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

@@ -212,11 +212,24 @@ def slots_template(k: int) -> Problem:
     ``[a{i}, b{i}]`` of a conflict area that starts ``s_in{i}`` and ends ``s_out{i}`` metres after
     the entry: either this vehicle has cleared the area ``gap`` before ``a{i}``, or it reaches the
     area ``gap`` after ``b{i}``. Utility: ``-t + 0.05 v``."""
-    t, v = Var("t", 0.0, SLOTS_HORIZON), Var("v", 0.0, 20.0)
-    length, acc, vc, gap = Param("L"), Param("acc"), Param("vc"), Param("gap")
+    return _slots(k, Param, Var("t", 0.0, SLOTS_HORIZON), Var("v", 0.0, 20.0))
+
+
+def slots_rebuilt(bound: Problem) -> Problem:
+    """The same query as the bound ``slots`` problem ``bound``, built afresh with its numbers in
+    place of the parameters and its bounds as the domains: what a caller without templates
+    builds (and solvers lower) every call."""
+    (t_lo, t_hi), (v_lo, v_hi) = bound.domains
+    values = bound.values
+    k = sum(1 for name in values if name.startswith("s_in"))
+    return _slots(k, lambda name: values[name], Var("t", t_lo, t_hi), Var("v", v_lo, v_hi))
+
+
+def _slots(k: int, constant, t: Var, v: Var) -> Problem:
+    length, acc, vc, gap = constant("L"), constant("acc"), constant("vc"), constant("gap")
     parts: list[Formula] = []
     for i in range(k):
-        a, b, s_in, s_out = Param(f"a{i}"), Param(f"b{i}"), Param(f"s_in{i}"), Param(f"s_out{i}")
+        a, b, s_in, s_out = constant(f"a{i}"), constant(f"b{i}"), constant(f"s_in{i}"), constant(f"s_out{i}")
         parts.append(Or(t + travel_time(s_out + length, v, acc, vc) + gap <= a,
                         b + gap <= t + travel_time(s_in, v, acc, vc)))
     return Problem(And(parts), utility=-t + SLOTS_SPEED_WEIGHT * v, variables=[t, v])
