@@ -48,8 +48,10 @@ class Link:
         self.missed_limit = self._limit()
 
     def round_trip(self, now: float, rtt: float) -> None:
+        before = self._delay.current
         self._delay.add(now, rtt)
-        self._resend_time = None
+        if self._delay.current is not before:
+            self._resend_time = None
 
     @property
     def delay(self) -> DelayEstimate:

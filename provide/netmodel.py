@@ -78,6 +78,7 @@ class DelayEstimator:
         self._samples: deque[tuple[float, float]] = deque()
         self._sum = 0.0
         self._estimate: DelayEstimate | None = prior
+        self._fresh = 0
 
     def add(self, now: float, round_trip: float) -> None:
         samples = self._samples
@@ -86,7 +87,16 @@ class DelayEstimator:
         self._sum += rtt
         while len(samples) > self._max or now - samples[0][0] > self._window:
             self._sum -= samples.popleft()[1]
-        self._estimate = None
+        self._fresh += 1
+        # Re-estimate once a tenth of the samples is new: the diversity is a scan over them
+        # all, and resend times are asked for with every transmission.
+        if self._estimate is None or self._estimate.samples < 10 or 10 * self._fresh >= len(samples):
+            self._estimate = None
+
+    @property
+    def current(self) -> DelayEstimate | None:
+        """The estimate as it stands, None when it is due to be recomputed."""
+        return self._estimate
 
     @property
     def mu(self) -> float:
@@ -103,6 +113,7 @@ class DelayEstimator:
             mean = self._sum / n
             spread = sum(abs(rtt - mean) for _, rtt in self._samples) / n
             self._estimate = DelayEstimate(mu=mean / 2.0, b=spread / 1.5, samples=n)
+            self._fresh = 0
         return self._estimate
 
 

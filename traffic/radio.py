@@ -19,7 +19,6 @@ Every random draw comes from the network's seeded generator, so a seed fixes the
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 
 from provide.sim import SimNetwork, laplace_delay
@@ -65,22 +64,32 @@ class Car2CarRadio:
         here = net.positions.get(sender)
         if here is None:
             return []
-        draw = net.rng.random
-        candidates = [dest] if dest is not None else net.nodes
+        rng = net.rng
+        draw = rng.random
+        x, y = here
+        range_sq = c.range_m * c.range_m
+        # loss(d) = base + (1 - base) * distance_loss * (d / range) ** exponent, inlined: this
+        # loop runs for every receiver of every frame
+        scale = (1.0 - c.base_loss) * c.distance_loss
+        half_exponent = c.distance_exponent / 2.0
+        positions = net.positions
+        nodes = net.nodes
+        bursty = c.burst is not None
         arrivals = []
-        for receiver in candidates:
-            if receiver == sender or receiver not in net.nodes:
+        for receiver in ([dest] if dest is not None else nodes):
+            if receiver == sender or receiver not in nodes:
                 continue
-            there = net.positions.get(receiver)
+            there = positions.get(receiver)
             if there is None:
                 continue
-            distance = math.hypot(here[0] - there[0], here[1] - there[1])
-            if distance > c.range_m:
+            dx, dy = there[0] - x, there[1] - y
+            d_sq = dx * dx + dy * dy
+            if d_sq > range_sq:
                 continue
-            lost = draw() < self.loss(distance)
-            if self._burst_lost(receiver, draw) or lost:
+            lost = draw() < c.base_loss + scale * (d_sq / range_sq) ** half_exponent
+            if (bursty and self._burst_lost(receiver, draw)) or lost:
                 continue
-            arrivals.append((receiver, departure + laplace_delay(net.rng, c.delay_mean_s, c.delay_diversity_s)))
+            arrivals.append((receiver, departure + laplace_delay(rng, c.delay_mean_s, c.delay_diversity_s)))
         return arrivals
 
     def forget(self, agent: int) -> None:
