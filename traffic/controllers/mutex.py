@@ -194,8 +194,10 @@ class ProvideMutex(NegotiatedController):
         """Distance to the stop line from which the vehicle requests its mutexes."""
         listen_s: float = 1.0
         """Time in the zone before the first request, to hear the vehicles already there."""
-        lease_s: float = 6.0
-        """Validity of a claim: how long a vanished holder can block an area."""
+        lease_s: float = 15.0
+        """Validity of a claim: how long a vanished holder (one whose goodbye was lost) can block
+        an area; held claims are renewed every half lease, each renewal a monotonic-accepts
+        round, so a longer lease costs fewer messages."""
         stop_margin_m: float = 1.0
 
         def problems(self) -> dict[str, str]:
