@@ -9,7 +9,8 @@ time of the holder's original request, ``granted`` 1 once the holder has been gr
 1. a higher generation wins: a release (``[g + 1, -1, 0, 0]``) outranks the claim it ends;
 2. within a generation a granted claim outranks every other claim, and a claim outranks "free";
 3. among claims of the same kind the earlier request wins (first come, first served), then the
-   lower holder id.
+   lower holder id;
+4. among copies of one lock state the longer lease wins, so a renewal replaces every copy.
 
 So simultaneous requests are negotiated (7.4) and the oldest wins. The moment a holder learns it
 is granted it marks its claim granted and re-distributes it; from then on no later request can
@@ -22,18 +23,27 @@ it expire at the same synchronised time, and the waiting agents claim again.
 
 Variants (12.2):
 
-- ``STRICT``: monotonic accepts, unanimous agreement. An agent holds the lock from the moment
-  every agent known to its store supports its claim until it releases, its lease ends (minus a
-  ``guard`` for clock offsets), or its proposal is displaced. Holding is latched: an agent that
-  joins later, or a lease renewal in flight, does not revoke a granted lock.
+- ``STRICT``: monotonic accepts, unanimous agreement. An agent is granted the lock when every
+  agent known to its store, and every agent it has heard within ``memory`` (one lease), supports
+  its claim. It holds it until it releases, or its proposal is displaced, or the support the
+  grant rests on lapses: the copies of its claim held by those supporters, as its store knows
+  them, must stay valid (minus a ``guard`` for clock offsets). Renewals reach those copies and
+  extend the hold; a holder cut off from the team loses the lock when the others' copies expire,
+  which is when they may take over. Holding is latched otherwise: an agent that joins later does
+  not revoke a granted lock. The memory stops an agent that has lost contact with everyone (their
+  heartbeats lost, their proposals expired) from granting itself the lock while they may still
+  hold it.
 - ``WEAK``: monotonic updates, weak agreement (agents in range only): quicker and cheaper, but
   agents out of range are not asked and other agents may not learn the winner (their
   acknowledgements may be lost).
 
-Assumptions (as for every unanimous decision): an agent requests only after it has been in range
-of the others long enough to be in their team estimates, since an agent nobody knows cannot be
-asked; and when two groups that each lost sight of the other (their proposals expired) meet
-again, the group with more releases outranks the other's holder.
+Assumptions (as for every agreement among the agents in range, without a fixed membership): an
+agent requests only after it has been in range of the others long enough to be in their team
+estimates, since an agent nobody knows cannot be asked; groups separated for longer than the
+lease plus ``memory`` each go on alone and can each grant the lock (a partition), and when they
+meet again the group with more releases outranks the other's holder. Agents that leave should
+say so (``Node.leave``, or ``Node.forget`` by the others): an agent that vanished silently is
+waited for until ``memory`` after it was last in range.
 """
 
 from __future__ import annotations
@@ -47,7 +57,7 @@ from enum import Enum
 from typing import Any
 
 from ..acceptance import Ordering
-from ..events import AgentLeft, Change, Event
+from ..events import AgentLeft, Change, ChangeCause, Event, LeaveReason
 from ..methods import Decision, Distribution
 from ..node import Node
 from ..proposal import Proposal
@@ -96,13 +106,16 @@ class LockView:
         return [self.generation, self.holder, self.requested, int(self.granted)]
 
 
-def _rank(proposal: Proposal) -> tuple[int, int, float, int]:
+def _rank(proposal: Proposal) -> tuple[int, int, float, int, float]:
+    """The key of :data:`MUTEX_ORDER`; the validity comes last, so that among copies of one
+    lock state the one with the longest lease wins and a renewal replaces every copy."""
     view = LockView.parse(proposal.value)
+    lease = math.inf if proposal.validity is None else proposal.validity
     if view is None:
-        return (-1, 0, 0.0, 0)
+        return (-1, 0, 0.0, 0, lease)
     if view.holder is None:
-        return (view.generation, 0, 0.0, 0)
-    return (view.generation, 2 if view.granted else 1, -view.requested, -view.holder)
+        return (view.generation, 0, 0.0, 0, lease)
+    return (view.generation, 2 if view.granted else 1, -view.requested, -view.holder, lease)
 
 
 #: The acceptance method of every mutex (see the module docstring).
@@ -120,12 +133,13 @@ class Mutex:
 
     ``lease`` is the default validity of proposals in seconds: how long a claim may block the
     lock if its holder vanishes; pick it above the expected time in the critical section and
-    :meth:`renew` while holding longer. ``guard`` ends holding that much before the lease
-    (the bound on the clock offset between agents). ``settle`` (default three heartbeat
-    periods) delays the first claim after the handle's creation at local time ``now`` (or its
-    first use, if ``now`` is not given), so that an agent that has just arrived first hears the
-    team and the claims it must respect (engagement, 7.5.4) instead of granting itself the lock
-    alone.
+    :meth:`renew` while holding longer (for example at half the lease). ``guard`` ends holding
+    that much before a lease ends (the bound on the clock offset between agents). ``memory``
+    (strict variant, default one lease) is how long an agent that went out of range still has to
+    agree. ``settle`` (default three heartbeat periods) delays the first claim after the
+    handle's creation at local time ``now`` (or its first use, if ``now`` is not given), so that
+    an agent that has just arrived first hears the team and the claims it must respect
+    (engagement, 7.5.4) instead of granting itself the lock alone.
 
     Non-blocking use (any transport, time as an argument)::
 
@@ -138,7 +152,7 @@ class Mutex:
 
     def __init__(self, node: Node, name: str, variant: MutexVariant = MutexVariant.STRICT,
                  lease: float = 2.0, guard: float = 0.02, settle: float | None = None,
-                 now: float | None = None) -> None:
+                 now: float | None = None, memory: float | None = None) -> None:
         if lease <= 0.0 or guard < 0.0 or guard >= lease:
             raise ValueError(f"mutex {name}: need lease > guard >= 0, got lease={lease}, guard={guard}")
         self.node = node
@@ -147,6 +161,7 @@ class Mutex:
         self.lease = lease
         self.guard = guard
         self.settle = 3.0 * node.config.heartbeat_period if settle is None else settle
+        self.memory = lease if memory is None else memory
         self._settled_at: float | None = None if now is None else now + self.settle
         distribution, decision = MUTEX_METHODS[variant]
         node.declare(name, distribution, MUTEX_ORDER, decision)
@@ -156,6 +171,8 @@ class Mutex:
         self._request_lease = lease
         self._claim: list[Any] | None = None       # the own claim value while requesting/holding
         self._granted = False
+        self._supporters: frozenset[int] = frozenset()   # whose support the grant rests on
+        self._heard: dict[int, float] = {}          # agent -> sync time it was last in range
         self._generation = 0                        # highest generation seen
         self._now = -math.inf                       # latest local time given to this handle
         self._waiters: list[asyncio.Future[None]] = []
@@ -182,9 +199,8 @@ class Mutex:
             self._try_claim()                        # a request deferred while settling
             if self._claim is None:
                 return False
-        if not self._own_claim_valid(now):
+        if not self._holding_valid(now):
             self._granted = False
-            return False
         if not self._granted:
             self._check_grant()
         return self._granted
@@ -256,6 +272,14 @@ class Mutex:
             self._now = now
         if self._settled_at is None:
             self._settled_at = now + self.settle
+        self._listen()
+
+    def _listen(self) -> None:
+        """Remember when each agent was last in range (see :meth:`_recent`)."""
+        sync = self.node.sync_time(self._now)
+        for agent in self.node.team(self._now):
+            if agent != self.node.id:
+                self._heard[agent] = sync
 
     def _propose(self, value: list[Any], lease: float) -> None:
         # Inside callbacks the node is at its own current time: calls with an earlier local
@@ -263,19 +287,40 @@ class Mutex:
         now = self._now
         self.node.propose(self.name, value, now, self.node.sync_time(now) + lease)
 
-    def _own_claim_valid(self, now: float) -> bool:
-        own = self.node.proposals(self.name, now).get(self.node.id)
+    def _supports(self, proposal: Proposal | None, sync: float) -> bool:
+        """``proposal`` backs the own claim (marked granted or not) beyond the guard time."""
+        if proposal is None or (proposal.validity is not None and sync + self.guard >= proposal.validity):
+            return False
+        view, claim = LockView.parse(proposal.value), LockView.parse(self._claim)
+        return (view is not None and claim is not None and view.generation == claim.generation
+                and view.holder == claim.holder and view.requested == claim.requested)
+
+    def _holding_valid(self, now: float) -> bool:
+        """The own claim stands and so does the support the grant rests on: every agent that
+        supported it at the grant still does, in this agent's store, beyond the guard time. A
+        supporter's copy expiring (or changing) ends holding, since that agent may take over
+        once its copy expires; renewals reach the supporters' copies and extend it."""
+        proposals = self.node.proposals(self.name, now)
+        own = proposals.get(self.node.id)
         if own is None or own.value != self._claim:
             return False
-        return own.validity is None or self.node.sync_time(now) + self.guard < own.validity
+        sync = self.node.sync_time(now)
+        return self._supports(own, sync) and all(self._supports(proposals.get(a), sync) for a in self._supporters)
 
     def _check_grant(self) -> None:
         """Latch the grant the moment the decision supports the own claim, and mark the claim
         granted so that no later request can outrank it."""
-        if self._claim is None or self._granted or not self._own_claim_valid(self._now):
+        if self._claim is None or self._granted:
             return
-        if self.node.decide(self.name, self._now) != self._claim:
+        self._supporters = frozenset()
+        if not self._holding_valid(self._now) or self.node.decide(self.name, self._now) != self._claim:
             return
+        sync = self.node.sync_time(self._now)
+        proposals = self.node.proposals(self.name, self._now)
+        if self.variant is MutexVariant.STRICT and not all(
+                self._supports(proposals.get(a), sync) for a in self._recent(sync)):
+            return                                   # someone heard lately has not agreed yet
+        self._supporters = frozenset(a for a, p in proposals.items() if a != self.node.id and self._supports(p, sync))
         self._granted = True
         self._grants += 1
         view = LockView.parse(self._claim)
@@ -284,6 +329,14 @@ class Mutex:
             marked = LockView(view.generation, view.holder, view.requested, True).value()
             self._claim = marked
             self._propose(marked, self._request_lease)
+
+    def _recent(self, sync: float) -> list[int]:
+        """The agents in range and those that dropped out of range (missed heartbeats, the
+        retry limit) or sent a proposal within ``memory``: an agent that loses everyone for a
+        while (their heartbeats lost, their proposals expired) must not grant itself the lock
+        alone while they may still hold it."""
+        recent = [a for a, t in self._heard.items() if sync - t < self.memory]
+        return sorted(set(recent) | (self.node.team(self._now) - {self.node.id}))
 
     def _try_claim(self) -> None:
         """Claim if a request is pending and the lock is free or empty in this agent's view."""
@@ -306,6 +359,9 @@ class Mutex:
         self._propose(claim, self._request_lease)
 
     def _on_change(self, change: Change) -> None:
+        self._listen()
+        if change.agent != self.node.id and change.cause is ChangeCause.REMOTE:
+            self._heard[change.agent] = self.node.sync_time(self._now)
         for proposal in (change.old, change.new):
             view = None if proposal is None else LockView.parse(proposal.value)
             if view is not None and view.generation > self._generation:
@@ -318,6 +374,10 @@ class Mutex:
 
     def _on_event(self, event: Event) -> None:
         if isinstance(event, AgentLeft):
+            if event.reason in (LeaveReason.TIMEOUT, LeaveReason.RETRIES):
+                self._heard[event.agent] = self.node.sync_time(self._now)
+            else:                                    # said goodbye, or the application knows
+                self._heard.pop(event.agent, None)
             self._check_grant()                      # a smaller team may complete agreement
             self._wake_waiters()
 

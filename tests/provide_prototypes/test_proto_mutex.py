@@ -7,7 +7,7 @@ import random
 
 import pytest
 
-from provide import LinkModel, LocalClock, MsgType, Node, NodeConfig, SimNetwork, UniformChannel
+from provide import AgentLeft, LinkModel, LocalClock, MsgType, Node, NodeConfig, SimNetwork, UniformChannel
 from provide.prototypes import LockView, Mutex, MutexState, MutexVariant
 from tests.provide.conftest import Team
 
@@ -51,8 +51,9 @@ def test_holder_is_not_displaced_by_a_later_request_even_from_an_early_clock():
     assert mx[1].held(team.now(1))
     # a newcomer whose clock reads 5 s behind everybody else's requests at once: its request
     # time is the earliest of all, but the granted claim outranks every claim not granted
-    late = Node(4, CONFIG)
-    team.net.add(late, clock=LocalClock(offset=-5.0))
+    clock = LocalClock(offset=-5.0)
+    late = Node(4, CONFIG, now=clock.local(team.net.now))
+    team.net.add(late, clock=clock)
     team.nodes[4] = late
     mx[4] = Mutex(late, NAME, now=team.now(4))
     mx[4].request(team.now(4))                         # claims only after settling (0.6 s)
@@ -66,9 +67,14 @@ def test_holder_is_not_displaced_by_a_later_request_even_from_an_early_clock():
     assert len(holders(team, mx)) == 1 and holders(team, mx)[0] in (2, 4)
 
 
-def test_a_vanished_holder_blocks_only_until_its_lease_ends():
+def test_a_vanished_holder_blocks_until_its_lease_ends_and_it_is_forgotten():
+    """The waiter takes over once the holder's claim has expired and the holder, dropped from
+    the team estimate for missed heartbeats, has been silent for ``memory`` (one lease)."""
     team = Team(3, config=CONFIG, seed=5)
     mx = mutexes(team, lease=1.5)
+    left: list[float] = []
+    team[2].add_listener(lambda e: left.append(team[2].sync_time(team.now(2)))
+                         if isinstance(e, AgentLeft) and e.agent == 1 else None)
     team.run(1.0)
     mx[1].request(team.now(1))
     team.run(1.2)
@@ -77,12 +83,53 @@ def test_a_vanished_holder_blocks_only_until_its_lease_ends():
     mx[2].request(team.now(2))
     team.net.remove(1)                                 # crashes while holding
     first_grant = None
-    while team.net.now < 5.0 and first_grant is None:
+    while team.net.now < 6.0 and first_grant is None:
         team.run(team.net.now + 0.005)
         if mx[2].held(team.now(2)):
             first_grant = team[2].sync_time(team.now(2))
-    assert first_grant is not None and first_grant >= validity
-    assert first_grant < validity + 0.5
+    assert len(left) == 1 and first_grant is not None
+    ready = max(validity, left[0] + mx[2].memory)
+    assert ready <= first_grant < ready + 0.1
+
+
+def test_a_holder_cut_off_at_its_grant_loses_the_lock_with_its_supporters_copies():
+    """Agent 1 is cut off for 1 s the moment it learns it is granted, so its granted mark never
+    leaves; it keeps renewing its lease. Its right ends when the supporters' copies of its claim
+    expire in its store (lease 1 s from the claim at 1.0), not with its own renewed lease; it
+    cannot take the lock back alone while it remembers the others; and nobody ever holds the
+    lock together with it."""
+    team = Team(3, config=CONFIG, seed=10, diversity=0.0)
+    mx = mutexes(team, lease=1.0)
+    channel = team.net.channel
+
+    cuts: list[float] = []
+
+    def cut_off_at_grant(change):
+        view = LockView.parse(change.new.value) if change.new is not None else None
+        if change.agent == 1 and view is not None and view.granted and not cuts:
+            cuts.append(team.net.now)
+            for b in (2, 3):
+                channel.set_link(1, b, LinkModel(1.0))
+                team.net.at(team.net.now + 1.0, lambda b=b: channel.set_link(1, b, channel.default))
+
+    team[1].subscribe(NAME, cut_off_at_grant)
+    team.run(1.0)
+    mx[1].request(team.now(1))
+    mx[2].request(team.now(2))
+    lost_at = None
+    while team.net.now < 4.0:
+        team.run(team.net.now + 0.01)
+        one, two = mx[1].held(team.now(1)), mx[2].held(team.now(2))
+        assert not (one and two)
+        if one and round(team.net.now * 100) % 30 == 0:
+            mx[1].renew(team.now(1))                    # renewals that reach nobody
+        if mx[1].grants and not one and lost_at is None:
+            lost_at = team.net.now
+            with pytest.raises(RuntimeError, match="does not hold"):
+                mx[1].renew(team.now(1))
+            renewed = team[1].proposals(NAME, team.now(1))[1].validity
+    assert lost_at is not None and 1.9 < lost_at < 2.0 < renewed
+    assert len(holders(team, mx)) == 1                  # together again: one holder
 
 
 def test_withdrawing_a_request_not_yet_granted_frees_the_lock_for_others():
@@ -210,11 +257,12 @@ def _run_mutex_scenario(seed: int) -> tuple[list[tuple[float, int, int]], dict[i
     if rng.random() < 0.75:
         victim = rng.randint(1, 4)
         net.at(rng.uniform(1.5, loss_ends), lambda: net.remove(victim))
-    if rng.random() < 0.5:                             # a burst: one agent hears nothing for a
+    for _ in range(2):                                 # bursts: one agent hears nothing for a
         cut, start = rng.randint(1, 4), rng.uniform(1.5, loss_ends - 1.0)   # while (< lease)
         others = [b for b in mx if b != cut]
-        net.at(start, lambda: [channel.set_link(cut, b, LinkModel(1.0)) for b in others])
-        net.at(start + rng.uniform(0.4, 0.8), lambda: [channel.set_link(cut, b, channel.default) for b in others])
+        net.at(start, lambda cut=cut, others=others: [channel.set_link(cut, b, LinkModel(1.0)) for b in others])
+        net.at(start + rng.uniform(0.4, 0.9),
+               lambda cut=cut, others=others: [channel.set_link(cut, b, channel.default) for b in others])
 
     def loss_stops() -> None:
         channel.default = LinkModel(0.0, channel.default.delay, channel.default.diversity)
@@ -243,4 +291,4 @@ def test_strict_mutex_property_exclusion_and_eventual_grant_under_loss_delay_and
         assert not violations, f"seed {seed}: two holders at once {violations[:3]}"
         assert not never, f"seed {seed}: agents {never} never granted after loss stopped ({grants})"
         total_grants += sum(grants.values())
-    assert total_grants > 20 * SEEDS                    # the scenario really contends for the lock
+    assert total_grants > 15 * SEEDS                    # the scenario really contends for the lock
