@@ -371,18 +371,22 @@ class Program:
         return k
 
 
-def _runs(first: int, end: int, key) -> list[tuple[int, int]]:
-    """``(start, stop)`` of the maximal runs of rows ``first .. end-1`` with equal ``key``."""
+def _runs(keys: list, first: int, end: int) -> list[tuple[int, int]]:
+    """``(start, stop)`` of the maximal runs of rows ``first .. end-1`` with equal ``keys``."""
     out = []
     start = first
     while start < end:
-        stop = start
-        k = key(start)
-        while stop < end and key(stop) == k:
+        stop = start + 1
+        k = keys[start]
+        while stop < end and keys[stop] == k:
             stop += 1
         out.append((start, stop))
         start = stop
     return out
+
+
+def _no_prelude(V: np.ndarray, D: np.ndarray) -> None:
+    """The prelude of a kernel without parameters: nothing to compute per binding."""
 
 
 class Kernel:
@@ -493,11 +497,19 @@ class Kernel:
         def linear(group: list[Node], start: int, lines: list[str], derivatives: bool) -> None:
             nonlocal n_d
             parts = [linear_parts(g) for g in group]
-            terms = [[(row[x], sp) for x, sp in zip(xs, cs)] + [(one_row, off)] for xs, cs, off in parts]
+            setup = lines if not derivatives else prelude
             coef = f"a{counter[0]}"
             counter[0] += 1
-            expr, specs = summed(terms, "V", coef)
-            weights(specs, coef, lines if not derivatives else prelude)
+            if all(len(xs) == 1 for xs, _, _ in parts):  # one term each: a scaled copy plus offsets
+                weights([cs[0] for _, cs, _ in parts], coef, setup)
+                offset = f"a{counter[0]}"
+                counter[0] += 1
+                weights([off for _, _, off in parts], offset, setup)
+                expr = f"{rows([row[xs[0]] for xs, _, _ in parts])} * {coef} + {offset}"
+            else:
+                terms = [[(row[x], sp) for x, sp in zip(xs, cs)] + [(one_row, off)] for xs, cs, off in parts]
+                expr, specs = summed(terms, "V", coef)
+                weights(specs, coef, setup)
             lines.append(f"V[{start}:{start + len(group)}] = {expr}")
             if derivatives:
                 d0 = n_d
@@ -597,13 +609,11 @@ class Kernel:
             else:  # pragma: no cover - every lowered kind is handled above
                 raise AssertionError(kind)
 
-        def group_key(level_attr: str):
-            return lambda r: (getattr(nodes[order[r]], level_attr), nodes[order[r]].kind)
-
+        keys = [(nd.slevel if nd.static else nd.level, nd.kind) for nd in (nodes[n] for n in order)]
         static_lines: list[str] = []
-        for s, e in _runs(static_start, dynamic_start, group_key("slevel")):
+        for s, e in _runs(keys, static_start, dynamic_start):
             group_code(s, e, static_lines, derivatives=False)
-        for s, e in _runs(dynamic_start, len(order), group_key("level")):
+        for s, e in _runs(keys, dynamic_start, len(order)):
             group_code(s, e, fwd, derivatives=True)
         prelude[:0] = static_lines  # static rows first: coefficients and derivatives read them
         self.n_slots = n_d
@@ -640,13 +650,13 @@ class Kernel:
                     starts = np.cumsum([0] + [len(t) for t in per_child[:-1]])
                     contrib = f"np.add.reduceat({prod}, {arr(starts)}, axis=0)"
             bwd.append(f"G[{span(unique)}] += {contrib}")
-        src = ["def prelude(V, D):"] + ["    " + s for s in prelude or ["pass"]]
+        src = ["def prelude(V, D):"] + ["    " + s for s in prelude] if prelude else []
         src += ["def forward(V, D):"] + ["    " + s for s in fwd or ["pass"]]
         src += ["def backward(V, D, G):"] + ["    " + s for s in bwd or ["pass"]]
         self.source = "\n".join(src) + "\n"
         code = compile(self.source, "<cnsmt kernel>", "exec")
         exec(code, ns)  # noqa: S102 - the source is generated above from the node table
-        self._prelude = ns["prelude"]
+        self._prelude = ns.get("prelude", _no_prelude)
         self._forward = ns["forward"]
         self._backward = ns["backward"]
 

@@ -518,8 +518,10 @@ class _Search:
             free[low.atom_vars[lit >> 1]] = True
         roots, touching = self._touching(free)
         asserted = [lit for lit in self._asserted() if lit.atom in touching]
+        # the utility joins the kernel only when a floor needs it
+        utility = None if self.floor is None else low.utility_root
         obj = ConjunctionWithClause(low.table, asserted, [Literal(lit >> 1, not (lit & 1)) for lit in cand], roots,
-                                    low.utility_root).with_floor(self.floor)
+                                    utility).with_floor(self.floor)
         lo, hi = self.box
         self.counts["clause_searches"] += 1
         S = self.cfg.clause_seeds
@@ -535,7 +537,7 @@ class _Search:
                     continue
                 obj = ConjunctionWithClause(low.table, self._asserted(),
                                             [Literal(lit >> 1, not (lit & 1)) for lit in cand],
-                                            utility_root=low.utility_root).with_floor(self.floor)
+                                            utility_root=utility).with_floor(self.floor)
             X = np.repeat(np.clip(self.x, lo, hi)[:, None], n_seeds, axis=1)
             X[mask, 1:] = self._random(lo, hi, n_seeds - 1)[mask]
             res = rprop(obj, X, lo, hi, mask, self.cfg.rprop, self.budget)
