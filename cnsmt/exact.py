@@ -75,11 +75,21 @@ class Evaluator:
 
     def term(self, t: Term) -> float:
         values = self._values
-        if id(t) in values:
-            return values[id(t)]
-        for s in walk_terms([t]):
+        found = values.get(id(t))
+        if found is not None:
+            return found
+        # post-order over the subterms not yet known (iterative: no recursion limit)
+        stack = [t]
+        while stack:
+            s = stack[-1]
             if id(s) in values:
+                stack.pop()
                 continue
+            pending = [a for a in s.args if id(a) not in values]
+            if pending:
+                stack.extend(pending)
+                continue
+            stack.pop()
             if isinstance(s, Var):
                 try:
                     v = float(self._point[s.name])
