@@ -30,9 +30,9 @@ def test_replication_and_bandwidth_over_the_relay_match_the_link(capsys):
     assert row["network"] == "loopback" and row["success_rate"] == 1.0
     assert 20.0 <= row["median_agreement_ms"] < 40.0         # command and acks cross 10 ms links
     row = run(capsys, "bandwidth", *common, "--loss", "0", "--distribution", "monotonic-updates",
-              "--p-resend", "0.99")
+              "--p-resend", "0.99", "--agents", "2")
     sizes = row["message_sizes"]
-    assert row["bytes_formula"] == sizes["command"] + 2 * sizes["ack"]          # eq. 11.2, n = 3
+    assert row["bytes_formula"] == sizes["command"] + sizes["ack"]              # eq. 11.2, n = 2
     assert row["bytes_measured"] == pytest.approx(row["bytes_formula"], rel=0.15)
     assert row["success_rate"] == 1.0
 
