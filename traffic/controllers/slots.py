@@ -412,8 +412,11 @@ class ProvideSlots(NegotiatedController):
         stop_margin_m: float = 1.0
         validity_margin_s: float = 10.0
         """A slot stays valid this long after its planned clearing (against vanished vehicles)."""
-        work_budget: int = 400
-        """CNSMT's deterministic work budget per planning query."""
+        work_budget: int = 60
+        """CNSMT's deterministic work budget per planning query (batched local-search steps and
+        SAT conflicts). The two-variable slot problems that have a solution are solved well within
+        it; more only makes the queries without one dearer (at 400 the 600 s design-demand run had
+        the same trajectories, and a real-time factor of 8.5 instead of 13)."""
 
         def problems(self) -> dict[str, str]:
             return positive_problems(self, "commit_m", "replan_s", "improve_s", "late_tolerance_s",
