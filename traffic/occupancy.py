@@ -184,7 +184,8 @@ def speed_to_meet(
     ``BRAKING_SHARE * kin.decel`` down) to ``entry_speed`` exactly at the line. With ``d`` the distance, ``T`` the time left
     and ``r`` the rate, ``v`` solves ``v^2 + 2 (r T - v_e) v + v_e^2 - 2 r d = 0``. The result is
     clipped to ``[0, cap]``: a vehicle that cannot be on time drives at ``cap``, one that would be
-    early even stopped waits.
+    early even stopped waits, and one too close to the line to reach ``entry_speed`` arrives on
+    time but slower.
     """
     d, T, v_e = max(0.0, distance), time_left, entry_speed
     if T <= 1e-6 or d <= 1e-6:
@@ -193,7 +194,13 @@ def speed_to_meet(
     if average <= v_e:  # slower now, accelerate to v_e at the end
         r = kin.accel
         disc = (r * T - v_e) ** 2 - (v_e * v_e - 2.0 * r * d)
-        v = (v_e + r * T) if disc < 0 else (v_e - r * T) + math.sqrt(disc)
+        if disc >= 0:
+            v = (v_e - r * T) + math.sqrt(disc)
+        else:
+            # Too close to the line to get up to v_e in time (v_e^2 > 2 r d): hurrying would
+            # cross it early. Wait, then accelerate at r so as to reach the line at T, slower
+            # than planned (which behind_plan detects while the vehicle can still stop).
+            v = (d - 0.5 * r * T * T) / T
     else:  # faster now, brake to v_e at the end
         r = kin.decel * BRAKING_SHARE
         disc = (r * T + v_e) ** 2 - (v_e * v_e + 2.0 * r * d)
@@ -235,7 +242,7 @@ def commanded_speed(
 
     With a plan: meet its entry time and speed, then hold its crossing speed through the junction,
     never getting ahead of the planned trajectory (a late vehicle catches up, an early one waits
-    at the line). Without one: keep the stopping distance to the line, ``margin`` before it. None means no
+    at the line) and, once inside, never slower than the plan. Without one: keep the stopping distance to the line, ``margin`` before it. None means no
     constraint (the stopping distance does not bind yet, or the vehicle is inside without a plan).
     ``lane_speed`` is the vehicle's speed on its approach lane.
     """
@@ -244,11 +251,15 @@ def commanded_speed(
             return None
         v = stopping_speed(distance, kin, step, margin)
         return v if v < lane_speed else None
-    v = plan.cross_speed if distance <= 0.0 else speed_to_meet(distance, plan.time - now, plan.speed,
-                                                                kin, lane_speed)
     # Never ahead of the planned trajectory: being there early is what would bring the vehicle
     # into a conflict area before its window (before the entry time the plan is at the line).
     ahead = (plan.position_at(now + step) + distance) / step
+    if distance <= 0.0:
+        # Inside, but never below the plan's own speed either: a vehicle that got in early must
+        # not stop to fall back onto its plan, which would trade its early entry into the areas
+        # ahead for a late exit from those it is in, with every foe's window behind it.
+        return max(plan.speed_at(now), min(plan.cross_speed, ahead))
+    v = speed_to_meet(distance, plan.time - now, plan.speed, kin, lane_speed)
     return max(0.0, min(v, ahead))
 
 
@@ -262,9 +273,19 @@ def behind_plan(
     link_speed: float,
     tolerance: float,
     margin: float,
+    clear_s: float,
 ) -> bool:
-    """Whether the vehicle can no longer enter within ``tolerance`` of its plan but can still stop
-    ``margin`` before the line (so giving the plan up is safe)."""
+    """Whether the vehicle can no longer clear the junction within ``tolerance`` of its plan but
+    can still stop ``margin`` before the line (so giving the plan up is safe).
+
+    The best the vehicle can still do is to enter at its earliest entry time, if that is later
+    than planned, at the highest speed it can reach by the line, if that is below the planned one;
+    ``clear_s`` is the arc length its front travels until the rear is out (link length plus
+    vehicle length). A late entry and a slow one (a vehicle held up behind a slow leader, too
+    close to the line to get up to speed) both delay every window behind it."""
+    if kin.stopping_distance(speed) + margin >= distance:
+        return False
     dt, _ = earliest_entry(distance, speed, kin, lane_speed, link_speed)
-    can_stop = kin.stopping_distance(speed) + margin < distance
-    return can_stop and now + dt > plan.time + tolerance
+    reachable = min(plan.speed, link_speed, math.sqrt(speed * speed + 2.0 * kin.accel * distance))
+    best = EntryPlan(plan.link, max(plan.time, now + dt), reachable, plan.cross_speed, plan.accel)
+    return best.time_at(clear_s) > plan.time_at(clear_s) + tolerance

@@ -147,8 +147,9 @@ def test_commanded_speed_follows_the_rules() -> None:
     plan = EntryPlan("J:1", time=10.0, speed=8.0, cross_speed=12.0, accel=2.6)
     # inside the junction: the plan's crossing speed, or nothing without a plan
     assert commanded_speed(10.5, -2.0, plan, CAR, 13.89, 0.1, 1.0) == 12.0
-    # ... but never ahead of the planned trajectory: inside before its entry time, it waits
-    assert commanded_speed(9.0, -2.0, plan, CAR, 13.89, 0.1, 1.0) == 0.0
+    # ... held back to the planned trajectory, but inside never below the plan's speed: one that
+    # got in early goes on at its entry speed rather than stopping in the areas it occupies
+    assert commanded_speed(9.0, -2.0, plan, CAR, 13.89, 0.1, 1.0) == 8.0
     assert commanded_speed(9.0, -2.0, None, CAR, 13.89, 0.1, 1.0) is None
     # far away without a plan: no constraint; close: the stopping speed
     assert commanded_speed(0.0, 140.0, None, CAR, 13.89, 0.1, 1.0) is None
@@ -158,14 +159,36 @@ def test_commanded_speed_follows_the_rules() -> None:
 
 
 def test_behind_plan_only_while_the_vehicle_can_still_stop() -> None:
+    clear = 25.0
     plan = EntryPlan("J:1", time=5.0, speed=13.89, cross_speed=13.89, accel=2.6)
     # 100 m at 13.89 m/s needs 7.2 s: late by 2.2 s, and it can still stop
-    assert behind_plan(0.0, 100.0, 13.89, plan, CAR, 13.89, 13.89, 0.4, 1.0)
+    assert behind_plan(0.0, 100.0, 13.89, plan, CAR, 13.89, 13.89, 0.4, 1.0, clear)
     # on time
-    assert not behind_plan(0.0, 60.0, 13.89, plan, CAR, 13.89, 13.89, 0.4, 1.0)
+    assert not behind_plan(0.0, 60.0, 13.89, plan, CAR, 13.89, 13.89, 0.4, 1.0, clear)
     # late, but too close to stop: it must go on with its plan
     late = EntryPlan("J:1", time=0.5, speed=13.89, cross_speed=13.89, accel=2.6)
-    assert not behind_plan(0.0, 15.0, 13.89, late, CAR, 13.89, 13.89, 0.4, 1.0)
+    assert not behind_plan(0.0, 15.0, 13.89, late, CAR, 13.89, 13.89, 0.4, 1.0, clear)
+
+
+def test_behind_plan_when_the_entry_speed_is_out_of_reach() -> None:
+    """Regression (50 % loss, seed 2 of the design demand): a committed vehicle held up behind a
+    slow leader crept to 5 m before the line at 4 m/s, two seconds before a slot planned at
+    10 m/s. It was on time but could no longer get up to speed; it hurried, crossed the line a
+    second early, stopped inside and collided with the next foe. Such a plan is now given up
+    while the vehicle can still stop, and the commanded speed never hurries it over the line."""
+    plan = EntryPlan("J:1", time=2.0, speed=10.0, cross_speed=13.89, accel=2.6)
+    assert behind_plan(0.0, 5.3, 4.4, plan, CAR, 13.89, 13.89, 0.4, 1.0, 25.0)
+    # from 40 m it can still wait and then accelerate to 10 m/s
+    far = EntryPlan("J:1", time=6.0, speed=10.0, cross_speed=13.89, accel=2.6)
+    assert not behind_plan(0.0, 40.0, 4.4, far, CAR, 13.89, 13.89, 0.4, 1.0, 25.0)
+    # and the speed it is told keeps it from the line until the entry time
+    step, t, x, v = 0.1, 0.0, -5.3, 4.4
+    while x < 0.0:
+        cmd = commanded_speed(t, -x, plan, CAR, 13.89, step, 1.0)
+        v = min(max(cmd, v - CAR.decel * step, 0.0), v + CAR.accel * step)
+        x += v * step
+        t += step
+    assert t >= plan.time - step
 
 
 def test_speed_commander_sends_only_changes_and_hands_back() -> None:

@@ -204,7 +204,8 @@ class Reservation(Controller):
         if booking.plan is not None and not approach.inside and approach.link is not None:
             link_speed = kin.limit(approach.link.speed_limit)
             if behind_plan(now, approach.distance, approach.speed, booking.plan, kin, lane_speed,
-                           link_speed, p.late_tolerance_s, p.stop_margin_m):
+                           link_speed, p.late_tolerance_s, p.stop_margin_m,
+                           approach.link.length + kin.length):
                 self._cancel(booking)
         return commanded_speed(now, approach.distance, booking.plan, kin, lane_speed,
                                ctx.step_length, p.stop_margin_m)

@@ -205,7 +205,7 @@ class SlotStrategy:
             lane_speed = kin.limit(self.context.geometry.lane_speeds[a.lane])
             if behind_plan(b.sync_now, a.distance, a.speed, slot.plan(), kin, lane_speed,
                            kin.limit(a.link.speed_limit), self.params.late_tolerance_s,
-                           self.params.stop_margin_m):
+                           self.params.stop_margin_m, a.link.length + kin.length):
                 b.has_right = False                    # give the slot up while it can still stop
                 self._replan(b, ctx, None)
                 return
