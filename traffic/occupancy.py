@@ -242,8 +242,9 @@ def commanded_speed(
 
     With a plan: meet its entry time and speed, then hold its crossing speed through the junction,
     never getting ahead of the planned trajectory (a late vehicle catches up, an early one waits
-    at the line) and, once inside, never slower than the plan. Without one: keep the stopping distance to the line, ``margin`` before it. None means no
-    constraint (the stopping distance does not bind yet, or the vehicle is inside without a plan).
+    at the line) and, once inside, never slower than the plan. Without one: keep the stopping
+    distance to the line, ``margin`` before it. None means no constraint (the stopping distance
+    does not bind yet, or the vehicle is inside without a plan).
     ``lane_speed`` is the vehicle's speed on its approach lane.
     """
     if plan is None:
