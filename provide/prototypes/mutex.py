@@ -32,7 +32,8 @@ Variants (12.2):
   which is when they may take over. Holding is latched otherwise: an agent that joins later does
   not revoke a granted lock. The memory stops an agent that has lost contact with everyone (their
   heartbeats lost, their proposals expired) from granting itself the lock while they may still
-  hold it.
+  hold it. An agent that left with a withdrawing goodbye (its copies voided before their
+  validity ran out) neither ends a holding nor blocks a grant: it can take nothing over.
 - ``WEAK``: monotonic updates, weak agreement (agents in range only): quicker and cheaper, but
   agents out of range are not asked and other agents may not learn the winner (their
   acknowledgements may be lost).
@@ -295,6 +296,13 @@ class Mutex:
         return (view is not None and claim is not None and view.generation == claim.generation
                 and view.holder == claim.holder and view.requested == claim.requested)
 
+    def _gone(self, proposal: Proposal | None, sync: float) -> bool:
+        """``proposal`` was voided by its agent's goodbye (7.5.1, withdraw): the empty proposal
+        before its validity ran out, which expiry cannot produce. An agent that announced it
+        left can take nothing over, so it neither ends a holding nor blocks a grant."""
+        return proposal is not None and proposal.empty and (
+            proposal.validity is None or sync + self.guard < proposal.validity)
+
     def _holding_valid(self, now: float) -> bool:
         """The own claim stands and so does the support the grant rests on: every agent that
         supported it at the grant still does, in this agent's store, beyond the guard time. A
@@ -305,7 +313,8 @@ class Mutex:
         if own is None or own.value != self._claim:
             return False
         sync = self.node.sync_time(now)
-        return self._supports(own, sync) and all(self._supports(proposals.get(a), sync) for a in self._supporters)
+        return self._supports(own, sync) and all(
+            self._supports(p, sync) or self._gone(p, sync) for p in map(proposals.get, self._supporters))
 
     def _check_grant(self) -> None:
         """Latch the grant the moment the decision supports the own claim, and mark the claim
@@ -318,7 +327,7 @@ class Mutex:
         sync = self.node.sync_time(self._now)
         proposals = self.node.proposals(self.name, self._now)
         if self.variant is MutexVariant.STRICT and not all(
-                self._supports(proposals.get(a), sync) for a in self._recent(sync)):
+                self._supports(p, sync) or self._gone(p, sync) for p in map(proposals.get, self._recent(sync))):
             return                                   # someone heard lately has not agreed yet
         self._supporters = frozenset(a for a, p in proposals.items() if a != self.node.id and self._supports(p, sync))
         self._granted = True

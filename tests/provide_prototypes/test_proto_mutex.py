@@ -132,6 +132,32 @@ def test_a_holder_cut_off_at_its_grant_loses_the_lock_with_its_supporters_copies
     assert len(holders(team, mx)) == 1                  # together again: one holder
 
 
+def test_a_supporter_leaving_with_a_goodbye_neither_ends_a_hold_nor_delays_the_next_grant():
+    """Regression (provide-mutex, half demand, seed 5): a vehicle that had supported a holder's
+    claim left the zone with a withdrawing goodbye; its voided copy ended the hold for one step,
+    while the holder was inside the area. An agent that announced its departure can take nothing
+    over: the hold goes on, and the next strict grant does not wait for the memory to pass."""
+    team = Team(3, config=CONFIG, seed=3)
+    mx = mutexes(team, lease=2.0)
+    team.run(1.0)
+    mx[1].request(team.now(1))
+    team.run(1.3)
+    assert holders(team, mx) == [1]
+    team[3].leave(team.now(3), withdraw=True)
+    team.run(team.net.now)
+    team.net.remove(3)
+    for _ in range(50):
+        team.run(team.net.now + 0.01)
+        assert mx[1].held(team.now(1))
+    assert mx[1].grants == 1                            # one hold, not ended and granted again
+    mx[2].request(team.now(2))
+    mx[1].release(team.now(1))
+    start = team.net.now
+    while not mx[2].held(team.now(2)):
+        team.run(team.net.now + 0.01)
+        assert team.net.now - start < 0.5              # the memory (one lease, 2 s) is not waited
+
+
 def test_withdrawing_a_request_not_yet_granted_frees_the_lock_for_others():
     team = Team(3, config=CONFIG, seed=6)
     mx = mutexes(team)
