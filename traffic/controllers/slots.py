@@ -416,7 +416,7 @@ class ProvideSlots(NegotiatedController):
         """CNSMT's deterministic work budget per planning query (batched local-search steps and
         SAT conflicts). The two-variable slot problems that have a solution are solved well within
         it; more only makes the queries without one dearer (at 400 the 600 s design-demand run had
-        the same trajectories, and a real-time factor of 8.5 instead of 13)."""
+        the same metrics, and a real-time factor of 8.5 instead of 13)."""
 
         def problems(self) -> dict[str, str]:
             return positive_problems(self, "commit_m", "replan_s", "improve_s", "late_tolerance_s",
