@@ -34,7 +34,7 @@ store held that plan (committed slots never change) and its own decision saw the
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -94,14 +94,17 @@ class Slot:
 
     def conflicts(self, other: Slot, gap: float) -> bool:
         """Whether two slots of different links come closer than ``gap`` on a shared area."""
-        if other.link == self.link:
-            return False
-        theirs = {w.area: w for w in other.windows}
-        return any(w.area in theirs and not w.separated(theirs[w.area], gap) for w in self.windows)
+        return other.link != self.link and _clash(self.windows, other.windows, gap)
 
     @property
     def clears(self) -> float:
         return max((w.exit for w in self.windows), default=self.time)
+
+
+def _clash(windows: Iterable[Window], others: Iterable[Window], gap: float) -> bool:
+    """Whether one of ``others`` comes closer than ``gap`` to one of ``windows`` on its area."""
+    mine = {w.area: w for w in windows}
+    return any(w.area in mine and not mine[w.area].separated(w, gap) for w in others)
 
 
 def rank(slot: Slot, lamport: int, agent: int) -> tuple[bool, int, int]:
@@ -305,9 +308,7 @@ class SlotStrategy:
             return None                                # not reachable: too fast for that entry
         plan = EntryPlan(link.id, time, speed, max(kin.limit(link.speed_limit), speed), kin.accel)
         windows = plan.windows(spans.values(), kin.length)
-        mine = {w.area: w for w in windows}
-        gap = self.params.gap_s
-        if any(w.area in mine and not mine[w.area].separated(w, gap) for w in blocking):
+        if _clash(windows, blocking, self.params.gap_s):
             return None
         first = None if old is None else self._first(b, old)
         return Slot(b.vehicle, link.id, plan.time, plan.speed, plan.cross_speed, plan.accel,
@@ -348,9 +349,8 @@ class SlotStrategy:
         respected = self._respected(b, slot)
         if respected is None:
             return False
-        leader_slot, blocking = respected
-        mine = {w.area: w for w in slot.windows}
-        if any(w.area in mine and not mine[w.area].separated(w, self.params.gap_s) for w in blocking):
+        _, blocking = respected
+        if _clash(slot.windows, blocking, self.params.gap_s):
             return True
         a = b.approach
         kin = b.kinematics
