@@ -19,7 +19,6 @@ import os
 import random
 import shutil
 import subprocess
-from collections.abc import Sequence
 from typing import Any
 
 from .fleet import ChildProcess
@@ -141,9 +140,3 @@ class StarNetwork:
         for name in reversed(self._made):
             _run("ip", "netns", "del", name)
         self._made.clear()
-
-
-def run_in(network: StarNetwork, agent: int, module: str, argv: Sequence[str], name: str) -> ChildProcess:
-    """Start ``python -m module argv`` inside ``agent``'s namespace."""
-    return ChildProcess(module, argv, prefix=network.prefix(agent), name=name)
-

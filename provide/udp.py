@@ -212,9 +212,6 @@ class UdpTransport:
                 endpoint.close()
         self._closed.set()
 
-    async def wait_closed(self) -> None:
-        await self._closed.wait()
-
     # ------------------------------------------------------------------ receiving
 
     def _received(self, data: bytes, addr: tuple[str, int]) -> None:

@@ -203,14 +203,6 @@ class Testbed:
     def prefix(self, agent: int) -> list[str]:
         return [] if self._star is None else self._star.prefix(agent)
 
-    def set_model(self, model: Impairment) -> None:
-        if self._star is not None:
-            self._star.set_model(model)
-        else:
-            assert self._relay is not None
-            self._relay.request("set", "set", loss=model.loss, delay_ms=1000 * model.delay,
-                                diversity_ms=1000 * model.diversity)
-
 
 def _start_team(fleet: Fleet, bed: Testbed, args: argparse.Namespace, *extra: str) -> None:
     for i in range(1, bed.agents + 1):

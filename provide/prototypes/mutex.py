@@ -200,7 +200,7 @@ class Mutex:
             self._try_claim()                        # a request deferred while settling
             if self._claim is None:
                 return False
-        if not self._holding_valid(now):
+        if self._granted and not self._holding_valid(now):
             self._granted = False
         if not self._granted:
             self._check_grant()
