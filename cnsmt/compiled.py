@@ -484,14 +484,14 @@ class Kernel:
         slots: list[tuple[int, int, int]] = []  # (derivative row, parent row, child row)
         n_d = 0
 
-        def weights(specs: list[Spec], name: str, setup: list[str], target: str = "{name}[{idx}, 0]") -> str:
+        def weights(specs: list[Spec], name: str, setup: list[str]) -> str:
             """A column of the given coefficients: numbers are part of the code; static nodes'
             values are copied in by ``setup`` lines (the prelude, or before use for static
             groups)."""
             ns[name] = np.array([sp if isinstance(sp, float) else 0.0 for sp in specs], dtype=float)[:, None]
             dyn = [(i, row[sp[0]]) for i, sp in enumerate(specs) if isinstance(sp, tuple)]
             if dyn:
-                setup.append(f"{target.format(name=name, idx=arr([i for i, _ in dyn]))} = V[{arr([r for _, r in dyn])}, 0]")
+                setup.append(f"{name}[{arr([i for i, _ in dyn])}, 0] = V[{arr([r for _, r in dyn])}, 0]")
             return name
 
         def linear(group: list[Node], start: int, lines: list[str], derivatives: bool) -> None:

@@ -50,8 +50,8 @@ from .seeds import rank_by_support
 
 
 CLIMB_VARIABLES = 4  # up to this many variables, optimisation climbs by batched gradient projection
-LEVEL0_CACHE = 4
-PROBE_CORNERS = 5  # up to this many variables, the first probe includes every corner of the box  # bindings whose level-0 interval propagation a lowering remembers
+LEVEL0_CACHE = 4  # bindings whose level-0 interval propagation a lowering remembers
+PROBE_CORNERS = 5  # up to this many variables, the first probe includes every corner of the box
 
 
 class CNSMT(SearchSolver):
@@ -208,13 +208,14 @@ class _Search:
                 continue
             lits = self._asserted()
             below = self.floor is not None and not self.u >= self.floor
-            solved = not below and self.node_true[-1] and all(self._literal_holds(lit) for lit in lits)
+            holds = all(self._literal_holds(lit) for lit in lits)
+            solved = not below and self.node_true[-1] and holds
             if not solved and self._intervals_pending():
                 outcome = self._prepare_intervals()
                 if outcome is not None:
                     return outcome
                 continue
-            if below or not all(self._literal_holds(lit) for lit in lits):
+            if below or not holds:
                 clause = self._theory(lits)
                 if clause is not None:
                     confl = sat.add_conflict_clause(clause[0], clause[1])

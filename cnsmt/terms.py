@@ -536,11 +536,6 @@ def atoms_of(f: Formula) -> list[Atom]:
     return out
 
 
-def variables_of(roots: Iterable[Term]) -> list[Var]:
-    """The distinct variables occurring in ``roots``, in first-occurrence order."""
-    return [t for t in walk_terms(roots) if isinstance(t, Var)]
-
-
 def leaves_of(roots: Iterable[Term]) -> tuple[list[Var], list[Param]]:
     """The distinct variables and parameters occurring in ``roots``, each in first-occurrence order."""
     vs: list[Var] = []
