@@ -10,14 +10,16 @@ from pathlib import Path
 import pytest
 
 from traffic.controllers.mutex import ProvideMutex
+from traffic.controllers.slots import ProvideSlots
 from traffic.run import run_scenario
 from traffic.scenario import ControllerConfig, load_scenario
 
 
 def run(tmp_path: Path, controller: str, *, seed: int = 1, loss: float = 0.0, duration: float = 40.0,
-        name: str = "cross", params=None, folder: str | None = None) -> tuple[dict, dict]:
+        name: str = "cross", params=None, folder: str | None = None, scale: float = 1.0) -> tuple[dict, dict]:
     scenario = load_scenario(name).with_overrides(controller=controller, seed=seed, loss=loss,
                                                   duration=duration)
+    scenario = dataclasses.replace(scenario, demand=dataclasses.replace(scenario.demand, scale=scale))
     if params is not None:
         scenario = dataclasses.replace(scenario, controller=ControllerConfig(controller, params))
     out = tmp_path / (folder or f"{name}-{controller}-{seed}-{loss}")
@@ -55,6 +57,18 @@ def test_loss_costs_messages_not_safety(tmp_path: Path) -> None:
     lossy, details = run(tmp_path, "provide-slots", seed=4, loss=0.3)
     assert_safe_and_complete(lossy, details)
     assert lossy["messages_per_vehicle"] > clean["messages_per_vehicle"]   # resends
+
+
+def test_queued_vehicles_join_the_team_as_those_ahead_cross(tmp_path: Path) -> None:
+    """At twice the design demand queues form; with one negotiating vehicle per lane the others
+    join at the head of their queue, still safely, and the zone's radio carries far less."""
+    single, details = run(tmp_path, "provide-slots", scale=2.0, duration=30.0, folder="single",
+                          params=ProvideSlots.Params(team_per_lane=1))
+    assert_safe_and_complete(single, details, min_vehicles=25)
+    queued, details = run(tmp_path, "provide-slots", scale=2.0, duration=30.0, folder="queued",
+                          params=ProvideSlots.Params(team_per_lane=4))
+    assert_safe_and_complete(queued, details, min_vehicles=25)
+    assert single["messages_per_vehicle"] < 0.5 * queued["messages_per_vehicle"]
 
 
 @pytest.mark.parametrize("name", ["tee", "grid", "cross2"])

@@ -77,6 +77,8 @@ def test_values_and_defaults(tmp_path: Path) -> None:
          "controller.params.retry", "unknown key"),
         (('name = "reservation"', 'name = "reservation"\n[controller.params]\nretry_s = "x"'),
          "controller.params.retry_s", "must be a number"),
+        (('name = "reservation"', 'name = "provide-slots"\n[controller.params]\nteam_per_lane = 0'),
+         "controller.params.team_per_lane", "must be >= 1"),
     ],
 )
 def test_errors_name_file_key_and_problem(tmp_path: Path, edit, key: str, problem: str) -> None:

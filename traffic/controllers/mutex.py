@@ -187,7 +187,7 @@ class ProvideMutex(NegotiatedController):
     name = "provide-mutex"
 
     @dataclass(frozen=True)
-    class Params:
+    class Params(NegotiatedController.Params):
         variant: str = "strict"
         """``strict`` (monotonic accepts, unanimous) or ``weak`` (monotonic updates, weak agreement)."""
         request_m: float = 60.0
@@ -201,7 +201,7 @@ class ProvideMutex(NegotiatedController):
         stop_margin_m: float = 1.0
 
         def problems(self) -> dict[str, str]:
-            out = positive_problems(self, "request_m", "lease_s") | non_negative_problems(
+            out = super().problems() | positive_problems(self, "request_m", "lease_s") | non_negative_problems(
                 self, "listen_s", "stop_margin_m")
             if self.variant not in ("strict", "weak"):
                 out["variant"] = f"must be 'strict' or 'weak', got {self.variant!r}"

@@ -136,6 +136,20 @@ class NegotiatedController(Controller):
     speed_mode = SPEED_MODE_OWN_RIGHT_OF_WAY
     uses_radio = True
 
+    @dataclass(frozen=True)
+    class Params(Controller.Params):
+        team_per_lane: int = 3
+        """At most this many vehicles per approach lane that have not reached the stop line are
+        agents of the junction; the ones queued behind join as those ahead cross. They cannot
+        cross before the vehicles ahead of them anyway, and every agent acknowledges every
+        proposal, so an unbounded queue (a saturated junction) would make each negotiation round
+        cost more with every vehicle that joins it."""
+
+        def problems(self) -> dict[str, str]:
+            return {} if self.team_per_lane >= 1 else {"team_per_lane": f"must be >= 1, got {self.team_per_lane}"}
+
+    params: Params
+
     def __init__(self, params: Controller.Params, context: ControlContext) -> None:
         super().__init__(params, context)
         self.speeds = SpeedCommander(context.commands)
@@ -194,10 +208,27 @@ class NegotiatedController(Controller):
 
     # ------------------------------------------------------------------ per step
 
+    def _admissible(self, approach: Approach, traffic: Traffic) -> bool:
+        """Whether fewer than ``team_per_lane`` vehicles ahead on its lane are still approaching."""
+        ahead = 0
+        for other in traffic.lane_order(approach.junction, approach.lane):
+            if other.vehicle == approach.vehicle:
+                return True
+            if not other.inside:
+                ahead += 1
+                if ahead >= self.params.team_per_lane:
+                    return False
+        return True
+
     def step(self, traffic: Traffic) -> None:
-        for approach in self._arrivals:
-            self._admit(approach, traffic)
-        self._arrivals.clear()
+        waiting = []
+        for arrival in self._arrivals:
+            approach = traffic.approaches.get((arrival.vehicle, arrival.junction), arrival)
+            if approach.inside or self._admissible(approach, traffic):
+                self._admit(approach, traffic)
+            else:
+                waiting.append(arrival)
+        self._arrivals = waiting
         recorder = self.context.recorder
         for name, junction in self.junctions.items():
             medium = junction.medium

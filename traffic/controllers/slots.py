@@ -393,7 +393,7 @@ class ProvideSlots(NegotiatedController):
     name = "provide-slots"
 
     @dataclass(frozen=True)
-    class Params:
+    class Params(NegotiatedController.Params):
         gap_s: float = 1.25
         """Minimum planned time between two conflicting vehicles' occupancies of one conflict
         area. Above the 1.0 s near-miss threshold by the 0.1-0.2 s that step-wise tracking of a
@@ -419,8 +419,8 @@ class ProvideSlots(NegotiatedController):
         the same metrics, and a real-time factor of 8.5 instead of 13)."""
 
         def problems(self) -> dict[str, str]:
-            return positive_problems(self, "commit_m", "replan_s", "improve_s", "late_tolerance_s",
-                                     "validity_margin_s") | non_negative_problems(
+            return super().problems() | positive_problems(
+                self, "commit_m", "replan_s", "improve_s", "late_tolerance_s", "validity_margin_s") | non_negative_problems(
                 self, "gap_s", "listen_s", "stop_margin_m") | (
                 {} if self.work_budget > 0 else {"work_budget": f"must be > 0, got {self.work_budget}"})
 
