@@ -199,6 +199,10 @@ class ProvideMutex(NegotiatedController):
         an area; held claims are renewed every half lease, each renewal a monotonic-accepts
         round, so a longer lease costs fewer messages."""
         stop_margin_m: float = 1.0
+        team_per_lane: int = 1
+        """Only the vehicle at the head of a lane requests (its leader must have passed the
+        line), so followers in the team would only acknowledge: they join as their leader
+        crosses."""
 
         def problems(self) -> dict[str, str]:
             out = super().problems() | positive_problems(self, "request_m", "lease_s") | non_negative_problems(

@@ -33,6 +33,7 @@ from provide import LocalClock, Node, NodeConfig, SimNetwork
 from traffic.controllers.base import ControlContext, Controller, Traffic
 from traffic.controllers.speeds import SpeedCommander
 from traffic.crossing import CrossingStrategy, VehicleBeliefs, crossing_program
+from traffic.occupancy import stopping_speed
 from traffic.radio import Car2CarRadio
 from traffic.session import SPEED_MODE_OWN_RIGHT_OF_WAY, VehicleState
 from traffic.zones import Approach
@@ -48,6 +49,9 @@ LINGER_S = 2.0
 #: ALICA plan trees every half second: the vehicles share one plan and one task, so the team
 #: observer needs little, and the radio carries heartbeats at the beacon rate anyway.
 PLAN_TREE_PERIOD_S = 0.5
+#: A vehicle queued out of its junction's team joins at the latest this long (at its speed)
+#: before it would need the stopping envelope.
+ADMIT_HORIZON_S = 2.0
 
 
 class JunctionMedium:
@@ -138,12 +142,13 @@ class NegotiatedController(Controller):
 
     @dataclass(frozen=True)
     class Params(Controller.Params):
-        team_per_lane: int = 3
+        team_per_lane: int = 2
         """At most this many vehicles per approach lane that have not reached the stop line are
-        agents of the junction; the ones queued behind join as those ahead cross. They cannot
-        cross before the vehicles ahead of them anyway, and every agent acknowledges every
-        proposal, so an unbounded queue (a saturated junction) would make each negotiation round
-        cost more with every vehicle that joins it."""
+        agents of the junction; the ones queued behind join as those ahead cross (or sooner, if
+        they come close enough to the line to need the stopping envelope). They cannot cross
+        before the vehicles ahead of them anyway, and every agent acknowledges every proposal,
+        so an unbounded queue (a saturated junction) would make each negotiation round cost more
+        with every vehicle that joins it. Two let a follower plan behind its leader's slot."""
 
         def problems(self) -> dict[str, str]:
             return {} if self.team_per_lane >= 1 else {"team_per_lane": f"must be >= 1, got {self.team_per_lane}"}
@@ -209,7 +214,12 @@ class NegotiatedController(Controller):
     # ------------------------------------------------------------------ per step
 
     def _admissible(self, approach: Approach, traffic: Traffic) -> bool:
-        """Whether fewer than ``team_per_lane`` vehicles ahead on its lane are still approaching."""
+        """Whether the vehicle joins now: fewer than ``team_per_lane`` vehicles ahead on its lane
+        are still approaching, or driving on for ``ADMIT_HORIZON_S`` it could no longer stop
+        before the line (it must be under the envelope before then)."""
+        room = approach.distance - approach.speed * ADMIT_HORIZON_S
+        if stopping_speed(room, self.context.kinematics(approach.vehicle), self.context.step_length) <= approach.speed:
+            return True
         ahead = 0
         for other in traffic.lane_order(approach.junction, approach.lane):
             if other.vehicle == approach.vehicle:
