@@ -76,8 +76,7 @@ class StarNetwork:
     def set_model(self, model: Impairment) -> None:
         assert self.impairer is not None
         self.model = model
-        reply = self.impairer.request("set", "set", loss=model.loss, delay_ms=1000 * model.delay,
-                                      diversity_ms=1000 * model.diversity, duplicate=model.duplicate)
+        reply = self.impairer.request("set", "set", **model.fields())
         if reply.get("event") == "error":
             raise RuntimeError(f"impairer: {reply['message']}")
 
@@ -124,9 +123,8 @@ class StarNetwork:
             self._must("ip", "-n", hub, "rule", "add", "iif", outer, "lookup", _TABLE, "pref", "100")
         m = self.model
         self.impairer = ChildProcess("provide.relay", [
-            "tun", "--device", self.device, "--loss", str(m.loss), "--delay-ms", str(1000 * m.delay),
-            "--diversity-ms", str(1000 * m.diversity), "--duplicate", str(m.duplicate),
-            "--seed", str(self.seed)], prefix=["ip", "netns", "exec", hub], name="impairer")
+            "tun", "--device", self.device, *m.arguments(), "--seed", str(self.seed)],
+            prefix=["ip", "netns", "exec", hub], name="impairer")
         self.impairer.expect(lambda e: e.get("event") == "ready", 10.0, "the impairer starting")
         self._must("ip", "-n", hub, "link", "set", self.device, "up")
         self._must("ip", "-n", hub, "addr", "add", f"{SUBNET}.254.1/32", "dev", self.device)

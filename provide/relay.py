@@ -57,6 +57,15 @@ class Impairment(LinkModel):
         if not 0.0 <= self.duplicate <= 1.0:
             raise ValueError(f"duplicate {self.duplicate} must lie in [0, 1]")
 
+    def fields(self) -> dict[str, float]:
+        """The model as the relays' control fields (milliseconds, as on their command lines)."""
+        return {"loss": self.loss, "delay_ms": 1000.0 * self.delay, "diversity_ms": 1000.0 * self.diversity,
+                "duplicate": self.duplicate}
+
+    def arguments(self) -> list[str]:
+        """The model as relay command-line options."""
+        return [arg for key, value in self.fields().items() for arg in (f"--{key.replace('_', '-')}", str(value))]
+
 
 class Fates:
     """What happens to each datagram: the delays of the copies that get through (none: lost)."""
@@ -212,8 +221,7 @@ def _impairment(loss: float, delay_ms: float, diversity_ms: float, duplicate: fl
 
 def _updated(model: Impairment, request: dict[str, Any]) -> Impairment:
     """The model with the fields of a ``set`` control line replaced."""
-    fields = {"loss": model.loss, "delay_ms": 1000.0 * model.delay,
-              "diversity_ms": 1000.0 * model.diversity, "duplicate": model.duplicate}
+    fields = model.fields()
     unknown = set(request) - set(fields) - {"op"}
     if unknown:
         raise ValueError(f"unknown impairment fields {sorted(unknown)} (loss, delay_ms, diversity_ms, duplicate)")

@@ -174,9 +174,8 @@ class Testbed:
             self._star = StarNetwork(self.agents, m, self.seed).__enter__()
         else:
             self._relay = ChildProcess("provide.relay", [
-                "udp", "--agents", ",".join(str(i) for i in range(1, self.agents + 1)),
-                "--loss", str(m.loss), "--delay-ms", str(1000 * m.delay), "--diversity-ms",
-                str(1000 * m.diversity), "--seed", str(self.seed)], name="relay")
+                "udp", "--agents", ",".join(str(i) for i in range(1, self.agents + 1)), *m.arguments(),
+                "--seed", str(self.seed)], name="relay")
             ready = self._relay.expect(lambda e: e.get("event") == "ready", 10.0, "the relay")
             self._ports = ready["ports"]
         return self

@@ -15,6 +15,7 @@ import pytest
 from provide import Distributed, Distribution, Node, NodeConfig
 from provide.fleet import ChildProcess, Fleet, python_env
 from provide.netns import StarNetwork, unavailable
+from provide import relay
 from provide.relay import Fates, Impairment, UdpRelay
 from provide.udp import UdpConfig, start
 
@@ -33,6 +34,14 @@ def test_fates_follow_the_seeded_loss_delay_and_duplication_model():
     assert [again.draw() for _ in range(100)] == draws[:100]                    # a seed fixes it
     with pytest.raises(ValueError, match="must lie in"):
         Impairment(loss=1.5)
+
+
+@pytest.mark.parametrize("kind", [["udp", "--agents", "1,2"], ["tun"]])
+def test_an_impairment_passes_whole_through_a_relay_command_line(kind: list[str]) -> None:
+    model = Impairment(loss=0.3, delay=0.010, diversity=0.002, duplicate=0.1)
+    args = relay._parser().parse_args([*kind, *model.arguments()])
+    assert relay._impairment(args.loss, args.delay_ms, args.diversity_ms, args.duplicate) == model
+    assert relay._updated(Impairment(), {"op": "set", **model.fields()}) == model
 
 
 def test_agents_behind_the_udp_relay_see_its_loss_and_delay_and_still_replicate():
