@@ -4,7 +4,9 @@ Every vehicle that enters a junction's zone becomes an agent of that junction: i
 node on the junction's :class:`JunctionMedium` (a simulated medium with the Car2Car radio) and
 an ALICA engine running the crossing plan (:mod:`traffic.crossing`), whose behaviours decide the
 vehicle's speed. When the vehicle leaves the zone it announces its disengagement and leaves the
-medium. A vehicle at two junctions at once (on a grid) is an agent of both.
+medium. A vehicle at two junctions at once (on a grid) is an agent of both. Of a queue, only
+the first ``team_per_lane`` vehicles that have not reached the line are agents; the others join
+as those ahead cross.
 
 Each simulation step the controller (1) copies every vehicle's position into the media, (2)
 advances the media to the step's time, so every message and protocol timer due since the last
