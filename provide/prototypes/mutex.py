@@ -206,6 +206,21 @@ class Mutex:
             self._check_grant()
         return self._granted
 
+    def secure_until(self, now: float) -> float:
+        """Until when (synchronised time) the current holding stands on the copies known now:
+        the earliest validity, less the guard, of the own claim and of every supporter's copy
+        (supporters gone with a goodbye excepted); ``-inf`` while not held. Renewals extend it
+        as they reach the supporters; a supporter that vanished without its goodbye ends the
+        holding when its copy expires, so a holder that needs the lock for a while (a vehicle
+        crossing a junction) should start only with that while covered."""
+        if not self.held(now):
+            return -math.inf
+        proposals = self.node.proposals(self.name, now)
+        sync = self.node.sync_time(now)
+        copies = [proposals[self.node.id]] + [p for p in map(proposals.get, self._supporters)
+                                             if p is not None and not self._gone(p, sync)]
+        return min(math.inf if p.validity is None else p.validity for p in copies) - self.guard
+
     def release(self, now: float) -> None:
         """Leave the critical section (V), or withdraw a request. Only the agent whose claim is
         its own proposal proposes the release; otherwise it just stops asking."""

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import os
 import random
 
@@ -190,6 +191,25 @@ def test_renewing_keeps_the_lock_past_the_first_lease_without_a_gap():
         assert holders(team, mx) == [1]
     with pytest.raises(RuntimeError, match="does not hold"):
         mx[2].renew(team.now(2))
+
+
+def test_a_holding_is_secure_until_the_earliest_copy_it_rests_on_expires():
+    team = Team(3, config=CONFIG, seed=7)
+    mx = mutexes(team, lease=1.0)
+    team.run(1.0)
+    assert mx[1].secure_until(team.now(1)) == -math.inf
+    mx[1].request(team.now(1))
+    team.run(1.3)
+    assert holders(team, mx) == [1]
+    now = team.now(1)
+    copies = team[1].proposals(NAME, now)
+    secure = mx[1].secure_until(now)
+    assert secure == pytest.approx(min(p.validity for p in copies.values()) - mx[1].guard)
+    assert team[1].sync_time(now) < secure < copies[1].validity
+    mx[1].renew(now)
+    team.run(1.5)
+    assert mx[1].secure_until(team.now(1)) > secure + 0.15     # the renewal reached every supporter
+    assert mx[2].secure_until(team.now(2)) == -math.inf
 
 
 def test_weak_variant_asks_only_agents_in_range_and_costs_less():

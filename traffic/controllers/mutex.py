@@ -25,10 +25,16 @@ from traffic.controllers.base import ControlContext
 from traffic.controllers.negotiated import NegotiatedController
 from traffic.crossing import VehicleBeliefs
 from traffic.geometry import ConflictSpan
-from traffic.occupancy import commanded_speed
+from traffic.occupancy import EntryPlan, commanded_speed
 from traffic.scenario import non_negative_problems, positive_problems
 
 __all__ = ["ProvideMutex"]
+
+#: How much longer than the estimate from its state a crossing may take (a slow vehicle ahead):
+#: the mutexes a vehicle crosses on must stand that much longer.
+CLEAR_MARGIN_S = 2.0
+#: The slowest speed the estimate assumes a vehicle drives on at.
+CRAWL_SPEED = 2.0
 
 
 @dataclass
@@ -106,7 +112,7 @@ class MutexStrategy:
                 break                                  # canonical order: one at a time
             self._renew(claims, span.area, mutex, now)
         else:
-            b.has_right = True
+            b.has_right = self._secure(b, claims)
 
     def cross(self, b: VehicleBeliefs, ctx: Context) -> None:
         claims: _Claims = b.memory["claims"]
@@ -123,6 +129,8 @@ class MutexStrategy:
                 self._renew(claims, span.area, mutex, now)
             elif not a.inside:
                 b.has_right = False                    # lost before the line: ask again
+        if b.has_right and not a.inside and not self._secure(b, claims):
+            b.has_right = False                        # would not last the crossing: wait
 
     def cleared(self, b: VehicleBeliefs) -> bool:
         claims: _Claims | None = b.memory.get("claims")
@@ -167,11 +175,34 @@ class MutexStrategy:
     def _variable(junction: str, area: str) -> str:
         return f"/junction/{junction}/area/{area}"
 
-    def _renew(self, claims: _Claims, area: str, mutex: Mutex, now: float) -> None:
+    def _renew(self, claims: _Claims, area: str, mutex: Mutex, now: float, every: float | None = None) -> None:
+        """Renew a held claim every half lease (or every ``every`` seconds)."""
         last = claims.renewed.setdefault(area, now)
-        if now - last >= self.params.lease_s / 2.0:
+        if now - last >= (self.params.lease_s / 2.0 if every is None else every):
             mutex.renew(now)
             claims.renewed[area] = now
+
+    def _secure(self, b: VehicleBeliefs, claims: _Claims) -> bool:
+        """Whether every held mutex stands, on the copies known now, until the vehicle is through
+        its areas (driving on from its state, plus ``CLEAR_MARGIN_S``). A holding rests on its
+        supporters' copies, and a supporter that left the zone without its goodbye arriving
+        ends it when its copy expires: better to wait at the line for that than to lose the right
+        inside. Renews the claims that fall short (at most once a second)."""
+        a = b.approach
+        link = self.context.geometry.links[claims.link]
+        far = max(span.exit for span in claims.spans) + b.kinematics.length
+        speed = max(a.speed, CRAWL_SPEED)
+        plan = EntryPlan(claims.link, 0.0, speed, max(speed, b.kinematics.limit(link.speed_limit)),
+                         b.kinematics.accel)
+        needed = b.sync_now + plan.time_at(max(a.distance + far, 0.0)) + CLEAR_MARGIN_S
+        now = b.local_now
+        secure = True
+        for span, mutex in zip(claims.spans, claims.mutexes):
+            if span.area not in claims.released and mutex.secure_until(now) < needed:
+                secure = False
+                if mutex.held(now):
+                    self._renew(claims, span.area, mutex, now, every=1.0)
+        return secure
 
     def _stopping(self, b: VehicleBeliefs) -> float | None:
         a = b.approach
