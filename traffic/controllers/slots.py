@@ -420,8 +420,8 @@ class ProvideSlots(NegotiatedController):
 
         def problems(self) -> dict[str, str]:
             return super().problems() | positive_problems(
-                self, "commit_m", "replan_s", "improve_s", "late_tolerance_s", "validity_margin_s") | non_negative_problems(
-                self, "gap_s", "listen_s", "stop_margin_m") | (
+                self, "commit_m", "replan_s", "improve_s", "late_tolerance_s", "validity_margin_s"
+            ) | non_negative_problems(self, "gap_s", "listen_s", "stop_margin_m") | (
                 {} if self.work_budget > 0 else {"work_budget": f"must be > 0, got {self.work_budget}"})
 
     def make_strategy(self) -> SlotStrategy:
