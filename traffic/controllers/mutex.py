@@ -17,6 +17,7 @@ range are not asked). Both order claims first-come first-served and never displa
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 from alica.context import ConstraintContext, Context
@@ -198,9 +199,12 @@ class MutexStrategy:
         now = b.local_now
         secure = True
         for span, mutex in zip(claims.spans, claims.mutexes):
-            if span.area not in claims.released and mutex.secure_until(now) < needed:
+            if span.area in claims.released:
+                continue
+            until = mutex.secure_until(now)
+            if until < needed:
                 secure = False
-                if mutex.held(now):
+                if until > -math.inf:                  # held, but not for long enough
                     self._renew(claims, span.area, mutex, now, every=1.0)
         return secure
 
