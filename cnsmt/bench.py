@@ -96,8 +96,8 @@ def run(problem: str, ns: Sequence[float], k: int, solver: str, seed: int, timeo
         ticking = make_solver(solver, seed) if problem == "tick" else None
         for i in range(k):
             # "tick": one solver answers the same query again and again, as an ALICA engine does
-            rng = np.random.default_rng([seed, int(round(n * 1000)), 0 if ticking else i])
-            prob, optimum = make_instance(problem, n, rng)
+            instance_seed = [seed, int(round(n * 1000)), 0 if ticking else i]
+            prob, optimum = make_instance(problem, n, np.random.default_rng(instance_seed))
             res = _solve(ticking or make_solver(solver, seed + i), prob, limit, work)
             times.append(res.elapsed_s)
             if res.sat:
@@ -110,7 +110,10 @@ def run(problem: str, ns: Sequence[float], k: int, solver: str, seed: int, timeo
             if optimum is not None:
                 optima.append(optimum)
             if compare is not None:
-                other = _solve(make_solver(compare, seed + i), prob, limit, work)
+                # the same instance built again: a problem keeps its lowered form for every
+                # solver, and the second solver must not be spared the lowering the first paid
+                again, _ = make_instance(problem, n, np.random.default_rng(instance_seed))
+                other = _solve(make_solver(compare, seed + i), again, limit, work)
                 ratios.append(other.elapsed_s / max(res.elapsed_s, 1e-9))
             if progress:
                 progress(f"{problem} {key}={n:g} instance {i}: {res.status.value} in {res.elapsed_s * 1e3:.1f} ms")

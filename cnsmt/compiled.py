@@ -26,9 +26,10 @@ turn a seed's gradient into NaN.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Sequence
+from types import CodeType
 from typing import NamedTuple, Union
-from itertools import groupby
 
 import numpy as np
 
@@ -36,6 +37,16 @@ from .terms import Op, Param, Term, Var, as_term
 
 _DERIV_CLAMP = 1e150
 BUFFER_SIZES = 8  # numbers of seeds a kernel keeps evaluation buffers for
+CODE_CACHE = 256  # generated kernel sources whose compiled code is kept
+
+
+@functools.lru_cache(maxsize=CODE_CACHE)
+def _compiled(source: str) -> CodeType:
+    """The code object of a generated kernel source. Kernels name their index and coefficient
+    arrays instead of spelling them out, so kernels of the same shape (a problem's instances, the
+    per-clause kernels of one problem, a template's bindings) share one source, compiled once per
+    process: compiling costs about as much as generating a small kernel."""
+    return compile(source, "<cnsmt kernel>", "exec")
 
 _UNARY_KINDS = {
     Op.SQRT: "sqrt",
@@ -66,6 +77,17 @@ class Node(NamedTuple):
     level: int
     static: bool = False
     slevel: int = 0
+
+
+class Layout(NamedTuple):
+    """The nodes of a cone by role, each list in evaluation order: constants, parameters, other
+    static nodes (by static level and operator), dynamic nodes (by level and operator); variables
+    are not listed."""
+
+    consts: list[int]
+    params: list[int]
+    static: list[int]
+    dynamic: list[int]
 
 
 Coefficient = Union[float, Term]  # a number, or a static term once a parameter is involved
@@ -135,6 +157,7 @@ class Program:
         self._static_term: dict[int, bool] = {}
         self._keep: list[Term] = []  # terms memoised by id must stay alive
         self._kernels: dict[tuple[int, ...], Kernel] = {}
+        self._layouts: dict[tuple[int, ...], Layout] = {}
         self._static_values: tuple[tuple[int, int], np.ndarray] | None = None
 
     @property
@@ -360,6 +383,29 @@ class Program:
             self._static_values = (key, values)
         return self._static_values[1]
 
+    def support_of(self, roots: Sequence[int]) -> frozenset[int]:
+        """The variables (indices) some of the given nodes depend on."""
+        return frozenset().union(*(self._support[r] for r in roots))
+
+    def layout(self, roots: Sequence[int]) -> Layout:
+        """The cone of ``roots`` in evaluation order (cached per root set): kernels and interval
+        propagation both group it by level and operator, and sorting a large cone costs as much
+        as generating its code."""
+        key = tuple(sorted(set(roots)))
+        found = self._layouts.get(key)
+        if found is None:
+            nodes = self.nodes
+            cone = self.cone(key)
+            found = Layout(
+                sorted(n for n in cone if nodes[n].kind == "const"),
+                sorted(n for n in cone if nodes[n].kind == "param"),
+                sorted((n for n in cone if nodes[n].static and nodes[n].kind not in _LEAF_KINDS),
+                       key=lambda n: (nodes[n].slevel, nodes[n].kind, n)),
+                sorted((n for n in cone if not nodes[n].static and nodes[n].kind != "var"),
+                       key=lambda n: (nodes[n].level, nodes[n].kind, n)))
+            self._layouts[key] = found
+        return found
+
     # kernels ------------------------------------------------------------------------------
     def kernel(self, roots: Sequence[int]) -> Kernel:
         """The compiled evaluator of the given root nodes (cached per root set)."""
@@ -371,7 +417,7 @@ class Program:
         return k
 
 
-def _runs(keys: list, first: int, end: int) -> list[tuple[int, int]]:
+def runs(keys: list, first: int, end: int) -> list[tuple[int, int]]:
     """``(start, stop)`` of the maximal runs of rows ``first .. end-1`` with equal ``keys``."""
     out = []
     start = first
@@ -383,6 +429,22 @@ def _runs(keys: list, first: int, end: int) -> list[tuple[int, int]]:
         out.append((start, stop))
         start = stop
     return out
+
+
+def segment_sum(counts: np.ndarray) -> tuple[int, np.ndarray]:
+    """How generated code sums consecutive segments of the given sizes (entries listed segment
+    by segment). When padding is cheap: ``(width, index)``, the entries as a term-major
+    ``width x segments`` block (``index`` holds entry numbers, -1 for padding) that one
+    reduction over the block axis sums; otherwise ``(0, starts)`` for a segmented sum."""
+    g, total = len(counts), int(counts.sum())
+    width = int(counts.max())
+    starts = np.concatenate(([0], np.cumsum(counts)[:-1])).astype(np.intp)
+    if width * g > 2 * total + 16:
+        return 0, starts
+    owner = np.repeat(np.arange(g), counts)
+    index = np.full(width * g, -1, dtype=np.intp)
+    index[(np.arange(total) - starts[owner]) * g + owner] = np.arange(total)
+    return width, index
 
 
 def _no_prelude(V: np.ndarray, D: np.ndarray) -> None:
@@ -403,13 +465,7 @@ class Kernel:
         self.roots = roots
         nodes = program.nodes
         nv = program.n_vars
-        cone = program.cone(roots)
-        consts = sorted(n for n in cone if nodes[n].kind == "const")
-        params = sorted(n for n in cone if nodes[n].kind == "param")
-        static = sorted((n for n in cone if nodes[n].static and nodes[n].kind not in _LEAF_KINDS),
-                        key=lambda n: (nodes[n].slevel, nodes[n].kind, n))
-        dynamic = sorted((n for n in cone if not nodes[n].static and nodes[n].kind != "var"),
-                         key=lambda n: (nodes[n].level, nodes[n].kind, n))
+        consts, params, static, dynamic = program.layout(roots)
         order = list(range(nv)) + consts + params + static + dynamic
         self.row = {n: r for r, n in enumerate(order)}
         self.n_rows = len(order)
@@ -419,9 +475,7 @@ class Kernel:
         self.param_index = np.array([nodes[n].param for n in params], dtype=np.intp)
         self.root_rows = np.array([self.row[n] for n in roots], dtype=np.intp)
         self.var_mask = np.zeros(nv, dtype=bool)
-        for n in cone:
-            if n < nv:
-                self.var_mask[n] = True
+        self.var_mask[list(program.support_of(roots))] = True
         # per number of seeds: value, derivative and adjoint buffers, and the parameter
         # generation their static rows and coefficients were computed for
         self._buffers: dict[int, list] = {}
@@ -461,21 +515,24 @@ class Kernel:
 
         def summed(terms: list[list[tuple[int, Spec]]], src: str, weights: str) -> tuple[str, list[Spec]]:
             """An expression summing, per output row, the ``(row, coefficient)`` pairs of
-            ``terms[i]``: term-major blocks padded with the zero row and one reduction over the
-            block axis when padding is cheap, else a segmented sum. Returns the expression and
-            the order of the coefficients in it (the column ``weights`` must hold)."""
-            g, width = len(terms), max(len(t) for t in terms)
-            total = sum(len(t) for t in terms)
-            if width * g <= 2 * total + 16:
-                pairs = [t[j] if j < len(t) else (zero_row, 0.0) for j in range(width) for t in terms]
-                prod = rows([p for p, _ in pairs], src) + f" * {weights}"
-                expr = prod if width == 1 else f"np.add.reduce(({prod}).reshape({width}, {g}, -1), 0)"
+            ``terms[i]`` (see :func:`segment_sum`; padding reads the zero row). Returns the
+            expression and the order of the coefficients in it (the column ``weights`` must
+            hold)."""
+            flat = [p for t in terms for p in t]
+            width, index = segment_sum(np.array([len(t) for t in terms]))
+            if width:
+                pairs = [flat[i] if i >= 0 else (zero_row, 0.0) for i in index.tolist()]
             else:
-                pairs = [p for t in terms for p in t]
-                prod = rows([p for p, _ in pairs], src) + f" * {weights}"
-                starts = np.cumsum([0] + [len(t) for t in terms[:-1]])
-                expr = f"np.add.reduceat({prod}, {arr(starts)}, axis=0)"
-            return expr, [w for _, w in pairs]
+                pairs = flat
+            prod = rows([r for r, _ in pairs], src) + f" * {weights}"
+            return reduction(prod, width, len(terms), index), [w for _, w in pairs]
+
+        def reduction(prod: str, width: int, groups: int, index: np.ndarray) -> str:
+            if width == 1:
+                return prod
+            if width:
+                return f"np.add.reduce(({prod}).reshape({width}, {groups}, -1), 0)"
+            return f"np.add.reduceat({prod}, {arr(index)}, axis=0)"
 
         prelude: list[str] = []  # static rows, coefficients, constant derivatives
         fixed_d: list[int] = []  # derivative rows the prelude sets
@@ -611,9 +668,9 @@ class Kernel:
 
         keys = [(nd.slevel if nd.static else nd.level, nd.kind) for nd in (nodes[n] for n in order)]
         static_lines: list[str] = []
-        for s, e in _runs(keys, static_start, dynamic_start):
+        for s, e in runs(keys, static_start, dynamic_start):
             group_code(s, e, static_lines, derivatives=False)
-        for s, e in _runs(keys, dynamic_start, len(order)):
+        for s, e in runs(keys, dynamic_start, len(order)):
             group_code(s, e, fwd, derivatives=True)
         prelude[:0] = static_lines  # static rows first: coefficients and derivatives read them
         self.n_slots = n_d
@@ -623,39 +680,31 @@ class Kernel:
         self._has_prelude = bool(prelude)
 
         # backward: per level of the children, top-down; static rows take no adjoint
-        level_of_row = [nodes[n].level for n in order]
+        level_of_row = np.array([nodes[n].level for n in order], dtype=np.intp)
         nv = self.program.n_vars
-        by_level: dict[int, list[tuple[int, int, int]]] = {}
-        for d, p, c in slots:
-            if not (nv <= c < dynamic_start):
-                by_level.setdefault(level_of_row[c], []).append((c, d, p))
+        triples = np.array(slots, dtype=np.intp).reshape(-1, 3)
+        child = triples[:, 2]
+        triples = triples[(child < nv) | (child >= dynamic_start)]
+        d_all, p_all, c_all = triples.T
+        level = level_of_row[c_all]
+        by = np.lexsort((p_all, d_all, c_all, -level))  # levels top-down, then (child, slot, parent)
+        d_all, p_all, c_all, level = d_all[by], p_all[by], c_all[by], level[by]
         bwd: list[str] = []
-        for level in sorted(by_level, reverse=True):
-            entries = sorted(by_level[level])
-            unique = sorted({c for c, _, _ in entries})
-            per_child = [[(d, p) for _, d, p in same] for _, same in groupby(entries, key=lambda e: e[0])]
-            if all(len(t) == 1 for t in per_child):
-                contrib = f"{rows([t[0][0] for t in per_child], 'D')} * {rows([t[0][1] for t in per_child], 'G')}"
-            else:
-                # the padding pairs read the zero rows of D and G, so they add exactly 0
-                g, width = len(per_child), max(len(t) for t in per_child)
-                if width * g <= 2 * len(entries) + 16:
-                    pad = (n_d, zero_row)
-                    pairs = [t[j] if j < len(t) else pad for j in range(width) for t in per_child]
-                    prod = f"{rows([d for d, _ in pairs], 'D')} * {rows([p for _, p in pairs], 'G')}"
-                    contrib = f"np.add.reduce(({prod}).reshape({width}, {g}, -1), 0)"
-                else:
-                    pairs = [p for t in per_child for p in t]
-                    prod = f"{rows([d for d, _ in pairs], 'D')} * {rows([p for _, p in pairs], 'G')}"
-                    starts = np.cumsum([0] + [len(t) for t in per_child[:-1]])
-                    contrib = f"np.add.reduceat({prod}, {arr(starts)}, axis=0)"
-            bwd.append(f"G[{span(unique)}] += {contrib}")
+        cuts = [0, *(np.flatnonzero(np.diff(level)) + 1).tolist(), len(level)] if len(level) else []
+        for a, b in zip(cuts, cuts[1:]):
+            ds, ps = d_all[a:b], p_all[a:b]
+            unique, counts = np.unique(c_all[a:b], return_counts=True)
+            width, index = segment_sum(counts)
+            if width:  # the padding pairs read the zero rows of D and G, so they add exactly 0
+                ds = np.where(index >= 0, ds[index], n_d)
+                ps = np.where(index >= 0, ps[index], zero_row)
+            prod = f"{rows(ds.tolist(), 'D')} * {rows(ps.tolist(), 'G')}"
+            bwd.append(f"G[{span(unique.tolist())}] += {reduction(prod, width, len(unique), index)}")
         src = ["def prelude(V, D):"] + ["    " + s for s in prelude] if prelude else []
         src += ["def forward(V, D):"] + ["    " + s for s in fwd or ["pass"]]
         src += ["def backward(V, D, G):"] + ["    " + s for s in bwd or ["pass"]]
         self.source = "\n".join(src) + "\n"
-        code = compile(self.source, "<cnsmt kernel>", "exec")
-        exec(code, ns)  # noqa: S102 - the source is generated above from the node table
+        exec(_compiled(self.source), ns)  # noqa: S102 - the source is generated above from the node table
         self._prelude = ns.get("prelude", _no_prelude)
         self._forward = ns["forward"]
         self._backward = ns["backward"]

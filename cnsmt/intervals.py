@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .compiled import Program, linear_parts
+from .compiled import Program, linear_parts, runs
 
 _INF = np.inf
 _TWO_PI = 2.0 * np.pi
@@ -127,18 +127,14 @@ class _Group:
     param: np.ndarray | None = None
 
 
-def _groups(nodes: list, members_sorted: list[int], level_attr: str) -> list[_Group]:
-    """The nodes grouped by level and operator, with their argument index arrays."""
+def _groups(nodes: list, members_sorted: list[int]) -> list[_Group]:
+    """The dynamic nodes (sorted by level and operator) grouped by level and operator, with
+    their argument index arrays."""
     plan = []
-    i = 0
-    while i < len(members_sorted):
-        j = i
-        key = (getattr(nodes[members_sorted[i]], level_attr), nodes[members_sorted[i]].kind)
-        while j < len(members_sorted) and (getattr(nodes[members_sorted[j]], level_attr),
-                                           nodes[members_sorted[j]].kind) == key:
-            j += 1
+    keys = [(nd.level, nd.kind) for nd in map(nodes.__getitem__, members_sorted)]
+    for i, j in runs(keys, 0, len(keys)):
         members = members_sorted[i:j]
-        kind = key[1]
+        kind = keys[i][1]
         ids = np.array(members, dtype=np.intp)
         if kind == "lin":
             parts = [linear_parts(nodes[n]) for n in members]
@@ -156,7 +152,6 @@ def _groups(nodes: list, members_sorted: list[int], level_attr: str) -> list[_Gr
             args = tuple(np.array([nodes[n].args[k] for n in members], dtype=np.intp) for k in range(arity))
             param = np.array([nodes[n].param for n in members], dtype=float) if kind == "powc" else None
             plan.append(_Group(kind, ids, args, param=param))
-        i = j
     return plan
 
 
@@ -189,10 +184,7 @@ class IntervalPropagator:
         plan = self._plans.get(roots)
         if plan is not None:
             return plan
-        nodes = self.program.nodes
-        inner = sorted((n for n in self.program.cone(roots) if not nodes[n].static and nodes[n].kind != "var"),
-                       key=lambda n: (nodes[n].level, nodes[n].kind, n))
-        plan = _groups(nodes, inner, "level")
+        plan = _groups(self.program.nodes, self.program.layout(roots).dynamic)
         self._plans[roots] = plan
         return plan
 

@@ -132,13 +132,21 @@ class _Search:
             self.u = float(block.utility(V)[0]) if block.utility_row is not None else 0.0
         self.m = m[:, 0]
         self.atom_true = holds[:, 0]
+        self.lit_true = np.repeat(self.atom_true, 2)  # per literal code 2 * atom + negated
+        self.lit_true[1::2] ^= True
         self.node_true = self.valuation.nodes(self.atom_true)
 
     def _literal_holds(self, lit: Literal) -> bool:
         return bool(self.atom_true[lit.atom]) == lit.positive
 
-    def _asserted(self) -> list[Literal]:
-        return [Literal(lit >> 1, not (lit & 1)) for lit in self.sat.trail if (lit >> 1) < self.n_atoms]
+    def _asserted_codes(self) -> list[int]:
+        """The codes of the atom literals on the trail."""
+        end = 2 * self.n_atoms
+        return [lit for lit in self.sat.trail if lit < end]
+
+    def _asserted(self, codes: list[int] | None = None) -> list[Literal]:
+        literals = self.low.literals
+        return [literals[lit] for lit in (self._asserted_codes() if codes is None else codes)]
 
     def _decisions(self) -> list[int]:
         return [self.sat.trail[i] for i in self.sat.trail_lim]
@@ -167,7 +175,7 @@ class _Search:
         key = free.tobytes()
         hit = self.low.touching.get(key)
         if hit is None:
-            atoms = frozenset(i for i, vs in enumerate(self.low.atom_vars) if free[vs].any())
+            atoms = frozenset(np.flatnonzero(self.low.incidence[:, free].any(axis=1)).tolist())
             if 3 * len(atoms) > len(self.low.table.atoms):
                 roots = None  # most atoms: the problem's full kernel beats compiling another
             else:
@@ -206,9 +214,10 @@ class _Search:
                     if outcome is not None:
                         return outcome
                 continue
-            lits = self._asserted()
+            codes = self._asserted_codes()
+            lits = self._asserted(codes)
             below = self.floor is not None and not self.u >= self.floor
-            holds = all(self._literal_holds(lit) for lit in lits)
+            holds = bool(self.lit_true[codes].all())
             solved = not below and self.node_true[-1] and holds
             if not solved and self._intervals_pending():
                 outcome = self._prepare_intervals()
@@ -471,20 +480,21 @@ class _Search:
         if len(open_clauses):
             # how many open clauses each literal would close (a Jeroslow-Wang-like count)
             counts = np.bincount(self.clause_lits[open_clauses].ravel(), minlength=len(true_now))
-            act = sat.activity
-            best_key = None
-            for ci in open_clauses[:64]:
-                for lit in low.cnf.clauses[ci]:
-                    if val[lit] != 0:
-                        continue
-                    v = lit >> 1
-                    if v < n_atoms:
-                        lit_m = self.m[v] if not (lit & 1) else -self.m[v]
-                        key = (1, int(counts[lit]), float(np.fmax(lit_m, -np.inf)), act[v])
-                    else:
-                        key = (0, int(counts[lit]), 0.0, act[v])
-                    if best_key is None or key > best_key:
-                        best_key, best_lit, best_clause = key, lit, int(ci)
+            # the unassigned literals of the first 64 open clauses, ranked by (on an atom, count,
+            # membership at the model (NaN last), VSIDS activity), the first of equals winning
+            shown = self.clause_lits[open_clauses[:64]]
+            lits = shown.ravel()
+            owner = np.repeat(open_clauses[:64], shown.shape[1])
+            keep = val[lits] == 0
+            lits, owner = lits[keep], owner[keep]
+            if len(lits):
+                v = lits >> 1
+                on_atom = v < n_atoms
+                m = self.m[np.minimum(v, n_atoms - 1)]
+                m = np.where(on_atom, np.fmax(np.where(lits & 1, -m, m), -np.inf), 0.0)
+                act = np.asarray(sat.activity)[v]
+                j = int(np.lexsort((-np.arange(len(lits)), act, m, counts[lits], on_atom))[-1])
+                best_lit, best_clause = int(lits[j]), int(owner[j])
         if best_lit is not None:
             found = self._clause_search(best_clause, val, counts)
             if found is not None:
@@ -521,7 +531,7 @@ class _Search:
         asserted = [lit for lit in self._asserted() if lit.atom in touching]
         # the utility joins the kernel only when a floor needs it
         utility = None if self.floor is None else low.utility_root
-        obj = ConjunctionWithClause(low.table, asserted, [Literal(lit >> 1, not (lit & 1)) for lit in cand], roots,
+        obj = ConjunctionWithClause(low.table, asserted, [low.literals[lit] for lit in cand], roots,
                                     utility).with_floor(self.floor)
         lo, hi = self.box
         self.counts["clause_searches"] += 1
@@ -537,7 +547,7 @@ class _Search:
                 if free.all():
                     continue
                 obj = ConjunctionWithClause(low.table, self._asserted(),
-                                            [Literal(lit >> 1, not (lit & 1)) for lit in cand],
+                                            [low.literals[lit] for lit in cand],
                                             utility_root=utility).with_floor(self.floor)
             X = np.repeat(np.clip(self.x, lo, hi)[:, None], n_seeds, axis=1)
             X[mask, 1:] = self._random(lo, hi, n_seeds - 1)[mask]
@@ -549,7 +559,7 @@ class _Search:
             return None
         self.x = res.solution
         self._evaluate_model()
-        holding = [lit for lit in cand if self._literal_holds(Literal(lit >> 1, not (lit & 1)))]
+        holding = [lit for lit in cand if self._literal_holds(low.literals[lit])]
         if not holding:
             return None
         return max(holding, key=lambda lit: (self.m[lit >> 1] * (1 if not lit & 1 else -1), -lit))

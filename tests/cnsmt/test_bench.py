@@ -1,6 +1,7 @@
 import json
 
-from cnsmt.bench import main, parse_ns
+import cnsmt.searchsolver
+from cnsmt.bench import main, parse_ns, run
 
 
 def test_bench_cli_prints_the_issue_json_keys(capsys):
@@ -12,6 +13,16 @@ def test_bench_cli_prints_the_issue_json_keys(capsys):
     for r in report["results"]:
         assert set(r) == {"n", "instances", "solved", "median_ms", "p95_ms", "false_solutions", "ratio_median"}
         assert r["solved"] == 2 and r["false_solutions"] == 0 and r["ratio_median"] > 0
+
+
+def test_bench_compare_solver_lowers_its_own_copy(monkeypatch):
+    # a problem keeps its lowered form for every solver; the compared solver must pay for its own
+    lowered = []
+    real = cnsmt.searchsolver.LoweringCache._get
+    monkeypatch.setattr(cnsmt.searchsolver.LoweringCache, "_get",
+                        lambda self, problem, tol: lowered.append(problem) or real(self, problem, tol))
+    run("allocation-5", [3], 2, "cnsmt", 0, 5.0, compare="gsolver")
+    assert len(lowered) == 4 and len({id(p) for p in lowered}) == 4  # all alive: distinct ids
 
 
 def test_bench_sat_sine_uses_ratio_and_optimize_reports_utility(capsys):
