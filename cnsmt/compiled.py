@@ -58,7 +58,6 @@ _UNARY_KINDS = {
     Op.ABS: "abs",
 }
 _BINARY_KINDS = {Op.MUL: "mul", Op.DIV: "div", Op.MIN: "min", Op.MAX: "max"}
-_LEAF_KINDS = ("var", "const", "param")
 
 
 class Node(NamedTuple):
@@ -67,7 +66,7 @@ class Node(NamedTuple):
     ``param`` is the constant's value, the variable's or parameter's index, the power's exponent,
     or for a linear node ``(m, specs)``: its ``args`` are the terms ``x_1..x_m`` followed by the
     static nodes its coefficients use, and ``specs`` holds the ``m`` coefficients and the offset,
-    each a number or ``(node,)``, a static node's value (see :func:`linear_parts`). ``level``
+    each a number or ``(node,)``, a static node's value (:class:`Columns` flattens them). ``level``
     counts dynamic nodes only (0 for variables and static nodes); ``slevel`` orders static nodes.
     """
 
@@ -80,24 +79,110 @@ class Node(NamedTuple):
 
 
 class Layout(NamedTuple):
-    """The nodes of a cone by role, each list in evaluation order: constants, parameters, other
+    """The nodes of a cone by role, each in evaluation order: constants, parameters, other
     static nodes (by static level and operator), dynamic nodes (by level and operator); variables
     are not listed."""
 
-    consts: list[int]
-    params: list[int]
-    static: list[int]
-    dynamic: list[int]
+    consts: np.ndarray
+    params: np.ndarray
+    static: np.ndarray
+    dynamic: np.ndarray
+
+
+KINDS = ("var", "const", "param", "lin", "sqr", "powc", "mul", "div", "min", "max", *_UNARY_KINDS.values())
+_KIND_CODE = {k: i for i, k in enumerate(KINDS)}
+
+
+class Columns:
+    """The node table as numpy columns, so that kernels gather their index arrays per group
+    instead of walking nodes one by one. ``value``: a constant's value, a power's exponent, a
+    variable's or parameter's index. A linear node's terms are ``terms[term_start:term_start +
+    m]``, its coefficients and then its offset ``spec_value/spec_node[spec_start:spec_start + m
+    + 1]`` (``spec_node`` is the static node a coefficient reads, -1 for a number). ``glevel``
+    is the level grouping uses: the static level for static nodes, else the level."""
+
+    _INT = ("kind", "static", "glevel", "arg0", "arg1", "m", "term_start", "spec_start", "terms", "spec_node")
+    _FLOAT = ("value", "spec_value")
+
+    def __init__(self) -> None:
+        self.size = 0
+        self._lists: dict[str, list] = {name: [] for name in self._INT + self._FLOAT}
+        self.static = np.zeros(0, dtype=bool)
+        self.kind = self.glevel = self.arg0 = self.arg1 = self.m = np.zeros(0, dtype=np.intp)
+        self.term_start = self.spec_start = self.terms = self.spec_node = np.zeros(0, dtype=np.intp)
+        self.value = self.spec_value = np.zeros(0)
+        self.static_specs = False  # some linear coefficient reads a static node
+
+    def extend(self, nodes: Sequence[Node]) -> None:
+        """Add the columns of ``nodes[self.size:]``."""
+        new = nodes[self.size:]
+        if not new:
+            return
+        cols = self._lists
+        cols["kind"] += [_KIND_CODE[nd.kind] for nd in new]
+        cols["static"] += [nd.static for nd in new]
+        cols["glevel"] += [nd.slevel if nd.static else nd.level for nd in new]
+        cols["arg0"] += [nd.args[0] if nd.args else -1 for nd in new]
+        cols["arg1"] += [nd.args[1] if len(nd.args) > 1 and nd.kind != "lin" else -1 for nd in new]
+        terms, spec_value, spec_node = cols["terms"], cols["spec_value"], cols["spec_node"]
+        for nd in new:
+            if nd.kind == "lin":
+                m, specs = nd.param  # type: ignore[misc]
+                cols["value"].append(0.0)
+                cols["m"].append(m)
+                cols["term_start"].append(len(terms))
+                cols["spec_start"].append(len(spec_value))
+                terms += nd.args[:m]
+                for sp in specs:
+                    static = isinstance(sp, tuple)
+                    spec_value.append(0.0 if static else sp)
+                    spec_node.append(sp[0] if static else -1)
+            else:
+                cols["value"].append(0.0 if nd.param is None else float(nd.param))  # type: ignore[arg-type]
+                cols["m"].append(0)
+                cols["term_start"].append(0)
+                cols["spec_start"].append(0)
+        self.size = len(nodes)
+        for name in self._INT:
+            setattr(self, name, np.array(cols[name], dtype=np.intp))
+        self.static = self.static.astype(bool)
+        for name in self._FLOAT:
+            setattr(self, name, np.array(cols[name], dtype=float))
+        self.static_specs = bool((self.spec_node >= 0).any())
+
+    def runs(self, members: np.ndarray) -> list[tuple[int, int]]:
+        """``(start, stop)`` of the maximal runs of ``members`` with equal level and operator."""
+        if not len(members):
+            return []
+        level, kind = self.glevel[members], self.kind[members]
+        cuts = np.flatnonzero((level[1:] != level[:-1]) | (kind[1:] != kind[:-1])) + 1
+        bounds = [0, *cuts.tolist(), len(members)]
+        return list(zip(bounds, bounds[1:]))
+
+    def linear_terms(self, members: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """The terms of the linear nodes ``members``, member by member: ``(owner, node,
+        coefficient spec, within)`` per term (``owner`` the member's position, ``within`` the
+        term's), and no offsets: member ``i``'s offset is spec ``spec_start[members[i]] + m``."""
+        m = self.m[members]
+        total = int(m.sum())
+        owner = np.repeat(np.arange(len(members)), m)
+        within = np.arange(total) - np.repeat(np.cumsum(m) - m, m)
+        node = self.terms[np.repeat(self.term_start[members], m) + within]
+        return owner, node, np.repeat(self.spec_start[members], m) + within, within
 
 
 Coefficient = Union[float, Term]  # a number, or a static term once a parameter is involved
 Spec = Union[float, tuple[int]]  # a linear node's coefficient: a number, or (static node,)
 
 
-def linear_parts(node: Node) -> tuple[tuple[int, ...], tuple[Spec, ...], Spec]:
-    """A linear node's terms, their coefficients and its offset."""
-    m, specs = node.param  # type: ignore[misc]
-    return node.args[:m], specs[:m], specs[m]
+def _bits(bits: int) -> frozenset[int]:
+    """The positions of the set bits of ``bits``."""
+    out = []
+    while bits:
+        low = bits & -bits
+        out.append(low.bit_length() - 1)
+        bits ^= low
+    return frozenset(out)
 
 
 def _times(c: Coefficient, t: Term) -> Coefficient:
@@ -124,10 +209,6 @@ def _plus(a: Coefficient, b: Coefficient) -> Coefficient:
     return as_term(a) + b
 
 
-def _negated(c: Coefficient) -> Coefficient:
-    return -c
-
-
 class Program:
     """The lowered node table of a problem's terms over a fixed variable order.
 
@@ -143,8 +224,8 @@ class Program:
         nv = len(self.variables)
         self.nodes: list[Node] = [Node("var", (), i, 0) for i in range(nv)]
         self.nodes += [Node("param", (), k, 0, static=True) for k in range(len(self.parameters))]
-        self._support: list[frozenset[int]] = [frozenset((i,)) for i in range(nv)]
-        self._support += [frozenset()] * len(self.parameters)
+        # per node, the variables it depends on as a bit set (bit i: variable i)
+        self._support: list[int] = [1 << i for i in range(nv)] + [0] * len(self.parameters)
         self._var_index = {id(v): i for i, v in enumerate(self.variables)}
         self._param_node = {id(p): nv + k for k, p in enumerate(self.parameters)}
         # without parameters the only static terms are numbers (and the rare constant term that
@@ -158,6 +239,7 @@ class Program:
         self._keep: list[Term] = []  # terms memoised by id must stay alive
         self._kernels: dict[tuple[int, ...], Kernel] = {}
         self._layouts: dict[tuple[int, ...], Layout] = {}
+        self._columns = Columns()
         self._static_values: tuple[tuple[int, int], np.ndarray] | None = None
 
     @property
@@ -178,25 +260,29 @@ class Program:
         found = self._by_key.get(key)
         if found is not None:
             return found
-        nodes = self.nodes
+        nodes, support = self.nodes, self._support
         level = slevel = 0
         static = True
+        bits = 0
         for a in args:
             nd = nodes[a]
+            bits |= support[a]
             if nd.static:
-                slevel = max(slevel, nd.slevel + 1)
+                if nd.slevel >= slevel:
+                    slevel = nd.slevel + 1
             else:
                 static = False
-                level = max(level, nd.level + 1)
+                if nd.level >= level:
+                    level = nd.level + 1
         if static:
             level = 0
         else:
             slevel = 0
-        support = self._support
-        self._support.append(frozenset().union(*[support[a] for a in args]) if args else frozenset())
+        support.append(bits)
+        n = len(nodes)
         nodes.append(Node(kind, args, param, level, static, slevel))
-        self._by_key[key] = len(nodes) - 1
-        return len(nodes) - 1
+        self._by_key[key] = n
+        return n
 
     def constant(self, value: float) -> int:
         return self._add("const", (), float(value))
@@ -230,8 +316,16 @@ class Program:
 
     def node_of(self, term: Term) -> int:
         """The node id computing ``term``."""
-        static = self._has_params and self.is_static(term)
-        coefs, offset = self._linear_form(term, static)
+        return self._linear_node([(term, 1.0)], self._has_params and self.is_static(term))
+
+    def difference(self, a: Term, b: Term) -> int:
+        """The node id computing ``a - b`` (an atom's ``rhs - lhs``) without building the term."""
+        return self._linear_node([(b, -1.0), (a, 1.0)],
+                                 self._has_params and self.is_static(a) and self.is_static(b))
+
+    def _linear_node(self, parts: list[tuple[Term, Coefficient]], static: bool) -> int:
+        """The node of ``sum(c * t for t, c in parts)`` (the last part is expanded first)."""
+        coefs, offset = self._linear_form(parts, static)
         if not coefs:
             return self._coefficient(offset)
         if len(coefs) == 1 and isinstance(offset, float) and offset == 0.0:
@@ -239,9 +333,12 @@ class Program:
             if isinstance(c, float) and c == 1.0:
                 return n
         xs = tuple(coefs)
-        specs = tuple(self._spec(c) for c in (*coefs.values(), offset))
-        static = tuple(dict.fromkeys(sp[0] for sp in specs if isinstance(sp, tuple)))
-        return self._add("lin", xs + static, (len(xs), specs))
+        specs = (*coefs.values(), offset)
+        if all(type(c) is float for c in specs):
+            return self._add("lin", xs, (len(xs), specs))
+        specs = tuple(self._spec(c) for c in specs)
+        static_args = tuple(dict.fromkeys(sp[0] for sp in specs if isinstance(sp, tuple)))
+        return self._add("lin", xs + static_args, (len(xs), specs))
 
     def _spec(self, c: Coefficient) -> Spec:
         if isinstance(c, float):
@@ -253,8 +350,10 @@ class Program:
             return self.constant(c)
         return self.constant(c.value) if c.op is Op.CONST else self._nonlinear(c)
 
-    def _linear_form(self, term: Term, static: bool) -> tuple[dict[int, Coefficient], Coefficient]:
-        """``term`` as ``sum(c_i * node_i) + offset`` through ``+ - neg`` and scaling.
+    def _linear_form(self, parts: list[tuple[Term, Coefficient]], static: bool
+                     ) -> tuple[dict[int, Coefficient], Coefficient]:
+        """``sum(c * t for t, c in parts)`` as ``sum(c_i * node_i) + offset`` through
+        ``+ - neg`` and scaling.
 
         For a dynamic term, every static factor is a coefficient and every static summand part
         of the offset; a static term is split over numeric factors only, so that its nonlinear
@@ -263,40 +362,44 @@ class Program:
         offset: Coefficient = 0.0
         memo = self._static_term
         numbers_only = static or not self._has_params
+        CONST, ADD, SUB, NEG, MUL, DIV = Op.CONST, Op.ADD, Op.SUB, Op.NEG, Op.MUL, Op.DIV
 
         def is_coefficient(t: Term) -> bool:
-            if t.op is Op.CONST:
+            if t.op is CONST:
                 return True
             if numbers_only:
                 return False
             found = memo.get(id(t))
             return self.is_static(t) if found is None else found
 
-        stack: list[tuple[Term, Coefficient]] = [(term, 1.0)]
+        stack = parts
         while stack:
             t, c = stack.pop()
             op = t.op
-            if is_coefficient(t):
+            if op is CONST:
+                offset = offset + c * t.value if type(c) is float and type(offset) is float \
+                    else _plus(offset, _times(c, t))
+            elif not numbers_only and is_coefficient(t):
                 offset = _plus(offset, _times(c, t))
-            elif op is Op.ADD:
+            elif op is ADD:
                 stack.append((t.args[1], c))
                 stack.append((t.args[0], c))
-            elif op is Op.SUB:
-                stack.append((t.args[1], _negated(c)))
+            elif op is SUB:
+                stack.append((t.args[1], -c))
                 stack.append((t.args[0], c))
-            elif op is Op.NEG:
-                stack.append((t.args[0], _negated(c)))
-            elif op is Op.MUL and is_coefficient(t.args[0]):
+            elif op is NEG:
+                stack.append((t.args[0], -c))
+            elif op is MUL and is_coefficient(t.args[0]):
                 stack.append((t.args[1], _times(c, t.args[0])))
-            elif op is Op.MUL and is_coefficient(t.args[1]):
+            elif op is MUL and is_coefficient(t.args[1]):
                 stack.append((t.args[0], _times(c, t.args[1])))
-            elif (op is Op.DIV and is_coefficient(t.args[1])
-                  and not (t.args[1].op is Op.CONST and t.args[1].value == 0.0)):
+            elif (op is DIV and is_coefficient(t.args[1])
+                  and not (t.args[1].op is CONST and t.args[1].value == 0.0)):
                 stack.append((t.args[0], _divided(c, t.args[1])))
             else:
                 n = self._nonlinear(t)
                 coefs[n] = _plus(coefs[n], c) if n in coefs else c
-        return {n: c for n, c in coefs.items() if not (isinstance(c, float) and c == 0.0)}, offset
+        return {n: c for n, c in coefs.items() if not (type(c) is float and c == 0.0)}, offset
 
     def _nonlinear(self, t: Term) -> int:
         found = self._by_term.get(id(t))
@@ -348,10 +451,10 @@ class Program:
 
     def support(self, node: int) -> frozenset[int]:
         """The variables (indices) a node depends on."""
-        return self._support[node]
+        return _bits(self._support[node])
 
-    def cone(self, roots: Sequence[int]) -> set[int]:
-        """The nodes the given roots depend on, roots included."""
+    def cone(self, roots: Sequence[int]) -> np.ndarray:
+        """The nodes the given roots depend on, roots included (unordered)."""
         nodes = self.nodes
         seen = bytearray(len(nodes))
         stack = list(roots)
@@ -362,7 +465,7 @@ class Program:
                 seen[n] = 1
                 out.append(n)
                 stack.extend(nodes[n].args)
-        return set(out)
+        return np.array(out, dtype=np.intp)
 
     def static_values(self) -> np.ndarray:
         """The value of every static node at the current parameter values (NaN for dynamic
@@ -379,32 +482,40 @@ class Program:
             if computed:  # parameters and what depends on them: a kernel's prelude computes them
                 k = self.kernel(computed)
                 V = k._buffers_for(1)[0]
-                values[computed] = V[[k.row[i] for i in computed], 0]
+                values[computed] = V[k.row[computed], 0]
             self._static_values = (key, values)
         return self._static_values[1]
 
     def support_of(self, roots: Sequence[int]) -> frozenset[int]:
         """The variables (indices) some of the given nodes depend on."""
-        return frozenset().union(*(self._support[r] for r in roots))
+        bits = 0
+        for r in roots:
+            bits |= self._support[r]
+        return _bits(bits)
 
     def layout(self, roots: Sequence[int]) -> Layout:
         """The cone of ``roots`` in evaluation order (cached per root set): kernels and interval
-        propagation both group it by level and operator, and sorting a large cone costs as much
-        as generating its code."""
+        propagation both group it by level and operator."""
         key = tuple(sorted(set(roots)))
         found = self._layouts.get(key)
         if found is None:
-            nodes = self.nodes
-            cone = self.cone(key)
-            found = Layout(
-                sorted(n for n in cone if nodes[n].kind == "const"),
-                sorted(n for n in cone if nodes[n].kind == "param"),
-                sorted((n for n in cone if nodes[n].static and nodes[n].kind not in _LEAF_KINDS),
-                       key=lambda n: (nodes[n].slevel, nodes[n].kind, n)),
-                sorted((n for n in cone if not nodes[n].static and nodes[n].kind != "var"),
-                       key=lambda n: (nodes[n].level, nodes[n].kind, n)))
+            col = self.columns()
+            cone = np.sort(self.cone(key))
+            kind, static = col.kind[cone], col.static[cone]
+            leaf = (kind == _KIND_CODE["var"]) | (kind == _KIND_CODE["const"]) | (kind == _KIND_CODE["param"])
+
+            def by_level(members: np.ndarray) -> np.ndarray:
+                return members[np.lexsort((members, col.kind[members], col.glevel[members]))]
+
+            found = Layout(cone[kind == _KIND_CODE["const"]], cone[kind == _KIND_CODE["param"]],
+                           by_level(cone[static & ~leaf]), by_level(cone[~static & (kind != _KIND_CODE["var"])]))
             self._layouts[key] = found
         return found
+
+    def columns(self) -> Columns:
+        """The node table as columns (extended to the nodes lowered since the last call)."""
+        self._columns.extend(self.nodes)
+        return self._columns
 
     # kernels ------------------------------------------------------------------------------
     def kernel(self, roots: Sequence[int]) -> Kernel:
@@ -415,20 +526,6 @@ class Program:
             k = Kernel(self, key)
             self._kernels[key] = k
         return k
-
-
-def runs(keys: list, first: int, end: int) -> list[tuple[int, int]]:
-    """``(start, stop)`` of the maximal runs of rows ``first .. end-1`` with equal ``keys``."""
-    out = []
-    start = first
-    while start < end:
-        stop = start + 1
-        k = keys[start]
-        while stop < end and keys[stop] == k:
-            stop += 1
-        out.append((start, stop))
-        start = stop
-    return out
 
 
 def segment_sum(counts: np.ndarray) -> tuple[int, np.ndarray]:
@@ -463,17 +560,21 @@ class Kernel:
     def __init__(self, program: Program, roots: tuple[int, ...]) -> None:
         self.program = program
         self.roots = roots
-        nodes = program.nodes
         nv = program.n_vars
         consts, params, static, dynamic = program.layout(roots)
-        order = list(range(nv)) + consts + params + static + dynamic
-        self.row = {n: r for r, n in enumerate(order)}
+        col = program.columns()
+        order = np.concatenate([np.arange(nv), consts, params, static, dynamic]).astype(np.intp)
         self.n_rows = len(order)
-        self.const_rows = np.array([self.row[n] for n in consts], dtype=np.intp)
-        self.const_values = np.array([nodes[n].param for n in consts], dtype=float)[:, None]
-        self.param_rows = np.array([self.row[n] for n in params], dtype=np.intp)
-        self.param_index = np.array([nodes[n].param for n in params], dtype=np.intp)
-        self.root_rows = np.array([self.row[n] for n in roots], dtype=np.intp)
+        # node id -> row (-1 outside the cone)
+        self.row = np.full(col.size, -1, dtype=np.intp)
+        self.row[order] = np.arange(self.n_rows)
+        const_nodes = order[nv: nv + len(consts)]
+        param_nodes = order[nv + len(consts): nv + len(consts) + len(params)]
+        self.const_rows = self.row[const_nodes]
+        self.const_values = col.value[const_nodes][:, None]
+        self.param_rows = self.row[param_nodes]
+        self.param_index = col.value[param_nodes].astype(np.intp)
+        self.root_rows = self.row[np.array(roots, dtype=np.intp)]
         self.var_mask = np.zeros(nv, dtype=bool)
         self.var_mask[list(program.support_of(roots))] = True
         # per number of seeds: value, derivative and adjoint buffers, and the parameter
@@ -482,52 +583,49 @@ class Kernel:
         self._master: list | None = None  # a one-column buffer the prelude runs on
         self._pending = 0
         first_static = nv + len(consts) + len(params)
-        self._generate(order, nodes, first_static, first_static + len(static))
+        self._generate(order, col, first_static, first_static + len(static))
 
     # code generation ----------------------------------------------------------------------
-    def _generate(self, order: list[int], nodes: list[Node], static_start: int, dynamic_start: int) -> None:
+    def _generate(self, order: np.ndarray, col: Columns, static_start: int, dynamic_start: int) -> None:
         """Emit ``prelude`` (static rows and coefficients, once per parameter values),
         ``forward`` and ``backward``. Value and adjoint matrices carry two extra rows after the
         nodes, always 0 and 1 (``ZERO``, ``ONE``): padding and offset terms read them; the
-        derivative matrix carries one extra row always 0."""
+        derivative matrix carries one extra row always 0. Index arrays are gathered from the
+        node table's columns per group, never node by node."""
         ns: dict[str, object] = {"np": np, "CLAMP": _DERIV_CLAMP}
         row = self.row
         zero_row, one_row = self.n_rows, self.n_rows + 1
         counter = [0]
 
-        def arr(values, dtype=np.intp) -> str:
-            name = f"a{counter[0]}"
+        def name() -> str:
             counter[0] += 1
-            ns[name] = np.asarray(values, dtype=dtype)
-            return name
+            return f"a{counter[0] - 1}"
 
-        def rows(rs: list[int], src: str = "V") -> str:
+        def arr(values, dtype=np.intp) -> str:
+            key = name()
+            ns[key] = np.asarray(values, dtype=dtype)
+            return key
+
+        def contiguous(rs: np.ndarray) -> bool:
+            n = len(rs)
+            if not n or int(rs[-1]) - int(rs[0]) != n - 1:
+                return False
+            return n < 3 or bool((np.diff(rs) == 1).all())
+
+        def rows(rs: np.ndarray, src: str = "V") -> str:
             """``src`` restricted to rows ``rs``: a slice view when contiguous, else a gather."""
-            if rs and rs == list(range(rs[0], rs[0] + len(rs))):
+            if contiguous(rs):
                 return f"{src}[{rs[0]}:{rs[0] + len(rs)}]"
             return f"{src}.take({arr(rs)}, 0)"
 
-        def span(rs: list[int]) -> str:
+        def span(rs: np.ndarray) -> str:
             """An index expression for rows ``rs`` on the left of an assignment."""
-            if rs and rs == list(range(rs[0], rs[0] + len(rs))):
+            if contiguous(rs):
                 return f"{rs[0]}:{rs[0] + len(rs)}"
             return arr(rs)
 
-        def summed(terms: list[list[tuple[int, Spec]]], src: str, weights: str) -> tuple[str, list[Spec]]:
-            """An expression summing, per output row, the ``(row, coefficient)`` pairs of
-            ``terms[i]`` (see :func:`segment_sum`; padding reads the zero row). Returns the
-            expression and the order of the coefficients in it (the column ``weights`` must
-            hold)."""
-            flat = [p for t in terms for p in t]
-            width, index = segment_sum(np.array([len(t) for t in terms]))
-            if width:
-                pairs = [flat[i] if i >= 0 else (zero_row, 0.0) for i in index.tolist()]
-            else:
-                pairs = flat
-            prod = rows([r for r, _ in pairs], src) + f" * {weights}"
-            return reduction(prod, width, len(terms), index), [w for _, w in pairs]
-
         def reduction(prod: str, width: int, groups: int, index: np.ndarray) -> str:
+            """The per-row sums of ``prod`` laid out by :func:`segment_sum`."""
             if width == 1:
                 return prod
             if width:
@@ -535,81 +633,86 @@ class Kernel:
             return f"np.add.reduceat({prod}, {arr(index)}, axis=0)"
 
         prelude: list[str] = []  # static rows, coefficients, constant derivatives
-        fixed_d: list[int] = []  # derivative rows the prelude sets
+        fixed_d: list[np.ndarray] = []  # derivative rows the prelude sets
         d_const: list[tuple[int, np.ndarray]] = []  # derivative rows that are numbers
         fwd: list[str] = []
-        slots: list[tuple[int, int, int]] = []  # (derivative row, parent row, child row)
+        slots: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []  # (derivative, parent, child rows)
         n_d = 0
 
-        def weights(specs: list[Spec], name: str, setup: list[str]) -> str:
-            """A column of the given coefficients: numbers are part of the code; static nodes'
-            values are copied in by ``setup`` lines (the prelude, or before use for static
-            groups)."""
-            ns[name] = np.array([sp if isinstance(sp, float) else 0.0 for sp in specs], dtype=float)[:, None]
-            dyn = [(i, row[sp[0]]) for i, sp in enumerate(specs) if isinstance(sp, tuple)]
-            if dyn:
-                setup.append(f"{name}[{arr([i for i, _ in dyn])}, 0] = V[{arr([r for _, r in dyn])}, 0]")
-            return name
-
-        def linear(group: list[Node], start: int, lines: list[str], derivatives: bool) -> None:
+        def derivative_rows(parents: np.ndarray, children: np.ndarray) -> tuple[int, int]:
+            """Reserve derivative rows for the given (parent row, child row) pairs."""
             nonlocal n_d
-            parts = [linear_parts(g) for g in group]
+            d0 = n_d
+            n_d += len(children)
+            slots.append((np.arange(d0, n_d), parents, children))
+            return d0, n_d
+
+        def weights(spec: np.ndarray, key: str, setup: list[str]) -> str:
+            """A column of the coefficients ``spec`` (indices into the spec columns, -1 for a
+            padding 0): numbers are copied now; static nodes' values are copied in by ``setup``
+            lines (the prelude, or before use for static groups)."""
+            pad = spec < 0
+            at = np.where(pad, 0, spec)
+            values = col.spec_value[at]
+            values[pad] = 0.0
+            ns[key] = values[:, None]
+            if col.static_specs:  # coefficients read from static nodes (0 in ``values``)
+                refs = np.where(pad, -1, col.spec_node[at])
+                dyn = np.flatnonzero(refs >= 0)
+                if len(dyn):
+                    setup.append(f"{key}[{arr(dyn)}, 0] = V[{arr(row[refs[dyn]])}, 0]")
+            return key
+
+        def linear(members: np.ndarray, start: int, lines: list[str], derivatives: bool) -> None:
+            m = col.m[members]
+            total = int(m.sum())
+            owner, term_nodes, coef_spec, within = col.linear_terms(members)
+            term_rows = row[term_nodes]
+            offset_spec = col.spec_start[members] + m
             setup = lines if not derivatives else prelude
-            coef = f"a{counter[0]}"
-            counter[0] += 1
-            if all(len(xs) == 1 for xs, _, _ in parts):  # one term each: a scaled copy plus offsets
-                weights([cs[0] for _, cs, _ in parts], coef, setup)
-                offset = f"a{counter[0]}"
-                counter[0] += 1
-                weights([off for _, _, off in parts], offset, setup)
-                expr = f"{rows([row[xs[0]] for xs, _, _ in parts])} * {coef} + {offset}"
+            if np.all(m == 1):  # one term each: a scaled copy plus offsets
+                coef, offset = weights(coef_spec, name(), setup), weights(offset_spec, name(), setup)
+                expr = f"{rows(term_rows)} * {coef} + {offset}"
             else:
-                terms = [[(row[x], sp) for x, sp in zip(xs, cs)] + [(one_row, off)] for xs, cs, off in parts]
-                expr, specs = summed(terms, "V", coef)
-                weights(specs, coef, setup)
-            lines.append(f"V[{start}:{start + len(group)}] = {expr}")
+                # per node its terms, then its offset (a term reading the ONE row)
+                counts = m + 1
+                first = np.cumsum(counts) - counts
+                entry_rows = np.empty(total + len(members), dtype=np.intp)
+                entry_spec = np.empty(total + len(members), dtype=np.intp)
+                entry_rows[first[owner] + within], entry_spec[first[owner] + within] = term_rows, coef_spec
+                entry_rows[first + m], entry_spec[first + m] = one_row, offset_spec
+                width, index = segment_sum(counts)
+                if width:  # padding reads the zero row with coefficient 0
+                    entry_rows = np.where(index >= 0, entry_rows[index], zero_row)
+                    entry_spec = np.where(index >= 0, entry_spec[index], -1)
+                coef = weights(entry_spec, name(), setup)
+                expr = reduction(f"{rows(entry_rows)} * {coef}", width, len(members), index)
+            lines.append(f"V[{start}:{start + len(members)}] = {expr}")
             if derivatives:
-                d0 = n_d
-                for k, (xs, _, _) in enumerate(parts):
-                    for x in xs:
-                        slots.append((n_d, start + k, row[x]))
-                        n_d += 1
-                dc = [sp for _, cs, _ in parts for sp in cs]
-                if all(isinstance(sp, float) for sp in dc):  # set once, when the buffers are made
-                    d_const.append((d0, np.array(dc, dtype=float)[:, None]))
+                d0, d1 = derivative_rows(start + owner, term_rows)
+                if not col.static_specs or np.all(col.spec_node[coef_spec] < 0):  # numbers: set once
+                    d_const.append((d0, col.spec_value[coef_spec][:, None]))
                 else:
-                    const = f"a{counter[0]}"
-                    counter[0] += 1
-                    weights(dc, const, prelude)
-                    prelude.append(f"D[{d0}:{n_d}] = {const}")
-                    fixed_d.extend(range(d0, n_d))
+                    prelude.append(f"D[{d0}:{d1}] = {weights(coef_spec, name(), prelude)}")
+                    fixed_d.append(np.arange(d0, d1))
 
         def group_code(start: int, end: int, lines: list[str], derivatives: bool) -> None:
-            nonlocal n_d
-            group = [nodes[n] for n in order[start:end]]
-            first = group[0]
-            kind = first.kind
+            members = order[start:end]
+            kind = KINDS[col.kind[members[0]]]
             if kind == "lin":
-                linear(group, start, lines, derivatives)
+                linear(members, start, lines, derivatives)
                 return
-            m = end - start
-            parents = list(range(start, end))
-            a_rows = [row[g.args[0]] for g in group]
+            parents = np.arange(start, end)
+            a_rows = row[col.arg0[members]]
             lines.append(f"A = {rows(a_rows)}")
             da = db = ""
             if derivatives:
-                da = f"D[{n_d}:{n_d + m}]"
-                for p, r in zip(parents, a_rows):
-                    slots.append((n_d, p, r))
-                    n_d += 1
-            if len(first.args) == 2:
-                b_rows = [row[g.args[1]] for g in group]
+                da = "D[{}:{}]".format(*derivative_rows(parents, a_rows))
+            if col.arg1[members[0]] >= 0:
+                b_rows = row[col.arg1[members]]
                 lines.append(f"B = {rows(b_rows)}")
                 if derivatives:
-                    db = f"D[{n_d}:{n_d + m}]"
-                    for p, r in zip(parents, b_rows):
-                        slots.append((n_d, p, r))
-                        n_d += 1
+                    db = "D[{}:{}]".format(*derivative_rows(parents, b_rows))
             o = f"V[{start}:{end}]"
             if kind == "mul":
                 lines.append(f"np.multiply(A, B, out={o})")
@@ -631,7 +734,7 @@ class Kernel:
                 if derivatives:
                     lines.append(f"np.multiply(A, 2.0, out={da})")
             elif kind == "powc":
-                p = f"{arr([g.param for g in group], float)}[:, None]"
+                p = f"{arr(col.value[members], float)}[:, None]"
                 lines.append(f"np.power(A, {p}, out={o})")
                 if derivatives:
                     lines.append(f"np.minimum(np.maximum({p} * A ** ({p} - 1.0), -CLAMP), CLAMP, out={da})")
@@ -666,40 +769,38 @@ class Kernel:
             else:  # pragma: no cover - every lowered kind is handled above
                 raise AssertionError(kind)
 
-        keys = [(nd.slevel if nd.static else nd.level, nd.kind) for nd in (nodes[n] for n in order)]
         static_lines: list[str] = []
-        for s, e in runs(keys, static_start, dynamic_start):
-            group_code(s, e, static_lines, derivatives=False)
-        for s, e in runs(keys, dynamic_start, len(order)):
-            group_code(s, e, fwd, derivatives=True)
+        for s, e in col.runs(order[static_start:dynamic_start]):
+            group_code(static_start + s, static_start + e, static_lines, derivatives=False)
+        for s, e in col.runs(order[dynamic_start:]):
+            group_code(dynamic_start + s, dynamic_start + e, fwd, derivatives=True)
         prelude[:0] = static_lines  # static rows first: coefficients and derivatives read them
         self.n_slots = n_d
         self._fixed_rows = slice(self.program.n_vars, dynamic_start)
-        self._fixed_d = np.array(fixed_d, dtype=np.intp)
+        self._fixed_d = np.concatenate(fixed_d) if fixed_d else np.zeros(0, dtype=np.intp)
         self._d_const = d_const
         self._has_prelude = bool(prelude)
 
         # backward: per level of the children, top-down; static rows take no adjoint
-        level_of_row = np.array([nodes[n].level for n in order], dtype=np.intp)
-        nv = self.program.n_vars
-        triples = np.array(slots, dtype=np.intp).reshape(-1, 3)
-        child = triples[:, 2]
-        triples = triples[(child < nv) | (child >= dynamic_start)]
-        d_all, p_all, c_all = triples.T
-        level = level_of_row[c_all]
-        by = np.lexsort((p_all, d_all, c_all, -level))  # levels top-down, then (child, slot, parent)
-        d_all, p_all, c_all, level = d_all[by], p_all[by], c_all[by], level[by]
         bwd: list[str] = []
-        cuts = [0, *(np.flatnonzero(np.diff(level)) + 1).tolist(), len(level)] if len(level) else []
-        for a, b in zip(cuts, cuts[1:]):
-            ds, ps = d_all[a:b], p_all[a:b]
-            unique, counts = np.unique(c_all[a:b], return_counts=True)
-            width, index = segment_sum(counts)
-            if width:  # the padding pairs read the zero rows of D and G, so they add exactly 0
-                ds = np.where(index >= 0, ds[index], n_d)
-                ps = np.where(index >= 0, ps[index], zero_row)
-            prod = f"{rows(ds.tolist(), 'D')} * {rows(ps.tolist(), 'G')}"
-            bwd.append(f"G[{span(unique.tolist())}] += {reduction(prod, width, len(unique), index)}")
+        if slots:
+            nv = self.program.n_vars
+            d_all, p_all, c_all = (np.concatenate(part) for part in zip(*slots))
+            keep = (c_all < nv) | (c_all >= dynamic_start)
+            d_all, p_all, c_all = d_all[keep], p_all[keep], c_all[keep]
+            level = col.glevel[order[c_all]]
+            by = np.lexsort((p_all, d_all, c_all, -level))  # levels top-down, then (child, slot, parent)
+            d_all, p_all, c_all, level = d_all[by], p_all[by], c_all[by], level[by]
+            cuts = [0, *(np.flatnonzero(np.diff(level)) + 1).tolist(), len(level)] if len(level) else []
+            for a, b in zip(cuts, cuts[1:]):
+                ds, ps = d_all[a:b], p_all[a:b]
+                unique, counts = np.unique(c_all[a:b], return_counts=True)
+                width, index = segment_sum(counts)
+                if width:  # the padding pairs read the zero rows of D and G, so they add exactly 0
+                    ds = np.where(index >= 0, ds[index], n_d)
+                    ps = np.where(index >= 0, ps[index], zero_row)
+                prod = f"{rows(ds, 'D')} * {rows(ps, 'G')}"
+                bwd.append(f"G[{span(unique)}] += {reduction(prod, width, len(unique), index)}")
         src = ["def prelude(V, D):"] + ["    " + s for s in prelude] if prelude else []
         src += ["def forward(V, D):"] + ["    " + s for s in fwd or ["pass"]]
         src += ["def backward(V, D, G):"] + ["    " + s for s in bwd or ["pass"]]

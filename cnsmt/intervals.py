@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .compiled import Program, linear_parts, runs
+from .compiled import KINDS, Columns, Program
 
 _INF = np.inf
 _TWO_PI = 2.0 * np.pi
@@ -108,10 +108,9 @@ class _Specs:
         return np.where(use, L[at], self.value), np.where(use, H[at], self.value)
 
 
-def _specs(specs: list) -> _Specs:
-    nodes = np.array([sp[0] if isinstance(sp, tuple) else -1 for sp in specs], dtype=np.intp)
-    values = np.array([0.0 if isinstance(sp, tuple) else sp for sp in specs], dtype=float)
-    return _Specs(values, nodes if (nodes >= 0).any() else None)
+def _specs(col: Columns, spec: np.ndarray) -> _Specs:
+    nodes = col.spec_node[spec]
+    return _Specs(col.spec_value[spec], nodes if (nodes >= 0).any() else None)
 
 
 @dataclass(frozen=True)
@@ -127,31 +126,22 @@ class _Group:
     param: np.ndarray | None = None
 
 
-def _groups(nodes: list, members_sorted: list[int]) -> list[_Group]:
-    """The dynamic nodes (sorted by level and operator) grouped by level and operator, with
-    their argument index arrays."""
+def _groups(col: Columns, members: np.ndarray) -> list[_Group]:
+    """The dynamic nodes ``members`` (sorted by level and operator) grouped by level and
+    operator, with their argument index arrays."""
     plan = []
-    keys = [(nd.level, nd.kind) for nd in map(nodes.__getitem__, members_sorted)]
-    for i, j in runs(keys, 0, len(keys)):
-        members = members_sorted[i:j]
-        kind = keys[i][1]
-        ids = np.array(members, dtype=np.intp)
+    for i, j in col.runs(members):
+        ids = members[i:j]
+        kind = KINDS[col.kind[ids[0]]]
         if kind == "lin":
-            parts = [linear_parts(nodes[n]) for n in members]
-            sizes = [len(xs) for xs, _, _ in parts]
-            coefs = [sp for _, cs, _ in parts for sp in cs]
-            offsets = [off for _, _, off in parts]
+            sizes = col.m[ids]
+            owner, terms, coefs, _ = col.linear_terms(ids)
             plan.append(_Group(
-                kind, ids, (np.array([x for xs, _, _ in parts for x in xs], dtype=np.intp),),
-                coefs=_specs(coefs), offsets=_specs(offsets),
-                starts=np.cumsum([0] + sizes[:-1]).astype(np.intp),
-                owner=np.repeat(np.arange(len(members)), sizes),
-                terms=np.array(sizes, dtype=float)))
+                kind, ids, (terms,), coefs=_specs(col, coefs), offsets=_specs(col, col.spec_start[ids] + sizes),
+                starts=(np.cumsum(sizes) - sizes).astype(np.intp), owner=owner, terms=sizes.astype(float)))
         else:
-            arity = len(nodes[members[0]].args)
-            args = tuple(np.array([nodes[n].args[k] for n in members], dtype=np.intp) for k in range(arity))
-            param = np.array([nodes[n].param for n in members], dtype=float) if kind == "powc" else None
-            plan.append(_Group(kind, ids, args, param=param))
+            args = (col.arg0[ids],) if col.arg1[ids[0]] < 0 else (col.arg0[ids], col.arg1[ids])
+            plan.append(_Group(kind, ids, args, param=col.value[ids] if kind == "powc" else None))
     return plan
 
 
@@ -184,7 +174,7 @@ class IntervalPropagator:
         plan = self._plans.get(roots)
         if plan is not None:
             return plan
-        plan = _groups(self.program.nodes, self.program.layout(roots).dynamic)
+        plan = _groups(self.program.columns(), self.program.layout(roots).dynamic)
         self._plans[roots] = plan
         return plan
 

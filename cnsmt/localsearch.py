@@ -76,18 +76,22 @@ UTILITY_WEIGHT = 0.5  # weight of the utility's gradient at infeasible points of
 
 
 class _Steps:
-    """Per-variable, per-seed Rprop step sizes and the update rule (iRprop-)."""
+    """Per-variable, per-seed Rprop step sizes and the update rule (iRprop-), kept for the free
+    variables only: a clause search moves two variables of hundreds, and every numpy call here
+    then works on a few rows."""
 
     def __init__(self, X: np.ndarray, lo: np.ndarray, hi: np.ndarray, free: np.ndarray, config: RpropConfig,
                  scales: np.ndarray | None = None) -> None:
+        self.rows = None if free.all() else np.flatnonzero(free)
+        if self.rows is not None:
+            lo, hi = lo[self.rows], hi[self.rows]
         width = np.maximum(hi - lo, 1e-300)[:, None]
         self.config = config
-        self.step = np.broadcast_to(width * config.initial_step, X.shape).copy()
+        self.step = np.broadcast_to(width * config.initial_step, (len(lo), X.shape[1])).copy()
         if scales is not None:
             self.step *= scales
         self.smin, self.smax = width * config.min_step, width * config.max_step
-        self.prev = np.zeros_like(X)
-        self.free = None if free.all() else free[:, None]
+        self.prev = np.zeros_like(self.step)
         self.lo, self.hi = lo[:, None], hi[:, None]
         # the step factor for a sign product (turn) t in {-1, 0, 1} is 1 + t (a + b t): eta_minus
         # where the sign flipped, eta_plus where it persisted, 1 otherwise
@@ -96,22 +100,29 @@ class _Steps:
 
     def move(self, X: np.ndarray, grad: np.ndarray) -> None:
         """One ascent step of ``X`` (in place) along the signs of ``grad``."""
+        rows = self.rows
+        if rows is not None:
+            grad = grad.take(rows, 0)
         # the sign of the gradient, 0 where it is 0 or NaN (a NaN gradient must not move a seed)
         s = np.subtract(grad > 0, grad < 0, dtype=float)
-        if self.free is not None:
-            s *= self.free
         turn = s * self.prev
         # grow where the sign persists, shrink where it flipped (and then skip the move)
         factor = turn * self._b
         factor += self._a
         factor *= turn
         factor += 1.0
-        self.step *= factor
-        np.clip(self.step, self.smin, self.smax, out=self.step)
+        step = self.step
+        step *= factor
+        np.maximum(step, self.smin, out=step)
+        np.minimum(step, self.smax, out=step)
         s *= turn >= 0
-        s *= self.step
-        X += s
-        np.clip(X, self.lo, self.hi, out=X)
+        s *= step
+        moved = X if rows is None else X.take(rows, 0)
+        moved += s
+        np.maximum(moved, self.lo, out=moved)
+        np.minimum(moved, self.hi, out=moved)
+        if rows is not None:
+            X[rows] = moved
         np.sign(s, out=s)
         self.prev = s
 

@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .compiled import Kernel, Program
-from .terms import Atom, Rel, Term, abs_
+from .terms import Atom, Rel, abs_
 
 
 @dataclass(frozen=True)
@@ -50,8 +50,10 @@ class AtomTable:
         self.eq_tolerance = eq_tolerance
         self.root: list[int] = []
         for a in self.atoms:
-            diff: Term = a.rhs - a.lhs
-            self.root.append(program.node_of(abs_(diff) if a.rel is Rel.EQ else diff))
+            if a.rel is Rel.EQ:
+                self.root.append(program.node_of(abs_(a.rhs - a.lhs)))
+            else:
+                self.root.append(program.difference(a.rhs, a.lhs))
 
     def params(self, lit: Literal) -> tuple[float, float, bool]:
         """``(sign, offset, strict)`` of the membership of ``lit``."""
