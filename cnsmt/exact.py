@@ -15,6 +15,9 @@ from collections.abc import Mapping
 from .terms import And, Atom, BoolConst, Formula, Not, Op, Or, Rel, Term, Var, walk_terms
 
 
+_ADD, _SUB, _MUL, _CONST, _VAR = Op.ADD, Op.SUB, Op.MUL, Op.CONST, Op.VAR
+
+
 def apply_op(op: Op, args: tuple[float, ...]) -> float:
     """One operator on floats; NaN where the operator is undefined or overflows to an error."""
     try:
@@ -80,32 +83,43 @@ class Evaluator:
             return found
         # post-order over the subterms not yet known (iterative: no recursion limit)
         stack = [t]
+        keep = self._keep
         while stack:
             s = stack[-1]
             if id(s) in values:
                 stack.pop()
                 continue
-            pending = [a for a in s.args if id(a) not in values]
-            if pending:
-                stack.extend(pending)
-                continue
+            args = s.args
+            if args:
+                pending = [a for a in args if id(a) not in values]
+                if pending:
+                    stack.extend(pending)
+                    continue
             stack.pop()
-            if isinstance(s, Var):
+            op = s.op
+            # float sums, differences and products raise nothing: no call to apply_op
+            if op is _ADD:
+                v = values[id(args[0])] + values[id(args[1])]
+            elif op is _SUB:
+                v = values[id(args[0])] - values[id(args[1])]
+            elif op is _MUL:
+                v = values[id(args[0])] * values[id(args[1])]
+            elif op is _CONST:
+                v = s.value
+            elif op is _VAR:
                 try:
-                    v = float(self._point[s.name])
+                    v = float(self._point[s.name])  # type: ignore[attr-defined]
                 except KeyError:
                     raise KeyError(f"assignment has no value for variable {s.name!r}") from None
-            elif s.op is Op.PARAM:
+            elif op is Op.PARAM:
                 try:
                     v = float(self._params[s.name])  # type: ignore[attr-defined]
                 except KeyError:
                     raise KeyError(f"no value for parameter {s.name!r} (bind the problem first)") from None
-            elif s.op is Op.CONST:
-                v = s.value
             else:
-                v = apply_op(s.op, tuple(values[id(a)] for a in s.args))
+                v = apply_op(op, tuple(values[id(a)] for a in args))
             values[id(s)] = v
-            self._keep.append(s)
+            keep.append(s)
         return values[id(t)]
 
     def atom(self, a: Atom) -> bool:
