@@ -575,6 +575,7 @@ class Kernel:
         self.param_rows = self.row[param_nodes]
         self.param_index = col.value[param_nodes].astype(np.intp)
         self.root_rows = self.row[np.array(roots, dtype=np.intp)]
+        self.root_position = {n: i for i, n in enumerate(roots)}  # node id -> position in roots
         self.var_mask = np.zeros(nv, dtype=bool)
         self.var_mask[list(program.support_of(roots))] = True
         # per number of seeds: value, derivative and adjoint buffers, and the parameter

@@ -17,6 +17,7 @@ Operations are grouped by level and operator like the compiled kernels, one nump
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -101,11 +102,18 @@ class _Specs:
     node: np.ndarray | None  # None: all numbers
 
     def points(self, L: np.ndarray, H: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        value = _shaped(self.value, L)
         if self.node is None:
-            return self.value, self.value
+            return value, value
         at = np.maximum(self.node, 0)
-        use = self.node >= 0
-        return np.where(use, L[at], self.value), np.where(use, H[at], self.value)
+        use = _shaped(self.node >= 0, L)
+        return np.where(use, L[at], value), np.where(use, H[at], value)
+
+
+def _shaped(a: np.ndarray, L: np.ndarray) -> np.ndarray:
+    """A per-member (or per-term) constant shaped to combine with rows of ``L``: a column when
+    ``L`` holds one column of intervals per query (:meth:`IntervalPropagator.literal_boxes`)."""
+    return a[:, None] if L.ndim == 2 else a
 
 
 def _specs(col: Columns, spec: np.ndarray) -> _Specs:
@@ -160,6 +168,7 @@ class IntervalPropagator:
         self.max_rounds = max_rounds
         self.threshold = threshold
         self._plans: dict[tuple[int, ...], list[_Group]] = {}
+        self._compact: dict[tuple[int, ...], tuple[np.ndarray, list[_Group]]] = {}
         # (parameter generation, node count) and the node intervals with the static ones set
         self._static: tuple[tuple[int, int], np.ndarray, np.ndarray] | None = None
 
@@ -177,6 +186,33 @@ class IntervalPropagator:
         plan = _groups(self.program.columns(), self.program.layout(roots).dynamic)
         self._plans[roots] = plan
         return plan
+
+    def _compact_plan(self, roots: tuple[int, ...]) -> tuple[np.ndarray, list[_Group]]:
+        """The plan of ``roots`` over rows of its own: ``local`` lists the nodes it reads (the
+        variables first), and every index of the plan is a position in ``local``. Propagating
+        many columns at once then touches only the cone, not the whole node table."""
+        found = self._compact.get(roots)
+        if found is not None:
+            return found
+        plan = self._plan(roots)
+        nv = self.program.n_vars
+        used = [np.arange(nv)]
+        for g in plan:
+            used += [g.nodes, *g.args]
+            used += [sp.node[sp.node >= 0] for sp in (g.coefs, g.offsets) if sp is not None and sp.node is not None]
+        local = np.unique(np.concatenate(used))  # the variables are nodes 0 .. nv-1: first
+        position = np.full(len(self.program.nodes), -1, dtype=np.intp)
+        position[local] = np.arange(len(local))
+
+        def specs(sp: _Specs | None) -> _Specs | None:
+            if sp is None or sp.node is None:
+                return sp
+            return _Specs(sp.value, np.where(sp.node >= 0, position[np.maximum(sp.node, 0)], -1))
+
+        compact = [dataclasses.replace(g, nodes=position[g.nodes], args=tuple(position[a] for a in g.args),
+                                       coefs=specs(g.coefs), offsets=specs(g.offsets)) for g in plan]
+        self._compact[roots] = (local, compact)
+        return local, compact
 
     def initial(self, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Node intervals for variable boxes ``lo``/``hi``: static nodes are the points the
@@ -236,6 +272,44 @@ class IntervalPropagator:
                     break
         return L[:nv].copy(), H[:nv].copy()
 
+    def literal_boxes(self, var_lo: np.ndarray, var_hi: np.ndarray, roots: list[int], root_lo: np.ndarray,
+                      root_hi: np.ndarray, rounds: int = 2) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """For each root ``j`` on its own, the box in which it can lie in ``[root_lo[j],
+        root_hi[j]]``: the candidate literals of a clause, each propagated alone, so that local
+        search can start inside the part of the box where a disjunct can hold.
+
+        All roots propagate at once, one column of intervals each (``rounds`` forward/backward
+        rounds; the first upward pass, the same for every column, runs once). Returns ``(lo,
+        hi)`` of shape ``(n_vars, len(roots))`` and, per root, whether its box is non-empty
+        (an empty one proves the literal false in the box)."""
+        local, plan = self._compact_plan(tuple(sorted(set(roots))))
+        L, H = self.initial(var_lo, var_hi)
+        L, H = L[local], H[local]
+        k = len(roots)
+        position = np.full(len(self.program.nodes), -1, dtype=np.intp)
+        position[local] = np.arange(len(local))
+        r, columns = position[np.array(roots, dtype=np.intp)], np.arange(k)
+        nv = self.program.n_vars
+        with np.errstate(all="ignore"):
+            for g in plan:
+                lo, hi = self._forward(g, L, H)
+                L[g.nodes] = np.maximum(L[g.nodes], lo)
+                H[g.nodes] = np.minimum(H[g.nodes], hi)
+            L, H = np.repeat(L[:, None], k, axis=1), np.repeat(H[:, None], k, axis=1)
+            for round_ in range(rounds):
+                if round_:
+                    for g in plan:
+                        lo, hi = self._forward(g, L, H)
+                        L[g.nodes] = np.maximum(L[g.nodes], lo)
+                        H[g.nodes] = np.minimum(H[g.nodes], hi)
+                np.maximum.at(L, (r, columns), root_lo)
+                np.minimum.at(H, (r, columns), root_hi)
+                for g in reversed(plan):
+                    self._backward(g, L, H)
+            lo, hi = L[:nv], H[:nv]
+            possible = ~((L > H).any(axis=0) | np.isnan(lo).any(axis=0) | np.isnan(hi).any(axis=0))
+        return lo, hi, possible
+
     # forward ------------------------------------------------------------------------------
     def _forward(self, g: _Group, L: np.ndarray, H: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         k = g.kind
@@ -245,7 +319,7 @@ class IntervalPropagator:
             ol, oh = g.offsets.points(L, H)
             lo = np.add.reduceat(tl, g.starts) + ol
             hi = np.add.reduceat(th, g.starts) + oh
-            n = g.terms + 1.0  # one rounding per product and per addition
+            n = _shaped(g.terms, L) + 1.0  # one rounding per product and per addition
             return _down(lo - np.abs(lo) * 2.3e-16 * n), _up(hi + np.abs(hi) * 2.3e-16 * n)
         if k in ("mul", "div", "min", "max"):
             bl, bh = L[g.args[1]], H[g.args[1]]
@@ -261,7 +335,7 @@ class IntervalPropagator:
             lo = np.where(al >= 0, a2, np.where(ah <= 0, b2, 0.0))
             return _down(lo), _up(np.maximum(a2, b2))
         if k == "powc":
-            return self._pow_forward(al, ah, g.param)
+            return self._pow_forward(al, ah, _shaped(g.param, L))
         if k == "sqrt":
             return _down(np.sqrt(np.maximum(al, 0.0))), np.where(ah < 0, -_INF, _up(np.sqrt(np.maximum(ah, 0.0))))
         if k == "exp":
@@ -320,7 +394,7 @@ class IntervalPropagator:
             # the other terms' sum, computed by subtraction (valid while all finite)
             others_l, others_h = sl - tl, sh - th
             finite = np.isfinite(others_l) & np.isfinite(others_h)
-            slack = (np.abs(sl) + np.abs(sh) + 1.0) * 1e-15 * g.terms[g.owner]
+            slack = (np.abs(sl) + np.abs(sh) + 1.0) * 1e-15 * _shaped(g.terms[g.owner], L)
             off_l, off_h = g.offsets.points(L, H)
             t_lo = ol[g.owner] - off_h[g.owner] - others_h - slack
             t_hi = oh[g.owner] - off_l[g.owner] - others_l + slack
@@ -364,7 +438,7 @@ class IntervalPropagator:
         elif k == "log":
             self._narrow(L, H, a, _down(np.exp(ol), 2), _up(np.exp(oh), 2))
         elif k == "powc":
-            p = g.param
+            p = _shaped(g.param, L)
             odd = (p == np.round(p)) & (np.mod(p, 2) == 1) & (p > 0)
             even = (p == np.round(p)) & (np.mod(p, 2) == 0) & (p > 0)
             frac = (p != np.round(p)) & (p > 0)

@@ -81,7 +81,7 @@ class LiteralBlock:
         if utility_root is not None:
             root_list.append(utility_root)
         self.kernel: Kernel = table.program.kernel(root_list)
-        pos = {n: i for i, n in enumerate(self.kernel.roots)}
+        pos = self.kernel.root_position
         self.root_pos = np.array([pos[table.root[lit.atom]] for lit in self.literals], dtype=np.intp)
         self.utility_pos = pos[utility_root] if utility_root is not None else None
         self.rows = self.kernel.root_rows[self.root_pos]
@@ -98,7 +98,11 @@ class LiteralBlock:
 
     def memberships(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """``(V, m, holds)``: node values, memberships and truth of every literal, per seed."""
-        V = self.kernel.forward(X)
+        return self.memberships_of(self.kernel.forward(X))
+
+    def memberships_of(self, V: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """:meth:`memberships` from node values ``V`` of this block's kernel already computed
+        (columns: seeds)."""
         m = V.take(self.rows, 0)
         m *= self.sign
         if self.has_offsets:
@@ -264,6 +268,16 @@ class ConjunctionWithClause(Objective):
                  roots: Sequence[int] | None = None, utility_root: int | None = None) -> None:
         self.block = LiteralBlock(table, list(asserted) + list(clause), utility_root, roots)
         self.n_asserted = len(asserted)
+
+    def feasible(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Per seed, whether it satisfies the asserted literals, the clause and the floor (no
+        gradient: one forward pass), and the node values of that pass."""
+        V, _, holds = self.block.memberships(X)
+        k = self.n_asserted
+        ok = np.logical_and.reduce(holds[:k], 0) & np.logical_or.reduce(holds[k:], 0)
+        if self.floor is not None:
+            ok &= V[self.block.utility_row] >= self.floor
+        return ok, V
 
     def evaluate(self, X: np.ndarray, ascent: tuple[float, float] | None = None
                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:

@@ -41,7 +41,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 
 from .localsearch import RpropConfig, ascend_utility, rprop
-from .membership import Conjunction, ConjunctionWithClause, Literal
+from .membership import Conjunction, ConjunctionWithClause, Literal, LiteralBlock
 from .problem import DEFAULT_EQ_TOLERANCE, Problem, Result, Status, verified
 from .refine import CANDIDATES, climb
 from .sat import CDCL, Taint
@@ -123,12 +123,16 @@ class _Search:
         return dict(decisions=s.decisions, conflicts=s.conflicts, propagations=s.propagations,
                     learned_reductions=s.reductions, work=self.budget.work, **self.counts)
 
-    def _evaluate_model(self) -> None:
-        """Membership of every atom's positive literal at the model point, and its truth."""
+    def _model_block(self) -> LiteralBlock:
         # with a floor (small problems only) the model's utility counts too
-        block = self.low.probe if self.low.n_vars <= CLIMB_VARIABLES else self.low.all_atoms
+        return self.low.probe if self.low.n_vars <= CLIMB_VARIABLES else self.low.all_atoms
+
+    def _evaluate_model(self, V: np.ndarray | None = None) -> None:
+        """Membership of every atom's positive literal at the model point, and its truth;
+        ``V``: the model block's node values at the model point, if already computed."""
+        block = self._model_block()
         with np.errstate(all="ignore"):
-            V, m, holds = block.memberships(self.x[:, None])
+            V, m, holds = block.memberships(self.x[:, None]) if V is None else block.memberships_of(V)
             self.u = float(block.utility(V)[0]) if block.utility_row is not None else 0.0
         self.m = m[:, 0]
         self.atom_true = holds[:, 0]
@@ -370,6 +374,18 @@ class _Search:
                    floor: float | None) -> tuple[np.ndarray, np.ndarray] | None:
         """Interval propagation of ``lits`` (and of the utility floor, if any) in ``box``."""
         assert self.ip is not None
+        roots, rlo, rhi = self._root_bounds(lits)
+        if floor is not None:
+            roots.append(self.low.utility_root)
+            rlo.append(floor)
+            rhi.append(np.inf)
+        if not roots:
+            return box
+        return self.ip.propagate(box[0], box[1], roots, np.array(rlo), np.array(rhi))
+
+    def _root_bounds(self, lits: list[Literal]) -> tuple[list[int], list[float], list[float]]:
+        """The atom roots of ``lits`` and the interval each root must lie in for its literal to
+        hold (``m = sign * d + offset >= 0``)."""
         table = self.low.table
         roots, rlo, rhi = [], [], []
         for lit in lits:
@@ -381,13 +397,51 @@ class _Search:
             else:  # d <= offset
                 rlo.append(-np.inf)
                 rhi.append(offset)
-        if floor is not None:
-            roots.append(self.low.utility_root)
-            rlo.append(floor)
-            rhi.append(np.inf)
-        if not roots:
-            return box
-        return self.ip.propagate(box[0], box[1], roots, np.array(rlo), np.array(rhi))
+        return roots, rlo, rhi
+
+    def _literal_boxes(self, lits: list[Literal]) -> tuple[np.ndarray, np.ndarray] | None:
+        """The boxes (columns of ``(lo, hi)``) where each of a clause's literals ``lits`` can
+        hold on its own, by interval propagation of that literal alone (6.5.3), leaving out
+        those that cannot hold in the box; None without interval propagation or when none can."""
+        if self.ip is None:
+            return None
+        lo, hi = self.box
+        roots, rlo, rhi = self._root_bounds(lits)
+        blo, bhi, possible = self.ip.literal_boxes(lo, hi, roots, np.array(rlo), np.array(rhi), rounds=1)
+        if not possible.any():
+            return None
+        return np.maximum(blo[:, possible], lo[:, None]), np.minimum(bhi[:, possible], hi[:, None])
+
+    def _first_feasible(self, asserted: list[Literal], clause: list[Literal], utility: int | None,
+                        X: np.ndarray) -> bool:
+        """Whether some seed (column of ``X``) satisfies ``asserted`` and one literal of
+        ``clause``, by one evaluation through the problem's full kernel; if so the model moves
+        to the first such seed (its valuation read from the same evaluation when it can be)."""
+        self.budget.spend()
+        probe = ConjunctionWithClause(self.low.table, asserted, clause, utility_root=utility).with_floor(self.floor)
+        with np.errstate(all="ignore"):
+            ok, V = probe.feasible(X)
+        if not ok.any():
+            return False
+        j = int(np.argmax(ok))
+        self.x = X[:, j].copy()
+        shared = probe.block.kernel is self._model_block().kernel
+        self._evaluate_model(V[:, j: j + 1] if shared else None)
+        return True
+
+    def _clause_seeds(self, boxes: tuple[np.ndarray, np.ndarray] | None, mask: np.ndarray, n_seeds: int) -> np.ndarray:
+        """Seeds for a clause search moving the ``mask`` variables: the model point, then points
+        drawn in turn inside each literal's box (:meth:`_literal_boxes`), so that every disjunct
+        gets seeds near it, or inside the whole box."""
+        lo, hi = self.box
+        X = np.repeat(np.clip(self.x, lo, hi)[:, None], n_seeds, axis=1)
+        if boxes is None:
+            X[mask, 1:] = self._random(lo, hi, n_seeds - 1)[mask]
+            return X
+        pick = np.arange(n_seeds - 1) % boxes[0].shape[1]
+        slo, shi = boxes[0][:, pick], boxes[1][:, pick]
+        X[mask, 1:] = (slo + (shi - slo) * self.rng.random(slo.shape))[mask]
+        return X
 
     def _decided_atoms(self, box: tuple[np.ndarray, np.ndarray]) -> list[tuple[int, bool]]:
         """Atoms whose truth is the same everywhere in ``box`` (collapsed intervals, 6.5.3)."""
@@ -531,8 +585,7 @@ class _Search:
         asserted = [lit for lit in self._asserted() if lit.atom in touching]
         # the utility joins the kernel only when a floor needs it
         utility = None if self.floor is None else low.utility_root
-        obj = ConjunctionWithClause(low.table, asserted, [low.literals[lit] for lit in cand], roots,
-                                    utility).with_floor(self.floor)
+        clause_lits = [low.literals[lit] for lit in cand]
         lo, hi = self.box
         self.counts["clause_searches"] += 1
         S = self.cfg.clause_seeds
@@ -542,23 +595,28 @@ class _Search:
         # clause already moves most variables, moving all of them is the likelier cure
         wide = (4 * S, free)
         retries = [(S, everything), wide] if 2 * free.sum() >= len(free) else [wide, (S, everything)]
-        for n_seeds, mask in [(S, free)] + retries:
-            if mask is everything:
-                if free.all():
-                    continue
-                obj = ConjunctionWithClause(low.table, self._asserted(),
-                                            [low.literals[lit] for lit in cand],
-                                            utility_root=utility).with_floor(self.floor)
-            X = np.repeat(np.clip(self.x, lo, hi)[:, None], n_seeds, axis=1)
-            X[mask, 1:] = self._random(lo, hi, n_seeds - 1)[mask]
-            res = rprop(obj, X, lo, hi, mask, self.cfg.rprop, self.budget)
-            self.counts["ls_steps"] += res.steps
-            if res.solution is not None or self.budget.exhausted():
-                break
-        if res.solution is None:
-            return None
-        self.x = res.solution
-        self._evaluate_model()
+        boxes = self._literal_boxes(clause_lits)
+        X = self._clause_seeds(boxes, free, S)
+        # seeds inside the literals' boxes often satisfy the clause at once: one evaluation
+        # through the problem's kernel then spares generating the clause's own
+        if not (boxes is not None and roots and self._first_feasible(asserted, clause_lits, utility, X)):
+            obj = ConjunctionWithClause(low.table, asserted, clause_lits, roots, utility).with_floor(self.floor)
+            for attempt, (n_seeds, mask) in enumerate([(S, free)] + retries):
+                if mask is everything:
+                    if free.all():
+                        continue
+                    obj = ConjunctionWithClause(low.table, self._asserted(), clause_lits,
+                                                utility_root=utility).with_floor(self.floor)
+                if attempt:
+                    X = self._clause_seeds(boxes, mask, n_seeds)
+                res = rprop(obj, X, lo, hi, mask, self.cfg.rprop, self.budget)
+                self.counts["ls_steps"] += res.steps
+                if res.solution is not None or self.budget.exhausted():
+                    break
+            if res.solution is None:
+                return None
+            self.x = res.solution
+            self._evaluate_model()
         holding = [lit for lit in cand if self._literal_holds(low.literals[lit])]
         if not holding:
             return None
