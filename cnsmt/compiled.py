@@ -101,7 +101,8 @@ class Columns:
     + 1]`` (``spec_node`` is the static node a coefficient reads, -1 for a number). ``glevel``
     is the level grouping uses: the static level for static nodes, else the level."""
 
-    _INT = ("kind", "static", "glevel", "arg0", "arg1", "m", "term_start", "spec_start", "terms", "spec_node")
+    _INT = ("kind", "static", "glevel", "arg0", "arg1", "m", "term_start", "spec_start", "terms", "spec_node",
+            "nargs", "arg_start", "args")
     _FLOAT = ("value", "spec_value")
 
     def __init__(self) -> None:
@@ -110,6 +111,7 @@ class Columns:
         self.static = np.zeros(0, dtype=bool)
         self.kind = self.glevel = self.arg0 = self.arg1 = self.m = np.zeros(0, dtype=np.intp)
         self.term_start = self.spec_start = self.terms = self.spec_node = np.zeros(0, dtype=np.intp)
+        self.nargs = self.arg_start = self.args = np.zeros(0, dtype=np.intp)
         self.value = self.spec_value = np.zeros(0)
         self.static_specs = False  # some linear coefficient reads a static node
 
@@ -124,24 +126,34 @@ class Columns:
         cols["glevel"] += [nd.slevel if nd.static else nd.level for nd in new]
         cols["arg0"] += [nd.args[0] if nd.args else -1 for nd in new]
         cols["arg1"] += [nd.args[1] if len(nd.args) > 1 and nd.kind != "lin" else -1 for nd in new]
+        args = cols["args"]
+        for nd in new:  # every argument, terms and static coefficients alike: the DAG's edges
+            cols["arg_start"].append(len(args))
+            cols["nargs"].append(len(nd.args))
+            args += nd.args
         terms, spec_value, spec_node = cols["terms"], cols["spec_value"], cols["spec_node"]
+        value, ms, term_start, spec_start = cols["value"], cols["m"], cols["term_start"], cols["spec_start"]
         for nd in new:
             if nd.kind == "lin":
                 m, specs = nd.param  # type: ignore[misc]
-                cols["value"].append(0.0)
-                cols["m"].append(m)
-                cols["term_start"].append(len(terms))
-                cols["spec_start"].append(len(spec_value))
+                value.append(0.0)
+                ms.append(m)
+                term_start.append(len(terms))
+                spec_start.append(len(spec_value))
                 terms += nd.args[:m]
+                if all(type(sp) is float for sp in specs):
+                    spec_value += specs
+                    spec_node += [-1] * len(specs)
+                    continue
                 for sp in specs:
                     static = isinstance(sp, tuple)
                     spec_value.append(0.0 if static else sp)
                     spec_node.append(sp[0] if static else -1)
             else:
-                cols["value"].append(0.0 if nd.param is None else float(nd.param))  # type: ignore[arg-type]
-                cols["m"].append(0)
-                cols["term_start"].append(0)
-                cols["spec_start"].append(0)
+                value.append(0.0 if nd.param is None else float(nd.param))  # type: ignore[arg-type]
+                ms.append(0)
+                term_start.append(0)
+                spec_start.append(0)
         self.size = len(nodes)
         for name in self._INT:
             setattr(self, name, np.array(cols[name], dtype=np.intp))
@@ -158,6 +170,31 @@ class Columns:
         cuts = np.flatnonzero((level[1:] != level[:-1]) | (kind[1:] != kind[:-1])) + 1
         bounds = [0, *cuts.tolist(), len(members)]
         return list(zip(bounds, bounds[1:]))
+
+    def cones(self, roots: np.ndarray, size: int) -> tuple[np.ndarray, np.ndarray]:
+        """The cone of each of ``roots`` (the root and every node it depends on), as pairs
+        ``(copy[i], node[i])``: ``copy`` is the position in ``roots``. Breadth first, one
+        level of the DAG per round for all roots at once."""
+        k = len(roots)
+        seen = np.zeros((k, size), dtype=bool)
+        copy, node = np.arange(k), np.asarray(roots, dtype=np.intp)
+        seen[copy, node] = True
+        copies, nodes = [copy], [node]
+        while len(node):
+            count = self.nargs[node]
+            total = int(count.sum())
+            if not total:
+                break
+            child = self.args[np.repeat(self.arg_start[node] - (np.cumsum(count) - count), count) + np.arange(total)]
+            owner = np.repeat(copy, count)
+            fresh = ~seen[owner, child]
+            key = np.sort(owner[fresh] * size + child[fresh])
+            key = key[np.concatenate(([True], key[1:] != key[:-1]))]  # each (copy, node) once
+            copy, node = key // size, key % size
+            seen[copy, node] = True
+            copies.append(copy)
+            nodes.append(node)
+        return np.concatenate(copies), np.concatenate(nodes)
 
     def linear_terms(self, members: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """The terms of the linear nodes ``members``, member by member: ``(owner, node,
@@ -372,6 +409,7 @@ class Program:
             found = memo.get(id(t))
             return self.is_static(t) if found is None else found
 
+        cancelled = False
         stack = parts
         while stack:
             t, c = stack.pop()
@@ -398,8 +436,15 @@ class Program:
                 stack.append((t.args[0], _divided(c, t.args[1])))
             else:
                 n = self._nonlinear(t)
-                coefs[n] = _plus(coefs[n], c) if n in coefs else c
-        return {n: c for n, c in coefs.items() if not (type(c) is float and c == 0.0)}, offset
+                if n in coefs:
+                    coefs[n] = _plus(coefs[n], c)
+                    cancelled = True
+                else:
+                    coefs[n] = c
+                    cancelled = cancelled or (type(c) is float and c == 0.0)
+        if cancelled:  # a coefficient may have become 0 (or been 0): drop its term
+            return {n: c for n, c in coefs.items() if not (type(c) is float and c == 0.0)}, offset
+        return coefs, offset
 
     def _nonlinear(self, t: Term) -> int:
         found = self._by_term.get(id(t))

@@ -77,6 +77,8 @@ class Evaluator:
         self._keep: list[Term] = []  # keeps memoised terms alive so their ids stay unique
 
     def term(self, t: Term) -> float:
+        if t.op is _CONST:  # an atom's constant side: no memo, no walk
+            return t.value
         values = self._values
         found = values.get(id(t))
         if found is not None:

@@ -17,7 +17,7 @@ Operations are grouped by level and operator like the compiled kernels, one nump
 
 from __future__ import annotations
 
-import dataclasses
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -102,23 +102,19 @@ class _Specs:
     node: np.ndarray | None  # None: all numbers
 
     def points(self, L: np.ndarray, H: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        value = _shaped(self.value, L)
         if self.node is None:
-            return value, value
+            return self.value, self.value
         at = np.maximum(self.node, 0)
-        use = _shaped(self.node >= 0, L)
-        return np.where(use, L[at], value), np.where(use, H[at], value)
+        use = self.node >= 0
+        return np.where(use, L[at], self.value), np.where(use, H[at], self.value)
 
 
-def _shaped(a: np.ndarray, L: np.ndarray) -> np.ndarray:
-    """A per-member (or per-term) constant shaped to combine with rows of ``L``: a column when
-    ``L`` holds one column of intervals per query (:meth:`IntervalPropagator.literal_boxes`)."""
-    return a[:, None] if L.ndim == 2 else a
-
-
-def _specs(col: Columns, spec: np.ndarray) -> _Specs:
+def _specs(col: Columns, spec: np.ndarray, rows: Callable[[np.ndarray], np.ndarray]) -> _Specs:
+    """The coefficients ``spec`` (indices into the spec columns), static nodes mapped by ``rows``."""
     nodes = col.spec_node[spec]
-    return _Specs(col.spec_value[spec], nodes if (nodes >= 0).any() else None)
+    if not (nodes >= 0).any():
+        return _Specs(col.spec_value[spec], None)
+    return _Specs(col.spec_value[spec], np.where(nodes >= 0, rows(np.maximum(nodes, 0)), -1))
 
 
 @dataclass(frozen=True)
@@ -134,23 +130,38 @@ class _Group:
     param: np.ndarray | None = None
 
 
-def _groups(col: Columns, members: np.ndarray) -> list[_Group]:
+def _groups(col: Columns, members: np.ndarray, copies: tuple[Callable, np.ndarray] | None = None) -> list[_Group]:
     """The dynamic nodes ``members`` (sorted by level and operator) grouped by level and
-    operator, with their argument index arrays."""
+    operator, with their argument index arrays: node ids, or with ``copies = (row, copy)``
+    the rows ``row(copy[i], node)`` of member ``i``'s copy of each node
+    (:meth:`IntervalPropagator.literal_boxes`)."""
     plan = []
     for i, j in col.runs(members):
         ids = members[i:j]
+        if copies is None:
+            def rows(nodes: np.ndarray, owner: np.ndarray | None = None) -> np.ndarray:
+                return nodes
+        else:
+            row, copy = copies[0], copies[1][i:j]
+
+            def rows(nodes: np.ndarray, owner: np.ndarray | None = None) -> np.ndarray:
+                return row(copy if owner is None else copy[owner], nodes)
         kind = KINDS[col.kind[ids[0]]]
         if kind == "lin":
             sizes = col.m[ids]
             owner, terms, coefs, _ = col.linear_terms(ids)
             plan.append(_Group(
-                kind, ids, (terms,), coefs=_specs(col, coefs), offsets=_specs(col, col.spec_start[ids] + sizes),
+                kind, rows(ids), (rows(terms, owner),), coefs=_specs(col, coefs, lambda n: rows(n, owner)),
+                offsets=_specs(col, col.spec_start[ids] + sizes, rows),
                 starts=(np.cumsum(sizes) - sizes).astype(np.intp), owner=owner, terms=sizes.astype(float)))
         else:
             args = (col.arg0[ids],) if col.arg1[ids[0]] < 0 else (col.arg0[ids], col.arg1[ids])
-            plan.append(_Group(kind, ids, args, param=col.value[ids] if kind == "powc" else None))
+            plan.append(_Group(kind, rows(ids), tuple(rows(a) for a in args),
+                               param=col.value[ids] if kind == "powc" else None))
     return plan
+
+
+COPY_PLANS = 16  # root lists whose plan of private cone copies a propagator keeps
 
 
 class IntervalPropagator:
@@ -168,7 +179,7 @@ class IntervalPropagator:
         self.max_rounds = max_rounds
         self.threshold = threshold
         self._plans: dict[tuple[int, ...], list[_Group]] = {}
-        self._compact: dict[tuple[int, ...], tuple[np.ndarray, list[_Group]]] = {}
+        self._copy_plans: dict[tuple[int, ...], tuple[np.ndarray, np.ndarray, np.ndarray, list[_Group]]] = {}
         # (parameter generation, node count) and the node intervals with the static ones set
         self._static: tuple[tuple[int, int], np.ndarray, np.ndarray] | None = None
 
@@ -187,37 +198,39 @@ class IntervalPropagator:
         self._plans[roots] = plan
         return plan
 
-    def _compact_plan(self, roots: tuple[int, ...]) -> tuple[np.ndarray, list[_Group]]:
-        """The plan of ``roots`` over rows of its own: ``local`` lists the nodes it reads (the
-        variables first), and every index of the plan is a position in ``local``. Propagating
-        many columns at once then touches only the cone, not the whole node table."""
-        found = self._compact.get(roots)
+    def _copies(self, roots: tuple[int, ...]) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[_Group]]:
+        """A private copy of each root's cone, all in one plan: row ``i`` holds node
+        ``node[i]`` of root ``copy[i]``'s copy, and ``top[j]`` is the row of root ``j`` itself.
+        One propagation of this plan is one independent propagation per root, at the cost of
+        one (the plan is kept for the last few root lists)."""
+        found = self._copy_plans.get(roots)
         if found is not None:
             return found
-        plan = self._plan(roots)
-        nv = self.program.n_vars
-        used = [np.arange(nv)]
-        for g in plan:
-            used += [g.nodes, *g.args]
-            used += [sp.node[sp.node >= 0] for sp in (g.coefs, g.offsets) if sp is not None and sp.node is not None]
-        local = np.unique(np.concatenate(used))  # the variables are nodes 0 .. nv-1: first
-        position = np.full(len(self.program.nodes), -1, dtype=np.intp)
-        position[local] = np.arange(len(local))
+        program = self.program
+        col = program.columns()
+        size = len(program.nodes)
+        copy, node = col.cones(np.array(roots, dtype=np.intp), size)
+        by_key = np.argsort(copy * size + node)  # rows in (copy, node) order: found by bisection
+        copy, node = copy[by_key], node[by_key]
+        keys = copy * size + node
 
-        def specs(sp: _Specs | None) -> _Specs | None:
-            if sp is None or sp.node is None:
-                return sp
-            return _Specs(sp.value, np.where(sp.node >= 0, position[np.maximum(sp.node, 0)], -1))
+        def row(of_copy: np.ndarray, of_node: np.ndarray) -> np.ndarray:
+            return np.searchsorted(keys, of_copy * size + of_node)
 
-        compact = [dataclasses.replace(g, nodes=position[g.nodes], args=tuple(position[a] for a in g.args),
-                                       coefs=specs(g.coefs), offsets=specs(g.offsets)) for g in plan]
-        self._compact[roots] = (local, compact)
-        return local, compact
+        dynamic = np.flatnonzero(~col.static[node] & (col.kind[node] != KINDS.index("var")))
+        by = dynamic[np.lexsort((col.kind[node[dynamic]], col.glevel[node[dynamic]]))]
+        top = row(np.arange(len(roots)), np.array(roots, dtype=np.intp))
+        found = (node, copy, top, _groups(col, node[by], (row, copy[by])))
+        self._copy_plans[roots] = found
+        while len(self._copy_plans) > COPY_PLANS:
+            del self._copy_plans[next(iter(self._copy_plans))]
+        return found
 
-    def initial(self, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Node intervals for variable boxes ``lo``/``hi``: static nodes are the points the
-        kernels compute for the current parameter values (a static subterm is a constant of the
-        problem, as a folded constant is), the rest unbounded."""
+    def initial(self, lo: np.ndarray, hi: np.ndarray, nodes: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Node intervals for variable boxes ``lo``/``hi`` (of every node, or of the rows
+        holding ``nodes``): static nodes are the points the kernels compute for the current
+        parameter values (a static subterm is a constant of the problem, as a folded constant
+        is), the rest unbounded."""
         program = self.program
         key = (program.param_generation, len(program.nodes))
         if self._static is None or self._static[0] != key:
@@ -225,9 +238,14 @@ class IntervalPropagator:
             L = np.where(np.isnan(values), -_INF, values)
             H = np.where(np.isnan(values), _INF, values)
             self._static = (key, L, H)
-        L, H = self._static[1].copy(), self._static[2].copy()
         nv = len(lo)
-        L[:nv], H[:nv] = lo, hi
+        if nodes is None:
+            L, H = self._static[1].copy(), self._static[2].copy()
+            L[:nv], H[:nv] = lo, hi
+            return L, H
+        L, H = self._static[1][nodes], self._static[2][nodes]
+        at = np.flatnonzero(nodes < nv)
+        L[at], H[at] = lo[nodes[at]], hi[nodes[at]]
         return L, H
 
     def ranges(self, var_lo: np.ndarray, var_hi: np.ndarray, roots: list[int]) -> tuple[np.ndarray, np.ndarray]:
@@ -273,41 +291,32 @@ class IntervalPropagator:
         return L[:nv].copy(), H[:nv].copy()
 
     def literal_boxes(self, var_lo: np.ndarray, var_hi: np.ndarray, roots: list[int], root_lo: np.ndarray,
-                      root_hi: np.ndarray, rounds: int = 2) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+                      root_hi: np.ndarray, rounds: int = 1) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """For each root ``j`` on its own, the box in which it can lie in ``[root_lo[j],
         root_hi[j]]``: the candidate literals of a clause, each propagated alone, so that local
         search can start inside the part of the box where a disjunct can hold.
 
-        All roots propagate at once, one column of intervals each (``rounds`` forward/backward
-        rounds; the first upward pass, the same for every column, runs once). Returns ``(lo,
-        hi)`` of shape ``(n_vars, len(roots))`` and, per root, whether its box is non-empty
-        (an empty one proves the literal false in the box)."""
-        local, plan = self._compact_plan(tuple(sorted(set(roots))))
-        L, H = self.initial(var_lo, var_hi)
-        L, H = L[local], H[local]
+        Every root propagates in a private copy of its cone (:meth:`_copies`), ``rounds``
+        forward and backward passes. Returns ``(lo, hi)`` of shape ``(n_vars, len(roots))``
+        (a variable outside a root's cone keeps the box) and, per root, whether its box is
+        non-empty (an empty one proves the literal false in the box)."""
+        node, copy, r, plan = self._copies(tuple(roots))
+        L, H = self.initial(var_lo, var_hi, node)
         k = len(roots)
-        position = np.full(len(self.program.nodes), -1, dtype=np.intp)
-        position[local] = np.arange(len(local))
-        r, columns = position[np.array(roots, dtype=np.intp)], np.arange(k)
-        nv = self.program.n_vars
         with np.errstate(all="ignore"):
-            for g in plan:
-                lo, hi = self._forward(g, L, H)
-                L[g.nodes] = np.maximum(L[g.nodes], lo)
-                H[g.nodes] = np.minimum(H[g.nodes], hi)
-            L, H = np.repeat(L[:, None], k, axis=1), np.repeat(H[:, None], k, axis=1)
-            for round_ in range(rounds):
-                if round_:
-                    for g in plan:
-                        lo, hi = self._forward(g, L, H)
-                        L[g.nodes] = np.maximum(L[g.nodes], lo)
-                        H[g.nodes] = np.minimum(H[g.nodes], hi)
-                np.maximum.at(L, (r, columns), root_lo)
-                np.minimum.at(H, (r, columns), root_hi)
+            for _ in range(rounds):
+                for g in plan:
+                    lo, hi = self._forward(g, L, H)
+                    L[g.nodes] = np.maximum(L[g.nodes], lo)
+                    H[g.nodes] = np.minimum(H[g.nodes], hi)
+                L[r], H[r] = np.maximum(L[r], root_lo), np.minimum(H[r], root_hi)
                 for g in reversed(plan):
                     self._backward(g, L, H)
-            lo, hi = L[:nv], H[:nv]
-            possible = ~((L > H).any(axis=0) | np.isnan(lo).any(axis=0) | np.isnan(hi).any(axis=0))
+            empty = (L > H) | np.isnan(L) | np.isnan(H)
+        possible = np.bincount(copy[empty], minlength=k) == 0
+        lo, hi = np.repeat(var_lo[:, None], k, axis=1), np.repeat(var_hi[:, None], k, axis=1)
+        at = np.flatnonzero(node < len(var_lo))
+        lo[node[at], copy[at]], hi[node[at], copy[at]] = L[at], H[at]
         return lo, hi, possible
 
     # forward ------------------------------------------------------------------------------
@@ -319,7 +328,7 @@ class IntervalPropagator:
             ol, oh = g.offsets.points(L, H)
             lo = np.add.reduceat(tl, g.starts) + ol
             hi = np.add.reduceat(th, g.starts) + oh
-            n = _shaped(g.terms, L) + 1.0  # one rounding per product and per addition
+            n = g.terms + 1.0  # one rounding per product and per addition
             return _down(lo - np.abs(lo) * 2.3e-16 * n), _up(hi + np.abs(hi) * 2.3e-16 * n)
         if k in ("mul", "div", "min", "max"):
             bl, bh = L[g.args[1]], H[g.args[1]]
@@ -335,7 +344,7 @@ class IntervalPropagator:
             lo = np.where(al >= 0, a2, np.where(ah <= 0, b2, 0.0))
             return _down(lo), _up(np.maximum(a2, b2))
         if k == "powc":
-            return self._pow_forward(al, ah, _shaped(g.param, L))
+            return self._pow_forward(al, ah, g.param)
         if k == "sqrt":
             return _down(np.sqrt(np.maximum(al, 0.0))), np.where(ah < 0, -_INF, _up(np.sqrt(np.maximum(ah, 0.0))))
         if k == "exp":
@@ -394,7 +403,7 @@ class IntervalPropagator:
             # the other terms' sum, computed by subtraction (valid while all finite)
             others_l, others_h = sl - tl, sh - th
             finite = np.isfinite(others_l) & np.isfinite(others_h)
-            slack = (np.abs(sl) + np.abs(sh) + 1.0) * 1e-15 * _shaped(g.terms[g.owner], L)
+            slack = (np.abs(sl) + np.abs(sh) + 1.0) * 1e-15 * g.terms[g.owner]
             off_l, off_h = g.offsets.points(L, H)
             t_lo = ol[g.owner] - off_h[g.owner] - others_h - slack
             t_hi = oh[g.owner] - off_l[g.owner] - others_l + slack
@@ -438,7 +447,7 @@ class IntervalPropagator:
         elif k == "log":
             self._narrow(L, H, a, _down(np.exp(ol), 2), _up(np.exp(oh), 2))
         elif k == "powc":
-            p = _shaped(g.param, L)
+            p = g.param
             odd = (p == np.round(p)) & (np.mod(p, 2) == 1) & (p > 0)
             even = (p == np.round(p)) & (np.mod(p, 2) == 0) & (p > 0)
             frac = (p != np.round(p)) & (p > 0)

@@ -399,18 +399,34 @@ class _Search:
                 rhi.append(offset)
         return roots, rlo, rhi
 
-    def _literal_boxes(self, lits: list[Literal]) -> tuple[np.ndarray, np.ndarray] | None:
-        """The boxes (columns of ``(lo, hi)``) where each of a clause's literals ``lits`` can
-        hold on its own, by interval propagation of that literal alone (6.5.3), leaving out
-        those that cannot hold in the box; None without interval propagation or when none can."""
+    def _literal_boxes(self, codes: list[int], batch: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+        """The boxes (columns of ``(lo, hi)``) where each of a clause's literals (``codes``)
+        can hold on its own, by interval propagation of that literal alone (6.5.3), leaving
+        out those that cannot hold in the box; None without interval propagation or when none
+        can. A literal's box depends only on the search box and the parameters, so the lowered
+        problem keeps them, and the literals missing are propagated together with those of the
+        other open clauses (``batch``), in one pass."""
         if self.ip is None:
             return None
+        low = self.low
         lo, hi = self.box
-        roots, rlo, rhi = self._root_bounds(lits)
-        blo, bhi, possible = self.ip.literal_boxes(lo, hi, roots, np.array(rlo), np.array(rhi), rounds=1)
-        if not possible.any():
+        key = low.program.param_values.tobytes() + lo.tobytes() + hi.tobytes()
+        known = low.literal_boxes.get(key)
+        if known is None:
+            known = low.literal_boxes[key] = {}
+            while len(low.literal_boxes) > LEVEL0_CACHE:
+                low.literal_boxes.popitem(last=False)
+        missing = list(dict.fromkeys(c for c in (*codes, *batch.tolist()) if c not in known))
+        if missing:
+            roots, rlo, rhi = self._root_bounds([low.literals[c] for c in missing])
+            blo, bhi, possible = self.ip.literal_boxes(lo, hi, roots, np.array(rlo), np.array(rhi))
+            blo, bhi = np.maximum(blo, lo[:, None]), np.minimum(bhi, hi[:, None])
+            for j, c in enumerate(missing):
+                known[c] = (blo[:, j], bhi[:, j]) if possible[j] else None
+        boxes = [known[c] for c in codes if known[c] is not None]
+        if not boxes:
             return None
-        return np.maximum(blo[:, possible], lo[:, None]), np.minimum(bhi[:, possible], hi[:, None])
+        return np.stack([b[0] for b in boxes], axis=1), np.stack([b[1] for b in boxes], axis=1)
 
     def _first_feasible(self, asserted: list[Literal], clause: list[Literal], utility: int | None,
                         X: np.ndarray) -> bool:
@@ -550,7 +566,7 @@ class _Search:
                 j = int(np.lexsort((-np.arange(len(lits)), act, m, counts[lits], on_atom))[-1])
                 best_lit, best_clause = int(lits[j]), int(owner[j])
         if best_lit is not None:
-            found = self._clause_search(best_clause, val, counts)
+            found = self._clause_search(best_clause, val, counts, np.unique(lits[on_atom]))
             if found is not None:
                 best_lit = found
         if best_lit is None:
@@ -565,7 +581,7 @@ class _Search:
             best_lit = 2 * v + (0 if truth else 1)
         sat.decide(best_lit)
 
-    def _clause_search(self, ci: int, val: np.ndarray, counts: np.ndarray) -> int | None:
+    def _clause_search(self, ci: int, val: np.ndarray, counts: np.ndarray, batch: np.ndarray) -> int | None:
         """Local search for a point satisfying the asserted literals and the open clause ``ci``
         (sum-based conjunction with the clause's ``max``), moving only the clause's variables.
         On success the model moves there and the clause literal now true is returned: deciding it
@@ -595,11 +611,13 @@ class _Search:
         # clause already moves most variables, moving all of them is the likelier cure
         wide = (4 * S, free)
         retries = [(S, everything), wide] if 2 * free.sum() >= len(free) else [wide, (S, everything)]
-        boxes = self._literal_boxes(clause_lits)
+        boxes = self._literal_boxes(cand, batch)
         X = self._clause_seeds(boxes, free, S)
         # seeds inside the literals' boxes often satisfy the clause at once: one evaluation
         # through the problem's kernel then spares generating the clause's own
-        if not (boxes is not None and roots and self._first_feasible(asserted, clause_lits, utility, X)):
+        # (the model point and one seed per literal box: the full kernel is dear per seed)
+        if not (boxes is not None and roots
+                and self._first_feasible(asserted, clause_lits, utility, X[:, : 1 + boxes[0].shape[1]])):
             obj = ConjunctionWithClause(low.table, asserted, clause_lits, roots, utility).with_floor(self.floor)
             for attempt, (n_seeds, mask) in enumerate([(S, free)] + retries):
                 if mask is everything:
