@@ -41,7 +41,7 @@ CODE_CACHE = 256  # generated kernel sources whose compiled code is kept
 
 
 @functools.lru_cache(maxsize=CODE_CACHE)
-def _compiled(source: str) -> CodeType:
+def compiled_code(source: str) -> CodeType:
     """The code object of a generated kernel source. Kernels name their index and coefficient
     arrays instead of spelling them out, so kernels of the same shape (a problem's instances, the
     per-clause kernels of one problem, a template's bindings) share one source, compiled once per
@@ -851,7 +851,7 @@ class Kernel:
         src += ["def forward(V, D):"] + ["    " + s for s in fwd or ["pass"]]
         src += ["def backward(V, D, G):"] + ["    " + s for s in bwd or ["pass"]]
         self.source = "\n".join(src) + "\n"
-        exec(_compiled(self.source), ns)  # noqa: S102 - the source is generated above from the node table
+        exec(compiled_code(self.source), ns)  # noqa: S102 - the source is generated above from the node table
         self._prelude = ns.get("prelude", _no_prelude)
         self._forward = ns["forward"]
         self._backward = ns["backward"]

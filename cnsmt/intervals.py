@@ -179,6 +179,7 @@ class IntervalPropagator:
         self.max_rounds = max_rounds
         self.threshold = threshold
         self._plans: dict[tuple[int, ...], list[_Group]] = {}
+        self._narrows: np.ndarray | None = None  # per node: bounding it can narrow a variable
         self._copy_plans: dict[tuple[int, ...], tuple[np.ndarray, np.ndarray, np.ndarray, list[_Group]]] = {}
         # (parameter generation, node count) and the node intervals with the static ones set
         self._static: tuple[tuple[int, int], np.ndarray, np.ndarray] | None = None
@@ -197,6 +198,28 @@ class IntervalPropagator:
         plan = _groups(self.program.columns(), self.program.layout(roots).dynamic)
         self._plans[roots] = plan
         return plan
+
+    def narrows(self, roots: list[int]) -> np.ndarray:
+        """Per root, whether bounding it can narrow some variable at all: some path from it
+        down to a variable passes only operators the downward pass projects through (not
+        ``sin``, ``cos`` or ``tan``). Computed once per node table, level by level."""
+        program = self.program
+        col = program.columns()
+        if self._narrows is None or len(self._narrows) != col.size:
+            ok = np.zeros(col.size, dtype=bool)
+            ok[: program.n_vars] = True
+            dynamic = np.flatnonzero(~col.static & (col.kind != KINDS.index("var")))
+            members = dynamic[np.lexsort((col.kind[dynamic], col.glevel[dynamic]))]
+            for i, j in col.runs(members):
+                ids = members[i:j]
+                kind = KINDS[col.kind[ids[0]]]
+                if kind == "lin":
+                    owner, terms, _, _ = col.linear_terms(ids)
+                    ok[ids] = np.bincount(owner, weights=ok[terms], minlength=len(ids)) > 0
+                elif kind not in ("sin", "cos", "tan"):
+                    ok[ids] = ok[col.arg0[ids]] | (ok[col.arg1[ids]] & (col.arg1[ids] >= 0))
+            self._narrows = ok
+        return self._narrows[np.asarray(roots, dtype=np.intp)]
 
     def _copies(self, roots: tuple[int, ...]) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[_Group]]:
         """A private copy of each root's cone, all in one plan: row ``i`` holds node

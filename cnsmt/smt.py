@@ -418,6 +418,12 @@ class _Search:
                 low.literal_boxes.popitem(last=False)
         missing = list(dict.fromkeys(c for c in (*codes, *batch.tolist()) if c not in known))
         if missing:
+            # a literal propagation cannot narrow (below a sine, say) keeps the whole box
+            narrows = self.ip.narrows([low.table.root[c >> 1] for c in missing])
+            for c in np.array(missing)[~narrows].tolist():
+                known[c] = (lo, hi)
+            missing = np.array(missing)[narrows].tolist()
+        if missing:
             roots, rlo, rhi = self._root_bounds([low.literals[c] for c in missing])
             blo, bhi, possible = self.ip.literal_boxes(lo, hi, roots, np.array(rlo), np.array(rhi))
             blo, bhi = np.maximum(blo, lo[:, None]), np.minimum(bhi, hi[:, None])

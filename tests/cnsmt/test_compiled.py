@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from cnsmt import Var, abs_, cos, exp, log, max_, min_, sin, sqrt, sum_, tan
-from cnsmt.compiled import Program
+from cnsmt.compiled import Program, compiled_code, segment_sum
 from cnsmt.exact import value
 
 x, y, z = Var("x", 0.5, 2.0), Var("y", 0.5, 2.0), Var("z", 0.5, 2.0)
@@ -63,3 +63,35 @@ def test_shared_subterms_are_computed_once():
     a, b = p.node_of(s + 1), p.node_of(s * s)
     kinds = [n.kind for n in p.nodes]
     assert kinds.count("sin") == 1 and a != b
+
+
+def test_segment_sums_pad_short_segments_or_fall_back_to_reduceat():
+    width, index = segment_sum(np.array([2, 1, 3]))
+    # term-major block: row j holds the j-th entry of every segment, -1 where a segment is shorter
+    assert width == 3 and index.reshape(3, 3).tolist() == [[0, 2, 3], [1, -1, 4], [-1, -1, 5]]
+    width, starts = segment_sum(np.array([1, 1, 40]))  # padding would triple the work
+    assert width == 0 and starts.tolist() == [0, 1, 2]
+
+
+def test_kernels_of_the_same_shape_share_one_compiled_source():
+    # the same structure with other constants and variables: one source, compiled once
+    sources = []
+    for c in (1.0, 2.5):
+        p = Program([x, y, z])
+        k = p.kernel([p.node_of((x - c) ** 2 + (y + c) ** 2), p.node_of((z - 2 * c) ** 2 + (x + c) ** 2)])
+        sources.append(k.source)
+        X = np.array([[1.0], [0.7], [1.3]])
+        np.testing.assert_allclose(k.forward(X)[k.root_rows, 0],
+                                   [(1.0 - c) ** 2 + (0.7 + c) ** 2, (1.3 - 2 * c) ** 2 + (1.0 + c) ** 2])
+    assert sources[0] == sources[1]
+    before = compiled_code.cache_info().hits
+    compiled_code(sources[0])
+    assert compiled_code.cache_info().hits == before + 1
+
+
+def test_cones_of_many_roots_match_the_walk_of_each():
+    p = Program([x, y, z])
+    roots = [p.node_of(t) for t in TERMS.values()]
+    copy, node = p.columns().cones(np.array(roots), len(p.nodes))
+    for j, r in enumerate(roots):
+        assert sorted(node[copy == j].tolist()) == sorted(p.cone([r]).tolist())

@@ -61,3 +61,29 @@ def test_empty_interval_proves_infeasibility():
     out = IntervalPropagator(p).propagate(np.array([-10.0, -10.0]), np.array([10.0, 10.0]), [r1, r2],
                                           np.zeros(2), np.full(2, np.inf))
     assert out is None
+
+
+def test_literal_boxes_propagate_each_root_on_its_own():
+    # three disjuncts around different points plus one impossible in the box: each box is what
+    # propagating that literal alone gives, not their intersection
+    p = Program([x, y])
+    centres = [(10.0, 5.0), (-20.0, 30.0), (0.0, -40.0)]
+    roots = [p.node_of(4 - ((x - cx) ** 2 + (y - cy) ** 2)) for cx, cy in centres]  # within 2 of a centre
+    roots.append(p.node_of(x - 60))  # x >= 60: outside x's domain [-50, 50]
+    ip = IntervalPropagator(p)
+    lo, hi = np.full(2, -50.0), np.full(2, 50.0)
+    blo, bhi, possible = ip.literal_boxes(lo, hi, roots, np.zeros(4), np.full(4, np.inf))
+    assert blo.shape == (2, 4) and possible.tolist() == [True, True, True, False]
+    for j, (cx, cy) in enumerate(centres):
+        np.testing.assert_allclose(blo[:, j], [cx - 2, cy - 2], atol=1e-6)
+        np.testing.assert_allclose(bhi[:, j], [cx + 2, cy + 2], atol=1e-6)
+        one = IntervalPropagator(p, max_rounds=1).propagate(lo, hi, [roots[j]], np.zeros(1), np.full(1, np.inf))
+        assert one is not None
+        np.testing.assert_array_equal(blo[:, j], one[0])
+        np.testing.assert_array_equal(bhi[:, j], one[1])
+
+
+def test_only_roots_with_a_projecting_path_to_a_variable_can_narrow():
+    p = Program([x, y])
+    roots = [p.node_of(1 - (x - 3) ** 2), p.node_of(0.5 - sin(x) * sin(y)), p.node_of(sin(x) + y), p.node_of(cos(x + y))]
+    assert IntervalPropagator(p).narrows(roots).tolist() == [True, False, True, False]

@@ -73,6 +73,20 @@ def test_benchmark_problems_are_solved_with_exact_solutions():
         check_sat(p, CNSMT(seed=0).solve(p, work_budget=20_000))
 
 
+def test_clause_searches_start_inside_the_literals_interval_boxes():
+    # allocation 10.5: each robot's clause "near one of the locations"; seeds drawn in each
+    # literal's own box (its location's 2 eps square) satisfy the clause at once, where seeds
+    # from the whole 10 km square need Rprop steps to reach a location
+    for i in range(3):
+        p = allocation(5, 8, np.random.default_rng([7, i]))
+        with_ip = CNSMT(seed=i, cache=False).solve(p, work_budget=20_000)
+        without = CNSMT(seed=i, interval_propagation=False, cache=False).solve(p, work_budget=20_000)
+        check_sat(p, with_ip)
+        check_sat(p, without)
+        assert with_ip.stats["clause_searches"] == 8 and with_ip.stats["ls_steps"] == 0
+        assert without.stats["ls_steps"] >= 3 * without.stats["clause_searches"]
+
+
 def test_seeds_and_cache_start_the_search_at_previous_solutions():
     p = Problem(And((x - 3.3) ** 2 + (y + 1.2) ** 2 < 0.01))
     shared = {"x": 3.31, "y": -1.19}
