@@ -115,8 +115,9 @@ class Columns:
         self.value = self.spec_value = np.zeros(0)
         self.static_specs = False  # some linear coefficient reads a static node
 
-    def extend(self, nodes: Sequence[Node]) -> None:
-        """Add the columns of ``nodes[self.size:]``."""
+    def extend(self, nodes: Sequence[Node], numeric: bool = False) -> None:
+        """Add the columns of ``nodes[self.size:]``; ``numeric``: every linear coefficient is a
+        number (a program without parameters)."""
         new = nodes[self.size:]
         if not new:
             return
@@ -141,7 +142,7 @@ class Columns:
                 term_start.append(len(terms))
                 spec_start.append(len(spec_value))
                 terms += nd.args[:m]
-                if all(type(sp) is float for sp in specs):
+                if numeric or all(type(sp) is float for sp in specs):
                     spec_value += specs
                     spec_node += [-1] * len(specs)
                     continue
@@ -371,7 +372,8 @@ class Program:
                 return n
         xs = tuple(coefs)
         specs = (*coefs.values(), offset)
-        if all(type(c) is float for c in specs):
+        # without parameters every coefficient is a number (see _linear_form)
+        if not self._has_params or all(type(c) is float for c in specs):
             return self._add("lin", xs, (len(xs), specs))
         specs = tuple(self._spec(c) for c in specs)
         static_args = tuple(dict.fromkeys(sp[0] for sp in specs if isinstance(sp, tuple)))
@@ -559,7 +561,7 @@ class Program:
 
     def columns(self) -> Columns:
         """The node table as columns (extended to the nodes lowered since the last call)."""
-        self._columns.extend(self.nodes)
+        self._columns.extend(self.nodes, numeric=not self._has_params)
         return self._columns
 
     # kernels ------------------------------------------------------------------------------
