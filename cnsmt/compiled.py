@@ -565,9 +565,10 @@ class Program:
         return self._columns
 
     # kernels ------------------------------------------------------------------------------
-    def kernel(self, roots: Sequence[int]) -> Kernel:
-        """The compiled evaluator of the given root nodes (cached per root set)."""
-        key = tuple(sorted(set(roots)))
+    def kernel(self, roots: Sequence[int], presorted: bool = False) -> Kernel:
+        """The compiled evaluator of the given root nodes (cached per root set; ``presorted``:
+        ``roots`` are already sorted and distinct)."""
+        key = tuple(roots) if presorted else tuple(sorted(set(roots)))
         k = self._kernels.get(key)
         if k is None:
             k = Kernel(self, key)

@@ -101,12 +101,12 @@ def lower(problem: Problem, eq_tolerance: float) -> Lowered:
     utility_root = None if problem.utility is None else program.node_of(problem.utility)
     lo = np.array([v.lo for v in problem.variables], dtype=float)
     hi = np.array([v.hi for v in problem.variables], dtype=float)
-    all_atoms = LiteralBlock(table, [Literal(i, True) for i in range(len(nnf.atoms))])
+    literals = tuple(Literal(code >> 1, not code & 1) for code in range(2 * len(nnf.atoms)))
+    all_atoms = LiteralBlock(table, literals[0::2])
     atom_vars = [np.array(sorted(program.support(r)), dtype=np.intp) for r in table.root]
     incidence = np.zeros((len(atom_vars), len(lo)), dtype=bool)
     for i, vs in enumerate(atom_vars):
         incidence[i, vs] = True
-    literals = tuple(Literal(code >> 1, not code & 1) for code in range(2 * len(nnf.atoms)))
     cnf = tseitin(nnf)
     width = max((len(c) for c in cnf.clauses), default=1)
     clause_lits = np.full((len(cnf.clauses), width), 2 * cnf.n_vars, dtype=np.intp)

@@ -54,16 +54,30 @@ class AtomTable:
                 self.root.append(program.node_of(abs_(a.rhs - a.lhs)))
             else:
                 self.root.append(program.difference(a.rhs, a.lhs))
+        # :meth:`params` per literal code 2 * atom + negated, as arrays
+        rel = np.array([a.rel.value for a in self.atoms], dtype=object)
+        eq, lt = np.repeat(rel == Rel.EQ.value, 2), np.repeat(rel == Rel.LT.value, 2)
+        positive = np.tile([True, False], len(self.atoms))
+        self.code_sign = np.where(positive != eq, 1.0, -1.0)
+        self.code_offset = np.where(eq, np.where(positive, eq_tolerance, -eq_tolerance), 0.0)
+        self.code_strict = np.where(eq, ~positive, positive == lt)
+        self._all_roots = sorted(set(self.root))
+
+    def kernel(self, roots: Sequence[int] | None, utility_root: int | None) -> Kernel:
+        """The kernel of ``roots`` (None: every atom) and the utility, if given."""
+        if roots is None and utility_root is None:
+            return self.program.kernel(self._all_roots, presorted=True)
+        root_list = list(self.root) if roots is None else list(roots)
+        if utility_root is not None:
+            root_list.append(utility_root)
+        return self.program.kernel(root_list)
 
     def params(self, lit: Literal) -> tuple[float, float, bool]:
-        """``(sign, offset, strict)`` of the membership of ``lit``."""
-        rel = self.atoms[lit.atom].rel
-        if rel is Rel.EQ:
-            return (-1.0, self.eq_tolerance, False) if lit.positive else (1.0, -self.eq_tolerance, True)
-        strict_if_positive = rel is Rel.LT
-        if lit.positive:
-            return 1.0, 0.0, strict_if_positive
-        return -1.0, 0.0, not strict_if_positive
+        """``(sign, offset, strict)`` of the membership of ``lit``: ``a < b`` and ``not (a >= b)``
+        strict with ``m = d``; the negations flip the sign and the strictness; equality holds
+        within the tolerance, ``m = tol - |d|`` (6.7-6.14)."""
+        code = 2 * lit.atom + (not lit.positive)
+        return float(self.code_sign[code]), float(self.code_offset[code]), bool(self.code_strict[code])
 
 
 class LiteralBlock:
@@ -77,18 +91,15 @@ class LiteralBlock:
         # atom (and the utility) serves every literal set, since generating code per set would
         # cost more than the searches it serves; a caller moving only some variables passes the
         # atoms touching them, a set that recurs
-        root_list = list(table.root) if roots is None else list(roots)
-        if utility_root is not None:
-            root_list.append(utility_root)
-        self.kernel: Kernel = table.program.kernel(root_list)
+        self.kernel: Kernel = table.kernel(roots, utility_root)
         pos = self.kernel.root_position
         self.root_pos = np.array([pos[table.root[lit.atom]] for lit in self.literals], dtype=np.intp)
         self.utility_pos = pos[utility_root] if utility_root is not None else None
         self.rows = self.kernel.root_rows[self.root_pos]
-        p = [table.params(lit) for lit in self.literals]
-        self.sign = np.array([s for s, _, _ in p], dtype=float)[:, None]
-        self.offset = np.array([o for _, o, _ in p], dtype=float)[:, None]
-        strict = np.array([st for _, _, st in p], dtype=bool)[:, None]
+        codes = np.array([2 * lit.atom + (not lit.positive) for lit in self.literals], dtype=np.intp)
+        self.sign = table.code_sign[codes][:, None]
+        self.offset = table.code_offset[codes][:, None]
+        strict = table.code_strict[codes][:, None]
         # m > 0 for strict literals, m >= 0 otherwise, as one comparison: no float lies strictly
         # between -5e-324 (the least subnormal) and -0.0, so m >= 0 iff m > -5e-324
         self.threshold = np.where(strict, 0.0, -5e-324)
