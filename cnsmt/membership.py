@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import copy
 from collections.abc import Sequence
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -25,9 +25,9 @@ from .compiled import Kernel, Program
 from .terms import Atom, Rel, abs_
 
 
-@dataclass(frozen=True)
-class Literal:
-    """Atom number ``atom`` of an :class:`AtomTable`, asserted true (``positive``) or false."""
+class Literal(NamedTuple):
+    """Atom number ``atom`` of an :class:`AtomTable`, asserted true (``positive``) or false.
+    (A named tuple: lowering makes one per atom and literal code, and the searches hash them.)"""
 
     atom: int
     positive: bool
@@ -201,8 +201,7 @@ class Conjunction(Objective):
         return fitness, feasible, grad, V
 
 
-@dataclass(frozen=True)
-class BoolNode:
+class BoolNode(NamedTuple):
     """A node of a negation-normal-form formula for :class:`FormulaFitness`: ``kind`` is "lit"
     (``index`` into the literal list), "and" or "or" (``children`` are node numbers)."""
 
