@@ -122,26 +122,27 @@ class Columns:
         if not new:
             return
         cols = self._lists
-        cols["kind"] += [_KIND_CODE[nd.kind] for nd in new]
-        cols["static"] += [nd.static for nd in new]
-        cols["glevel"] += [nd.slevel if nd.static else nd.level for nd in new]
-        cols["arg0"] += [nd.args[0] if nd.args else -1 for nd in new]
-        cols["arg1"] += [nd.args[1] if len(nd.args) > 1 and nd.kind != "lin" else -1 for nd in new]
+        kinds, argss, params, levels, statics, slevels = zip(*new)
+        cols["kind"] += map(_KIND_CODE.__getitem__, kinds)
+        cols["static"] += statics
+        cols["glevel"] += [sl if st else lv for lv, st, sl in zip(levels, statics, slevels)]
+        cols["arg0"] += [a[0] if a else -1 for a in argss]
+        cols["arg1"] += [a[1] if len(a) > 1 and k != "lin" else -1 for a, k in zip(argss, kinds)]
         args = cols["args"]
-        for nd in new:  # every argument, terms and static coefficients alike: the DAG's edges
+        for a in argss:  # every argument, terms and static coefficients alike: the DAG's edges
             cols["arg_start"].append(len(args))
-            cols["nargs"].append(len(nd.args))
-            args += nd.args
+            cols["nargs"].append(len(a))
+            args += a
         terms, spec_value, spec_node = cols["terms"], cols["spec_value"], cols["spec_node"]
         value, ms, term_start, spec_start = cols["value"], cols["m"], cols["term_start"], cols["spec_start"]
-        for nd in new:
-            if nd.kind == "lin":
-                m, specs = nd.param  # type: ignore[misc]
+        for kind, a, param in zip(kinds, argss, params):
+            if kind == "lin":
+                m, specs = param  # type: ignore[misc]
                 value.append(0.0)
                 ms.append(m)
                 term_start.append(len(terms))
                 spec_start.append(len(spec_value))
-                terms += nd.args[:m]
+                terms += a[:m]
                 if numeric or all(type(sp) is float for sp in specs):
                     spec_value += specs
                     spec_node += [-1] * len(specs)
@@ -151,7 +152,7 @@ class Columns:
                     spec_value.append(0.0 if static else sp)
                     spec_node.append(sp[0] if static else -1)
             else:
-                value.append(0.0 if nd.param is None else float(nd.param))  # type: ignore[arg-type]
+                value.append(0.0 if param is None else float(param))  # type: ignore[arg-type]
                 ms.append(0)
                 term_start.append(0)
                 spec_start.append(0)
