@@ -400,17 +400,9 @@ class Program:
         parts become nodes of their own."""
         coefs: dict[int, Coefficient] = {}
         offset: Coefficient = 0.0
-        memo = self._static_term
         numbers_only = static or not self._has_params
-        CONST, ADD, SUB, NEG, MUL, DIV = Op.CONST, Op.ADD, Op.SUB, Op.NEG, Op.MUL, Op.DIV
-
-        def is_coefficient(t: Term) -> bool:
-            if t.op is CONST:
-                return True
-            if numbers_only:
-                return False
-            found = memo.get(id(t))
-            return self.is_static(t) if found is None else found
+        CONST, ADD, SUB, NEG, MUL, DIV, VAR = Op.CONST, Op.ADD, Op.SUB, Op.NEG, Op.MUL, Op.DIV, Op.VAR
+        by_term = self._by_term
 
         cancelled = False
         stack = parts
@@ -420,7 +412,7 @@ class Program:
             if op is CONST:
                 offset = offset + c * t.value if type(c) is float and type(offset) is float \
                     else _plus(offset, _times(c, t))
-            elif not numbers_only and is_coefficient(t):
+            elif not numbers_only and self._is_coefficient(t, numbers_only):
                 offset = _plus(offset, _times(c, t))
             elif op is ADD:
                 stack.append((t.args[1], c))
@@ -430,15 +422,18 @@ class Program:
                 stack.append((t.args[0], c))
             elif op is NEG:
                 stack.append((t.args[0], -c))
-            elif op is MUL and is_coefficient(t.args[0]):
+            elif op is MUL and self._is_coefficient(t.args[0], numbers_only):
                 stack.append((t.args[1], _times(c, t.args[0])))
-            elif op is MUL and is_coefficient(t.args[1]):
+            elif op is MUL and self._is_coefficient(t.args[1], numbers_only):
                 stack.append((t.args[0], _times(c, t.args[1])))
-            elif (op is DIV and is_coefficient(t.args[1])
+            elif (op is DIV and self._is_coefficient(t.args[1], numbers_only)
                   and not (t.args[1].op is CONST and t.args[1].value == 0.0)):
                 stack.append((t.args[0], _divided(c, t.args[1])))
             else:
-                n = self._nonlinear(t)
+                # the commonest leaves inline: a variable, and a square already lowered
+                n = self._var_index.get(id(t)) if op is VAR else by_term.get(id(t))
+                if n is None:
+                    n = self._nonlinear(t)
                 if n in coefs:
                     coefs[n] = _plus(coefs[n], c)
                     cancelled = True
@@ -448,6 +443,16 @@ class Program:
         if cancelled:  # a coefficient may have become 0 (or been 0): drop its term
             return {n: c for n, c in coefs.items() if not (type(c) is float and c == 0.0)}, offset
         return coefs, offset
+
+    def _is_coefficient(self, t: Term, numbers_only: bool) -> bool:
+        """Whether ``t`` is a coefficient of a linear form: a number, or (when static parts may
+        be coefficients) a term without variables."""
+        if t.op is Op.CONST:
+            return True
+        if numbers_only:
+            return False
+        found = self._static_term.get(id(t))
+        return self.is_static(t) if found is None else found
 
     def _nonlinear(self, t: Term) -> int:
         found = self._by_term.get(id(t))
@@ -460,6 +465,8 @@ class Program:
 
     def _lower(self, t: Term) -> int:
         op = t.op
+        if op is Op.POW and t.args[1].op is Op.CONST and t.args[1].value == 2.0:  # the commonest power
+            return self._add("sqr", (self.node_of(t.args[0]),), None)
         if op is Op.VAR:
             try:
                 return self._var_index[id(t)]
