@@ -46,10 +46,6 @@ def negation_normal_form(formula: Formula) -> NNF:
     nodes: list[BoolNode] = []
     memo: dict[tuple[int, bool], int] = {}
 
-    def emit(node: BoolNode) -> int:
-        nodes.append(node)
-        return len(nodes) - 1
-
     # iterative post-order over (formula, polarity)
     stack: list[tuple[Formula, bool, bool]] = [(formula, True, False)]
     while stack:
@@ -67,10 +63,12 @@ def negation_normal_form(formula: Formula) -> NNF:
             continue
         if isinstance(f, Atom):
             lit = Literal(atom_index[id(f)], pos)
-            if lit not in lit_index:
-                lit_index[lit] = len(literals)
+            index = lit_index.get(lit)
+            if index is None:
+                index = lit_index[lit] = len(literals)
                 literals.append(lit)
-            memo[key] = emit(BoolNode("lit", index=lit_index[lit]))
+            memo[key] = len(nodes)
+            nodes.append(BoolNode("lit", index=index))
             continue
         if isinstance(f, BoolConst):
             raise AssertionError("constants are folded away when formulas are built")
@@ -82,7 +80,8 @@ def negation_normal_form(formula: Formula) -> NNF:
         # De Morgan: a negated And is an Or of negations and vice versa
         kind = "and" if isinstance(f, And) == pos else "or"
         children = tuple(dict.fromkeys(memo[(id(g), pos)] for g in f.args))
-        memo[key] = emit(BoolNode(kind, children=children))
+        memo[key] = len(nodes)
+        nodes.append(BoolNode(kind, children=children))
     root = memo[(id(formula), True)]
     if root != len(nodes) - 1:  # the root was shared by a Not at the top: append an alias
         nodes.append(nodes[root])

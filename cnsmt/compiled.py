@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import functools
 from collections.abc import Sequence
+from itertools import chain
 from types import CodeType
 from typing import NamedTuple, Union
 
@@ -101,8 +102,7 @@ class Columns:
     + 1]`` (``spec_node`` is the static node a coefficient reads, -1 for a number). ``glevel``
     is the level grouping uses: the static level for static nodes, else the level."""
 
-    _INT = ("kind", "static", "glevel", "arg0", "arg1", "m", "term_start", "spec_start", "terms", "spec_node",
-            "nargs", "arg_start", "args")
+    _INT = ("kind", "static", "glevel", "arg0", "arg1", "m", "nspecs", "terms", "spec_node", "nargs", "args")
     _FLOAT = ("value", "spec_value")
 
     def __init__(self) -> None:
@@ -111,7 +111,7 @@ class Columns:
         self.static = np.zeros(0, dtype=bool)
         self.kind = self.glevel = self.arg0 = self.arg1 = self.m = np.zeros(0, dtype=np.intp)
         self.term_start = self.spec_start = self.terms = self.spec_node = np.zeros(0, dtype=np.intp)
-        self.nargs = self.arg_start = self.args = np.zeros(0, dtype=np.intp)
+        self.nargs = self.arg_start = self.args = self.nspecs = np.zeros(0, dtype=np.intp)
         self.value = self.spec_value = np.zeros(0)
         self.static_specs = False  # some linear coefficient reads a static node
 
@@ -128,38 +128,30 @@ class Columns:
         cols["glevel"] += [sl if st else lv for lv, st, sl in zip(levels, statics, slevels)]
         cols["arg0"] += [a[0] if a else -1 for a in argss]
         cols["arg1"] += [a[1] if len(a) > 1 and k != "lin" else -1 for a, k in zip(argss, kinds)]
-        args = cols["args"]
-        for a in argss:  # every argument, terms and static coefficients alike: the DAG's edges
-            cols["arg_start"].append(len(args))
-            cols["nargs"].append(len(a))
-            args += a
-        terms, spec_value, spec_node = cols["terms"], cols["spec_value"], cols["spec_node"]
-        value, ms, term_start, spec_start = cols["value"], cols["m"], cols["term_start"], cols["spec_start"]
-        for kind, a, param in zip(kinds, argss, params):
-            if kind == "lin":
-                m, specs = param  # type: ignore[misc]
-                value.append(0.0)
-                ms.append(m)
-                term_start.append(len(terms))
-                spec_start.append(len(spec_value))
-                terms += a[:m]
-                if numeric or all(type(sp) is float for sp in specs):
-                    spec_value += specs
-                    spec_node += [-1] * len(specs)
-                    continue
-                for sp in specs:
-                    static = isinstance(sp, tuple)
-                    spec_value.append(0.0 if static else sp)
-                    spec_node.append(sp[0] if static else -1)
-            else:
-                value.append(0.0 if param is None else float(param))  # type: ignore[arg-type]
-                ms.append(0)
-                term_start.append(0)
-                spec_start.append(0)
+        cols["nargs"] += map(len, argss)
+        cols["args"] += chain.from_iterable(argss)  # every argument, terms and static coefficients: the edges
+        lin = [(a, p) for k, a, p in zip(kinds, argss, params) if k == "lin"]
+        cols["m"] += [p[0] if k == "lin" else 0 for k, p in zip(kinds, params)]  # type: ignore[index]
+        cols["terms"] += chain.from_iterable(a[: p[0]] for a, p in lin)  # type: ignore[index]
+        cols["nspecs"] += [p[0] + 1 if k == "lin" else 0 for k, p in zip(kinds, params)]  # type: ignore[index]
+        cols["value"] += [0.0 if k == "lin" or p is None else float(p) for k, p in zip(kinds, params)]  # type: ignore[arg-type]
+        specs = chain.from_iterable(p[1] for _, p in lin)  # type: ignore[index]
+        if numeric:
+            cols["spec_value"] += specs
+            cols["spec_node"] += [-1] * (len(cols["spec_value"]) - len(cols["spec_node"]))
+        else:
+            for sp in specs:
+                static = isinstance(sp, tuple)
+                cols["spec_value"].append(0.0 if static else sp)
+                cols["spec_node"].append(sp[0] if static else -1)
         self.size = len(nodes)
         for name in self._INT:
             setattr(self, name, np.array(cols[name], dtype=np.intp))
         self.static = self.static.astype(bool)
+        # where each node's arguments, terms and coefficients start in the flat columns
+        self.arg_start = np.cumsum(self.nargs) - self.nargs
+        self.term_start = np.cumsum(self.m) - self.m
+        self.spec_start = np.cumsum(self.nspecs) - self.nspecs
         for name in self._FLOAT:
             setattr(self, name, np.array(cols[name], dtype=float))
         self.static_specs = bool((self.spec_node >= 0).any())
