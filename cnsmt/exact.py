@@ -92,11 +92,18 @@ class Evaluator:
                 stack.pop()
                 continue
             args = s.args
-            if args:
-                pending = [a for a in args if id(a) not in values]
-                if pending:
-                    stack.extend(pending)
+            ready = True
+            for a in args:
+                if id(a) in values:
                     continue
+                if a.op is _CONST:  # leaves are valued on sight, not pushed
+                    values[id(a)] = a.value
+                    keep.append(a)
+                else:
+                    stack.append(a)
+                    ready = False
+            if not ready:
+                continue
             stack.pop()
             op = s.op
             # float sums, differences and products raise nothing: no call to apply_op
