@@ -165,6 +165,23 @@ class Columns:
         bounds = [0, *cuts.tolist(), len(members)]
         return list(zip(bounds, bounds[1:]))
 
+    def cone(self, roots: np.ndarray, size: int) -> np.ndarray:
+        """The nodes ``roots`` depend on, roots included, in id order: breadth first, one level
+        of the DAG per round."""
+        seen = np.zeros(size, dtype=bool)
+        node = np.unique(roots)
+        seen[node] = True
+        while len(node):
+            count = self.nargs[node]
+            total = int(count.sum())
+            if not total:
+                break
+            child = self.args[np.repeat(self.arg_start[node] - (np.cumsum(count) - count), count) + np.arange(total)]
+            child = child[~seen[child]]
+            seen[child] = True
+            node = np.unique(child)
+        return np.flatnonzero(seen)
+
     def cones(self, roots: np.ndarray, size: int) -> tuple[np.ndarray, np.ndarray]:
         """The cone of each of ``roots`` (the root and every node it depends on), as pairs
         ``(copy[i], node[i])``: ``copy`` is the position in ``roots``. Breadth first, one
@@ -501,18 +518,8 @@ class Program:
         return _bits(self._support[node])
 
     def cone(self, roots: Sequence[int]) -> np.ndarray:
-        """The nodes the given roots depend on, roots included (unordered)."""
-        nodes = self.nodes
-        seen = bytearray(len(nodes))
-        stack = list(roots)
-        out = []
-        while stack:
-            n = stack.pop()
-            if not seen[n]:
-                seen[n] = 1
-                out.append(n)
-                stack.extend(nodes[n].args)
-        return np.array(out, dtype=np.intp)
+        """The nodes the given roots depend on, roots included, in id order."""
+        return self.columns().cone(np.asarray(roots, dtype=np.intp), len(self.nodes))
 
     def static_values(self) -> np.ndarray:
         """The value of every static node at the current parameter values (NaN for dynamic
@@ -547,7 +554,7 @@ class Program:
         found = self._layouts.get(key)
         if found is None:
             col = self.columns()
-            cone = np.sort(self.cone(key))
+            cone = self.cone(key)
             kind, static = col.kind[cone], col.static[cone]
             leaf = (kind == _KIND_CODE["var"]) | (kind == _KIND_CODE["const"]) | (kind == _KIND_CODE["param"])
 

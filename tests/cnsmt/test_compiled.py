@@ -89,9 +89,20 @@ def test_kernels_of_the_same_shape_share_one_compiled_source():
     assert compiled_code.cache_info().hits == before + 1
 
 
-def test_cones_of_many_roots_match_the_walk_of_each():
+def test_cones_match_a_walk_of_the_node_table():
     p = Program([x, y, z])
     roots = [p.node_of(t) for t in TERMS.values()]
+
+    def walk(start: list[int]) -> list[int]:
+        seen, stack = set(), list(start)
+        while stack:
+            n = stack.pop()
+            if n not in seen:
+                seen.add(n)
+                stack.extend(p.nodes[n].args)
+        return sorted(seen)
+
     copy, node = p.columns().cones(np.array(roots), len(p.nodes))
     for j, r in enumerate(roots):
-        assert sorted(node[copy == j].tolist()) == sorted(p.cone([r]).tolist())
+        assert sorted(node[copy == j].tolist()) == walk([r])
+    assert p.cone(roots[:3]).tolist() == walk(roots[:3])
