@@ -200,6 +200,8 @@ class Columns:
             owner = np.repeat(copy, count)
             fresh = ~seen[owner, child]
             key = np.sort(owner[fresh] * size + child[fresh])
+            if not len(key):
+                break
             key = key[np.concatenate(([True], key[1:] != key[:-1]))]  # each (copy, node) once
             copy, node = key // size, key % size
             seen[copy, node] = True

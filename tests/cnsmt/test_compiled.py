@@ -91,7 +91,8 @@ def test_kernels_of_the_same_shape_share_one_compiled_source():
 
 def test_cones_match_a_walk_of_the_node_table():
     p = Program([x, y, z])
-    roots = [p.node_of(t) for t in TERMS.values()]
+    # x + sin(x): the last round finds only nodes already in the cone
+    roots = [p.node_of(t) for t in TERMS.values()] + [p.node_of(x + sin(x))]
 
     def walk(start: list[int]) -> list[int]:
         seen, stack = set(), list(start)
