@@ -107,3 +107,5 @@ def test_cones_match_a_walk_of_the_node_table():
     for j, r in enumerate(roots):
         assert sorted(node[copy == j].tolist()) == walk([r])
     assert p.cone(roots[:3]).tolist() == walk(roots[:3])
+    copy, node = p.columns().cones(np.array(roots[-1:]), len(p.nodes))  # x + sin(x) alone
+    assert sorted(node.tolist()) == walk(roots[-1:])
