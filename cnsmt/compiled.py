@@ -156,6 +156,10 @@ class Columns:
             setattr(self, name, np.array(cols[name], dtype=float))
         self.static_specs = bool((self.spec_node >= 0).any())
 
+    def by_level(self, members: np.ndarray) -> np.ndarray:
+        """``members`` in evaluation order: by (static) level, then operator, then id."""
+        return members[np.lexsort((members, self.kind[members], self.glevel[members]))]
+
     def runs(self, members: np.ndarray) -> list[tuple[int, int]]:
         """``(start, stop)`` of the maximal runs of ``members`` with equal level and operator."""
         if not len(members):
@@ -165,6 +169,12 @@ class Columns:
         bounds = [0, *cuts.tolist(), len(members)]
         return list(zip(bounds, bounds[1:]))
 
+    def _arguments(self, node: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The arguments of ``node`` (all of them, node by node) and how many each has."""
+        count = self.nargs[node]
+        return self.args[np.repeat(self.arg_start[node] - (np.cumsum(count) - count), count)
+                         + np.arange(int(count.sum()))], count
+
     def cone(self, roots: np.ndarray, size: int) -> np.ndarray:
         """The nodes ``roots`` depend on, roots included, in id order: breadth first, one level
         of the DAG per round."""
@@ -172,11 +182,7 @@ class Columns:
         node = np.unique(roots)
         seen[node] = True
         while len(node):
-            count = self.nargs[node]
-            total = int(count.sum())
-            if not total:
-                break
-            child = self.args[np.repeat(self.arg_start[node] - (np.cumsum(count) - count), count) + np.arange(total)]
+            child, _ = self._arguments(node)
             child = child[~seen[child]]
             seen[child] = True
             node = np.unique(child)
@@ -192,11 +198,7 @@ class Columns:
         seen[copy, node] = True
         copies, nodes = [copy], [node]
         while len(node):
-            count = self.nargs[node]
-            total = int(count.sum())
-            if not total:
-                break
-            child = self.args[np.repeat(self.arg_start[node] - (np.cumsum(count) - count), count) + np.arange(total)]
+            child, count = self._arguments(node)
             owner = np.repeat(copy, count)
             fresh = ~seen[owner, child]
             key = np.sort(owner[fresh] * size + child[fresh])
@@ -559,12 +561,8 @@ class Program:
             cone = self.cone(key)
             kind, static = col.kind[cone], col.static[cone]
             leaf = (kind == _KIND_CODE["var"]) | (kind == _KIND_CODE["const"]) | (kind == _KIND_CODE["param"])
-
-            def by_level(members: np.ndarray) -> np.ndarray:
-                return members[np.lexsort((members, col.kind[members], col.glevel[members]))]
-
             found = Layout(cone[kind == _KIND_CODE["const"]], cone[kind == _KIND_CODE["param"]],
-                           by_level(cone[static & ~leaf]), by_level(cone[~static & (kind != _KIND_CODE["var"])]))
+                           col.by_level(cone[static & ~leaf]), col.by_level(cone[~static & (kind != _KIND_CODE["var"])]))
             self._layouts[key] = found
         return found
 

@@ -184,10 +184,12 @@ class IntervalPropagator:
         # (parameter generation, node count) and the node intervals with the static ones set
         self._static: tuple[tuple[int, int], np.ndarray, np.ndarray] | None = None
 
-    def _all_roots(self, roots: list[int]) -> tuple[int, ...]:
+    def _all_roots(self, roots: list[int], whole: bool = False) -> tuple[int, ...]:
         """The plan key: the registered root set when ``roots`` are many of them (one plan per
-        problem instead of one per query), else the roots' own smaller cone."""
-        if self.roots is not None and 3 * len(roots) > len(self.roots) and set(roots) <= self._root_set:
+        problem instead of one per query) or ``whole`` asks for it, else the roots' own smaller
+        cone."""
+        if (self.roots is not None and (whole or 3 * len(roots) > len(self.roots))
+                and set(roots) <= self._root_set):
             return self.roots
         return tuple(sorted(set(roots)))
 
@@ -208,8 +210,7 @@ class IntervalPropagator:
         if self._narrows is None or len(self._narrows) != col.size:
             ok = np.zeros(col.size, dtype=bool)
             ok[: program.n_vars] = True
-            dynamic = np.flatnonzero(~col.static & (col.kind != KINDS.index("var")))
-            members = dynamic[np.lexsort((col.kind[dynamic], col.glevel[dynamic]))]
+            members = col.by_level(np.flatnonzero(~col.static & (col.kind != KINDS.index("var"))))
             for i, j in col.runs(members):
                 ids = members[i:j]
                 kind = KINDS[col.kind[ids[0]]]
@@ -241,7 +242,7 @@ class IntervalPropagator:
             return np.searchsorted(keys, of_copy * size + of_node)
 
         dynamic = np.flatnonzero(~col.static[node] & (col.kind[node] != KINDS.index("var")))
-        by = dynamic[np.lexsort((col.kind[node[dynamic]], col.glevel[node[dynamic]]))]
+        by = dynamic[np.lexsort((col.kind[node[dynamic]], col.glevel[node[dynamic]]))]  # rows by level
         top = row(np.arange(len(roots)), np.array(roots, dtype=np.intp))
         found = (node, copy, top, _groups(col, node[by], (row, copy[by])))
         self._copy_plans[roots] = found
@@ -282,13 +283,15 @@ class IntervalPropagator:
         return L, H
 
     def propagate(self, var_lo: np.ndarray, var_hi: np.ndarray, roots: list[int],
-                  root_lo: np.ndarray, root_hi: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+                  root_lo: np.ndarray, root_hi: np.ndarray, whole: bool = False) -> tuple[np.ndarray, np.ndarray] | None:
         """Narrow the variable box given that each root node lies in ``[root_lo, root_hi]``.
+        ``whole``: over the plan of every registered root (one the caller needs anyway, as for
+        level-0 propagation followed by :meth:`ranges`).
 
         Returns the narrowed ``(lo, hi)`` of the variables, or None when some interval became
         empty (the roots' bounds are jointly infeasible in the box).
         """
-        plan = self._plan(self._all_roots(roots))
+        plan = self._plan(self._all_roots(roots, whole))
         L, H = self.initial(var_lo, var_hi)
         r = np.array(roots, dtype=np.intp)
         nv = self.program.n_vars

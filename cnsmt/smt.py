@@ -354,7 +354,7 @@ class _Search:
         key = low.program.param_values.tobytes() + lo.tobytes() + hi.tobytes()
         found = low.level0.get(key)
         if found is None:  # a function of the problem and its binding: computed once for each
-            box = self._propagate(self._asserted(), (lo, hi), None)
+            box = self._propagate(self._asserted(), (lo, hi), None, whole=True)
             found = (box, [] if box is None else self._decided_atoms(box))
             low.level0[key] = found
             while len(low.level0) > LEVEL0_CACHE:
@@ -371,8 +371,9 @@ class _Search:
         return self.sat.propagate() is None
 
     def _propagate(self, lits: list[Literal], box: tuple[np.ndarray, np.ndarray],
-                   floor: float | None) -> tuple[np.ndarray, np.ndarray] | None:
-        """Interval propagation of ``lits`` (and of the utility floor, if any) in ``box``."""
+                   floor: float | None, whole: bool = False) -> tuple[np.ndarray, np.ndarray] | None:
+        """Interval propagation of ``lits`` (and of the utility floor, if any) in ``box``;
+        ``whole``: at level 0, over the plan of every atom, which deciding atoms needs next."""
         assert self.ip is not None
         roots, rlo, rhi = self._root_bounds(lits)
         if floor is not None:
@@ -381,7 +382,7 @@ class _Search:
             rhi.append(np.inf)
         if not roots:
             return box
-        return self.ip.propagate(box[0], box[1], roots, np.array(rlo), np.array(rhi))
+        return self.ip.propagate(box[0], box[1], roots, np.array(rlo), np.array(rhi), whole)
 
     def _root_bounds(self, lits: list[Literal]) -> tuple[list[int], list[float], list[float]]:
         """The atom roots of ``lits`` and the interval each root must lie in for its literal to
@@ -402,8 +403,8 @@ class _Search:
     def _literal_boxes(self, codes: list[int], batch: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
         """The boxes (columns of ``(lo, hi)``) where each of a clause's literals (``codes``)
         can hold on its own, by interval propagation of that literal alone (6.5.3), leaving
-        out those that cannot hold in the box; None without interval propagation or when none
-        can. A literal's box depends only on the search box and the parameters, so the lowered
+        out those that cannot hold in the box; None without interval propagation, when none
+        can hold, or when none is narrower than the box. A literal's box depends only on the search box and the parameters, so the lowered
         problem keeps them, and the literals missing are propagated together with those of the
         other open clauses (``batch``), in one pass."""
         if self.ip is None:
@@ -430,8 +431,8 @@ class _Search:
             for j, c in enumerate(missing):
                 known[c] = (blo[:, j], bhi[:, j]) if possible[j] else None
         boxes = [known[c] for c in codes if known[c] is not None]
-        if not boxes:
-            return None
+        if not any((b[0] > lo).any() or (b[1] < hi).any() for b in boxes):
+            return None  # nowhere, or everywhere: seeds from the whole box
         return np.stack([b[0] for b in boxes], axis=1), np.stack([b[1] for b in boxes], axis=1)
 
     def _first_feasible(self, asserted: list[Literal], clause: list[Literal], utility: int | None,
@@ -472,24 +473,21 @@ class _Search:
         if not roots:
             return []
         L, H = self.ip.ranges(box[0], box[1], roots)
-        out = []
-        tol = self.low.table.eq_tolerance
-        for i, (atom, r) in enumerate(zip(self.low.table.atoms, roots)):
-            lo, hi = L[r], H[r]
-            rel = atom.rel.name
-            if rel == "LT":
-                if lo > 0:
-                    out.append((i, True))
-                elif hi <= 0:
-                    out.append((i, False))
-            elif rel == "LE":
-                if lo >= 0:
-                    out.append((i, True))
-                elif hi < 0:
-                    out.append((i, False))
-            elif lo > tol:  # EQ root is |d|
-                out.append((i, False))
-        return out
+        table = self.low.table
+        r = np.array(roots, dtype=np.intp)
+        lo, hi = L[r], H[r]
+        # a positive literal holds where m = sign * d + offset > 0 (>= 0 if not strict): the
+        # atom is true in the whole box when its positive literal holds at both ends of d's
+        # range, false when its negation does
+        pos, neg = slice(0, None, 2), slice(1, None, 2)
+
+        def everywhere(codes: slice) -> np.ndarray:
+            sign, offset, strict = table.code_sign[codes], table.code_offset[codes], table.code_strict[codes]
+            worst = np.minimum(sign * lo, sign * hi) + offset
+            return np.where(strict, worst > 0, worst >= 0)
+
+        true, false = everywhere(pos), everywhere(neg)
+        return [(int(i), bool(true[i])) for i in np.flatnonzero(true | false)]
 
     # theory -----------------------------------------------------------------------------------
     def _theory(self, lits: list[Literal]) -> tuple[list[int], Taint] | None:
@@ -720,7 +718,7 @@ class _Search:
         assert self.best is not None
         sat = self.sat
         self.budget.spend()
-        box = self._propagate(self._asserted(), self.domain, self.floor)
+        box = self._propagate(self._asserted(), self.domain, self.floor, whole=True)
         if box is None:
             return Status.SAT, self.best[1], self.best[0]
         self.box = box
