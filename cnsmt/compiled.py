@@ -179,13 +179,13 @@ class Columns:
         """The nodes ``roots`` depend on, roots included, in id order: breadth first, one level
         of the DAG per round."""
         seen = np.zeros(size, dtype=bool)
-        node = np.unique(roots)
+        node = distinct(roots)[0]
         seen[node] = True
         while len(node):
             child, _ = self._arguments(node)
             child = child[~seen[child]]
             seen[child] = True
-            node = np.unique(child)
+            node = distinct(child)[0]
         return np.flatnonzero(seen)
 
     def cones(self, roots: np.ndarray, size: int) -> tuple[np.ndarray, np.ndarray]:
@@ -225,6 +225,14 @@ class Columns:
 
 Coefficient = Union[float, Term]  # a number, or a static term once a parameter is involved
 Spec = Union[float, tuple[int]]  # a linear node's coefficient: a number, or (static node,)
+
+
+def distinct(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The distinct values of ``values``, sorted, and how often each occurs. (``np.unique``
+    would do, but its first call imports ``numpy.ma``, some 30 ms: longer than a whole query.)"""
+    values = np.sort(values)
+    first = np.flatnonzero(np.concatenate(([True], values[1:] != values[:-1]))) if len(values) else values
+    return values[first], np.diff(np.append(first, len(values)))
 
 
 def _bits(bits: int) -> frozenset[int]:
@@ -850,7 +858,7 @@ class Kernel:
             cuts = [0, *(np.flatnonzero(np.diff(level)) + 1).tolist(), len(level)] if len(level) else []
             for a, b in zip(cuts, cuts[1:]):
                 ds, ps = d_all[a:b], p_all[a:b]
-                unique, counts = np.unique(c_all[a:b], return_counts=True)
+                unique, counts = distinct(c_all[a:b])
                 width, index = segment_sum(counts)
                 if width:  # the padding pairs read the zero rows of D and G, so they add exactly 0
                     ds = np.where(index >= 0, ds[index], n_d)

@@ -40,6 +40,7 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
+from .compiled import distinct
 from .localsearch import RpropConfig, ascend_utility, rprop
 from .membership import Conjunction, ConjunctionWithClause, Literal, LiteralBlock
 from .problem import DEFAULT_EQ_TOLERANCE, Problem, Result, Status, verified
@@ -439,14 +440,21 @@ class _Search:
                         X: np.ndarray) -> bool:
         """Whether some seed (column of ``X``) satisfies ``asserted`` and one literal of
         ``clause``, by one evaluation through the problem's full kernel; if so the model moves
-        to the first such seed (its valuation read from the same evaluation when it can be)."""
+        to the such seed nearest to it (box-scaled distance: the decision stays guided by the
+        model, whose neighbourhood an optimisation keeps good), or under a utility floor to the
+        one of highest utility, its valuation read from the same evaluation when it can be."""
         self.budget.spend()
         probe = ConjunctionWithClause(self.low.table, asserted, clause, utility_root=utility).with_floor(self.floor)
         with np.errstate(all="ignore"):
             ok, V = probe.feasible(X)
         if not ok.any():
             return False
-        j = int(np.argmax(ok))
+        if self.floor is not None:  # branch and bound: the best utility raises the floor most
+            j = int(np.argmax(np.where(ok, probe.block.utility(V), -np.inf)))
+        else:
+            lo, hi = self.box
+            distance = np.sum(((X - self.x[:, None]) / np.maximum(hi - lo, 1e-300)[:, None]) ** 2, axis=0)
+            j = int(np.argmin(np.where(ok, distance, np.inf)))
         self.x = X[:, j].copy()
         shared = probe.block.kernel is self._model_block().kernel
         self._evaluate_model(V[:, j: j + 1] if shared else None)
@@ -570,7 +578,7 @@ class _Search:
                 j = int(np.lexsort((-np.arange(len(lits)), act, m, counts[lits], on_atom))[-1])
                 best_lit, best_clause = int(lits[j]), int(owner[j])
         if best_lit is not None:
-            found = self._clause_search(best_clause, val, counts, np.unique(lits[on_atom]))
+            found = self._clause_search(best_clause, val, counts, distinct(lits[on_atom])[0])
             if found is not None:
                 best_lit = found
         if best_lit is None:

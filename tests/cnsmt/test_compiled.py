@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from cnsmt import Var, abs_, cos, exp, log, max_, min_, sin, sqrt, sum_, tan
-from cnsmt.compiled import Program, compiled_code, segment_sum
+from cnsmt.compiled import Program, compiled_code, distinct, segment_sum
 from cnsmt.exact import value
 
 x, y, z = Var("x", 0.5, 2.0), Var("y", 0.5, 2.0), Var("z", 0.5, 2.0)
@@ -109,3 +109,10 @@ def test_cones_match_a_walk_of_the_node_table():
     assert p.cone(roots[:3]).tolist() == walk(roots[:3])
     copy, node = p.columns().cones(np.array(roots[-1:]), len(p.nodes))  # x + sin(x) alone
     assert sorted(node.tolist()) == walk(roots[-1:])
+
+
+def test_distinct_values_and_their_counts():
+    values, counts = distinct(np.array([3, 1, 3, 2, 3]))
+    assert values.tolist() == [1, 2, 3] and counts.tolist() == [1, 1, 3]
+    values, counts = distinct(np.array([], dtype=np.intp))
+    assert len(values) == 0 and len(counts) == 0
