@@ -50,8 +50,8 @@ class Lowered:
     level0: OrderedDict[bytes, tuple[tuple[np.ndarray, np.ndarray] | None, list[tuple[int, bool]]]] = field(
         default_factory=OrderedDict)
     # CNSMT's literal boxes per binding and search box: per literal code, where it can hold
-    # alone (None: nowhere), as (lo, hi) of the variables
-    literal_boxes: OrderedDict[bytes, dict[int, tuple[np.ndarray, np.ndarray] | None]] = field(
+    # alone (None: nowhere), as (lo, hi) of the variables and whether that is narrower than the box
+    literal_boxes: OrderedDict[bytes, dict[int, tuple[np.ndarray, np.ndarray, bool] | None]] = field(
         default_factory=OrderedDict)
     # per set of moving variables: kernel roots (None: the full kernel) and the atoms touched
     touching: dict[bytes, tuple[tuple[int, ...] | None, frozenset[int]]] = field(default_factory=dict)

@@ -405,9 +405,10 @@ class _Search:
         """The boxes (columns of ``(lo, hi)``) where each of a clause's literals (``codes``)
         can hold on its own, by interval propagation of that literal alone (6.5.3), leaving
         out those that cannot hold in the box; None without interval propagation, when none
-        can hold, or when none is narrower than the box. A literal's box depends only on the search box and the parameters, so the lowered
-        problem keeps them, and the literals missing are propagated together with those of the
-        other open clauses (``batch``), in one pass."""
+        can hold, or when none is narrower than the box. A literal's box depends only on the
+        search box and the parameters, so the lowered problem keeps them (with whether the box
+        is narrower than the search box), and the literals missing are propagated together with
+        those of the other open clauses the decision ranked (``batch``), in one pass."""
         if self.ip is None:
             return None
         low = self.low
@@ -418,21 +419,22 @@ class _Search:
             known = low.literal_boxes[key] = {}
             while len(low.literal_boxes) > LEVEL0_CACHE:
                 low.literal_boxes.popitem(last=False)
-        missing = list(dict.fromkeys(c for c in (*codes, *batch.tolist()) if c not in known))
-        if missing:
+        missing = np.array(list(dict.fromkeys(c for c in (*codes, *batch.tolist()) if c not in known)), dtype=np.intp)
+        if len(missing):
             # a literal propagation cannot narrow (below a sine, say) keeps the whole box
-            narrows = self.ip.narrows([low.table.root[c >> 1] for c in missing])
-            for c in np.array(missing)[~narrows].tolist():
-                known[c] = (lo, hi)
-            missing = np.array(missing)[narrows].tolist()
-        if missing:
-            roots, rlo, rhi = self._root_bounds([low.literals[c] for c in missing])
+            narrows = self.ip.narrows([low.table.root[c >> 1] for c in missing.tolist()])
+            for c in missing[~narrows].tolist():
+                known[c] = (lo, hi, False)
+            missing = missing[narrows]
+        if len(missing):
+            roots, rlo, rhi = self._root_bounds([low.literals[c] for c in missing.tolist()])
             blo, bhi, possible = self.ip.literal_boxes(lo, hi, roots, np.array(rlo), np.array(rhi))
             blo, bhi = np.maximum(blo, lo[:, None]), np.minimum(bhi, hi[:, None])
-            for j, c in enumerate(missing):
-                known[c] = (blo[:, j], bhi[:, j]) if possible[j] else None
+            narrower = (blo > lo[:, None]).any(axis=0) | (bhi < hi[:, None]).any(axis=0)
+            for j, c in enumerate(missing.tolist()):
+                known[c] = (blo[:, j], bhi[:, j], bool(narrower[j])) if possible[j] else None
         boxes = [known[c] for c in codes if known[c] is not None]
-        if not any((b[0] > lo).any() or (b[1] < hi).any() for b in boxes):
+        if not any(b[2] for b in boxes):
             return None  # nowhere, or everywhere: seeds from the whole box
         return np.stack([b[0] for b in boxes], axis=1), np.stack([b[1] for b in boxes], axis=1)
 
