@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .membership import BoolNode, Literal
-from .terms import And, Atom, BoolConst, Formula, Not, Or, atoms_of
+from .terms import And, Atom, BoolConst, Formula, Not, Or
 
 
 @dataclass(frozen=True)
@@ -36,52 +36,61 @@ class NNF:
 
 
 def negation_normal_form(formula: Formula) -> NNF:
-    """``formula`` with negations pushed onto its atoms (shared subformulas stay shared)."""
+    """``formula`` with negations pushed onto its atoms (shared subformulas stay shared).
+
+    Atoms are numbered in first-occurrence order (as :func:`~cnsmt.terms.atoms_of` lists them):
+    the walk below visits them in that order, and a subformula met again under the other
+    polarity holds no atom not already numbered."""
     if isinstance(formula, BoolConst):
         return NNF((), (), (), formula.value)
-    atoms = atoms_of(formula)
-    atom_index = {id(a): i for i, a in enumerate(atoms)}
+    atoms: list[Atom] = []
+    atom_index: dict[int, int] = {}
     literals: list[Literal] = []
-    lit_index: dict[Literal, int] = {}
+    lit_index: dict[tuple[int, bool], int] = {}
     nodes: list[BoolNode] = []
     memo: dict[tuple[int, bool], int] = {}
 
-    # iterative post-order over (formula, polarity)
+    # iterative post-order over (formula, polarity); dispatch on the exact class (the formula
+    # classes are final), which is several times cheaper than isinstance chains on big formulas
     stack: list[tuple[Formula, bool, bool]] = [(formula, True, False)]
     while stack:
         f, pos, expanded = stack.pop()
         key = (id(f), pos)
         if key in memo:
             continue
-        if isinstance(f, Not):
-            inner = (id(f.arg), not pos)
+        cls = type(f)
+        if cls is Atom:
+            a = atom_index.get(id(f))
+            if a is None:
+                a = atom_index[id(f)] = len(atoms)
+                atoms.append(f)  # type: ignore[arg-type]
+            index = lit_index.get((a, pos))
+            if index is None:
+                index = lit_index[(a, pos)] = len(literals)
+                literals.append(Literal(a, pos))
+            memo[key] = len(nodes)
+            nodes.append(BoolNode("lit", index))
+        elif cls is Not:
+            inner = (id(f.arg), not pos)  # type: ignore[attr-defined]
             if inner in memo:
                 memo[key] = memo[inner]
             else:
                 stack.append((f, pos, True))
-                stack.append((f.arg, not pos, False))
-            continue
-        if isinstance(f, Atom):
-            lit = Literal(atom_index[id(f)], pos)
-            index = lit_index.get(lit)
-            if index is None:
-                index = lit_index[lit] = len(literals)
-                literals.append(lit)
+                stack.append((f.arg, not pos, False))  # type: ignore[attr-defined]
+        elif cls is And or cls is Or:
+            args = f.args  # type: ignore[attr-defined]
+            if not expanded:
+                stack.append((f, pos, True))
+                stack.extend([(g, pos, False) for g in reversed(args)])
+                continue
+            # De Morgan: a negated And is an Or of negations and vice versa
+            children = tuple(dict.fromkeys([memo[(id(g), pos)] for g in args]))
             memo[key] = len(nodes)
-            nodes.append(BoolNode("lit", index=index))
-            continue
-        if isinstance(f, BoolConst):
+            nodes.append(BoolNode("and" if (cls is And) == pos else "or", -1, children))
+        elif cls is BoolConst:
             raise AssertionError("constants are folded away when formulas are built")
-        assert isinstance(f, (And, Or))
-        if not expanded:
-            stack.append((f, pos, True))
-            stack.extend((g, pos, False) for g in reversed(f.args))
-            continue
-        # De Morgan: a negated And is an Or of negations and vice versa
-        kind = "and" if isinstance(f, And) == pos else "or"
-        children = tuple(dict.fromkeys(memo[(id(g), pos)] for g in f.args))
-        memo[key] = len(nodes)
-        nodes.append(BoolNode(kind, children=children))
+        else:
+            raise TypeError(f"not a formula: {f!r}")
     root = memo[(id(formula), True)]
     if root != len(nodes) - 1:  # the root was shared by a Not at the top: append an alias
         nodes.append(nodes[root])

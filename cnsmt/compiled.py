@@ -37,6 +37,9 @@ import numpy as np
 from .terms import Op, Param, Term, Var, as_term
 
 _DERIV_CLAMP = 1e150
+# the operators lowering dispatches on most, bound once (an enum member's attribute lookup is
+# slow enough to show in the lowering of a few hundred atoms)
+_CONST, _ADD, _SUB, _NEG, _MUL, _DIV, _VAR, _POW = Op.CONST, Op.ADD, Op.SUB, Op.NEG, Op.MUL, Op.DIV, Op.VAR, Op.POW
 BUFFER_SIZES = 8  # numbers of seeds a kernel keeps evaluation buffers for
 CODE_CACHE = 256  # generated kernel sources whose compiled code is kept
 
@@ -79,6 +82,9 @@ class Node(NamedTuple):
     slevel: int = 0
 
 
+_new_node = tuple.__new__  # a Node from its fields, skipping the generated __new__ (hot in lowering)
+
+
 class Layout(NamedTuple):
     """The nodes of a cone by role, each in evaluation order: constants, parameters, other
     static nodes (by static level and operator), dynamic nodes (by level and operator); variables
@@ -97,27 +103,30 @@ _KIND_CODE = {k: i for i, k in enumerate(KINDS)}
 class Columns:
     """The node table as numpy columns, so that kernels gather their index arrays per group
     instead of walking nodes one by one. ``value``: a constant's value, a power's exponent, a
-    variable's or parameter's index. A linear node's terms are ``terms[term_start:term_start +
-    m]``, its coefficients and then its offset ``spec_value/spec_node[spec_start:spec_start + m
-    + 1]`` (``spec_node`` is the static node a coefficient reads, -1 for a number). ``glevel``
-    is the level grouping uses: the static level for static nodes, else the level."""
+    variable's or parameter's index. A linear node's terms are its first ``m`` arguments,
+    ``args[arg_start:arg_start + m]``; its coefficients and then its offset are
+    ``spec_value/spec_node[spec_start:spec_start + m + 1]`` (``spec_node`` is the static node a
+    coefficient reads, -1 for a number). ``glevel`` is the level grouping uses: the static level
+    for static nodes, else the level."""
 
-    _INT = ("kind", "static", "glevel", "arg0", "arg1", "m", "nspecs", "terms", "spec_node", "nargs", "args")
+    _INT = ("kind", "static", "level", "slevel", "spec_node", "nargs", "args")
     _FLOAT = ("value", "spec_value")
 
     def __init__(self) -> None:
         self.size = 0
         self._lists: dict[str, list] = {name: [] for name in self._INT + self._FLOAT}
+        self._lin_m: list[int] = []  # the linear nodes' term counts, in node order
         self.static = np.zeros(0, dtype=bool)
-        self.kind = self.glevel = self.arg0 = self.arg1 = self.m = np.zeros(0, dtype=np.intp)
-        self.term_start = self.spec_start = self.terms = self.spec_node = np.zeros(0, dtype=np.intp)
+        self.kind = self.level = self.slevel = self.glevel = self.arg0 = self.arg1 = self.m = np.zeros(0, dtype=np.intp)
+        self.spec_start = self.spec_node = np.zeros(0, dtype=np.intp)
         self.nargs = self.arg_start = self.args = self.nspecs = np.zeros(0, dtype=np.intp)
         self.value = self.spec_value = np.zeros(0)
         self.static_specs = False  # some linear coefficient reads a static node
 
     def extend(self, nodes: Sequence[Node], numeric: bool = False) -> None:
         """Add the columns of ``nodes[self.size:]``; ``numeric``: every linear coefficient is a
-        number (a program without parameters)."""
+        number (a program without parameters). Python touches each new node a few times; the
+        columns derived from others (first arguments, term counts, starts) are numpy gathers."""
         new = nodes[self.size:]
         if not new:
             return
@@ -125,17 +134,15 @@ class Columns:
         kinds, argss, params, levels, statics, slevels = zip(*new)
         cols["kind"] += map(_KIND_CODE.__getitem__, kinds)
         cols["static"] += statics
-        cols["glevel"] += [sl if st else lv for lv, st, sl in zip(levels, statics, slevels)]
-        cols["arg0"] += [a[0] if a else -1 for a in argss]
-        cols["arg1"] += [a[1] if len(a) > 1 and k != "lin" else -1 for a, k in zip(argss, kinds)]
+        cols["level"] += levels
+        cols["slevel"] += slevels
         cols["nargs"] += map(len, argss)
         cols["args"] += chain.from_iterable(argss)  # every argument, terms and static coefficients: the edges
-        lin = [(a, p) for k, a, p in zip(kinds, argss, params) if k == "lin"]
-        cols["m"] += [p[0] if k == "lin" else 0 for k, p in zip(kinds, params)]  # type: ignore[index]
-        cols["terms"] += chain.from_iterable(a[: p[0]] for a, p in lin)  # type: ignore[index]
-        cols["nspecs"] += [p[0] + 1 if k == "lin" else 0 for k, p in zip(kinds, params)]  # type: ignore[index]
-        cols["value"] += [0.0 if k == "lin" or p is None else float(p) for k, p in zip(kinds, params)]  # type: ignore[arg-type]
-        specs = chain.from_iterable(p[1] for _, p in lin)  # type: ignore[index]
+        lin = [p for k, p in zip(kinds, params) if k == "lin"]
+        self._lin_m += [p[0] for p in lin]  # type: ignore[index]
+        cols["value"] += [p if type(p) is float else 0.0 if p is None or k == "lin" else float(p)  # type: ignore[arg-type]
+                          for k, p in zip(kinds, params)]
+        specs = chain.from_iterable(p[1] for p in lin)  # type: ignore[index]
         if numeric:
             cols["spec_value"] += specs
             cols["spec_node"] += [-1] * (len(cols["spec_value"]) - len(cols["spec_node"]))
@@ -147,13 +154,23 @@ class Columns:
         self.size = len(nodes)
         for name in self._INT:
             setattr(self, name, np.array(cols[name], dtype=np.intp))
-        self.static = self.static.astype(bool)
-        # where each node's arguments, terms and coefficients start in the flat columns
-        self.arg_start = np.cumsum(self.nargs) - self.nargs
-        self.term_start = np.cumsum(self.m) - self.m
-        self.spec_start = np.cumsum(self.nspecs) - self.nspecs
         for name in self._FLOAT:
             setattr(self, name, np.array(cols[name], dtype=float))
+        self.static = self.static.astype(bool)
+        self.glevel = np.where(self.static, self.slevel, self.level)
+        is_lin = self.kind == _KIND_CODE["lin"]
+        self.m = np.zeros(self.size, dtype=np.intp)
+        self.m[is_lin] = self._lin_m
+        self.nspecs = np.where(is_lin, self.m + 1, 0)
+        # where each node's arguments (a linear node's terms first) and coefficients start in the
+        # flat columns
+        self.arg_start = np.cumsum(self.nargs) - self.nargs
+        self.spec_start = np.cumsum(self.nspecs) - self.nspecs
+        self.arg0 = np.full(self.size, -1, dtype=np.intp)
+        self.arg1 = np.full(self.size, -1, dtype=np.intp)
+        unary, binary = self.nargs > 0, (self.nargs > 1) & ~is_lin
+        self.arg0[unary] = self.args[self.arg_start[unary]]
+        self.arg1[binary] = self.args[self.arg_start[binary] + 1]
         self.static_specs = bool((self.spec_node >= 0).any())
 
     def by_level(self, members: np.ndarray) -> np.ndarray:
@@ -219,7 +236,7 @@ class Columns:
         total = int(m.sum())
         owner = np.repeat(np.arange(len(members)), m)
         within = np.arange(total) - np.repeat(np.cumsum(m) - m, m)
-        node = self.terms[np.repeat(self.term_start[members], m) + within]
+        node = self.args[np.repeat(self.arg_start[members], m) + within]
         return owner, node, np.repeat(self.spec_start[members], m) + within, within
 
 
@@ -340,7 +357,7 @@ class Program:
             slevel = 0
         support.append(bits)
         n = len(nodes)
-        nodes.append(Node(kind, args, param, level, static, slevel))
+        nodes.append(_new_node(Node, (kind, args, param, level, static, slevel)))
         self._by_key[key] = n
         return n
 
@@ -422,37 +439,38 @@ class Program:
         coefs: dict[int, Coefficient] = {}
         offset: Coefficient = 0.0
         numbers_only = static or not self._has_params
-        CONST, ADD, SUB, NEG, MUL, DIV, VAR = Op.CONST, Op.ADD, Op.SUB, Op.NEG, Op.MUL, Op.DIV, Op.VAR
-        by_term = self._by_term
+        by_term, var_index = self._by_term, self._var_index
 
         cancelled = False
         stack = parts
         while stack:
             t, c = stack.pop()
             op = t.op
-            if op is CONST:
+            if op is _CONST:
                 offset = offset + c * t.value if type(c) is float and type(offset) is float \
                     else _plus(offset, _times(c, t))
             elif not numbers_only and self._is_coefficient(t, numbers_only):
                 offset = _plus(offset, _times(c, t))
-            elif op is ADD:
-                stack.append((t.args[1], c))
-                stack.append((t.args[0], c))
-            elif op is SUB:
-                stack.append((t.args[1], -c))
-                stack.append((t.args[0], c))
-            elif op is NEG:
+            elif op is _ADD:
+                a, b = t.args
+                stack.append((b, c))
+                stack.append((a, c))
+            elif op is _SUB:
+                a, b = t.args
+                stack.append((b, -c))
+                stack.append((a, c))
+            elif op is _NEG:
                 stack.append((t.args[0], -c))
-            elif op is MUL and self._is_coefficient(t.args[0], numbers_only):
+            elif op is _MUL and (t.args[0].op is _CONST or self._is_coefficient(t.args[0], numbers_only)):
                 stack.append((t.args[1], _times(c, t.args[0])))
-            elif op is MUL and self._is_coefficient(t.args[1], numbers_only):
+            elif op is _MUL and (t.args[1].op is _CONST or self._is_coefficient(t.args[1], numbers_only)):
                 stack.append((t.args[0], _times(c, t.args[1])))
-            elif (op is DIV and self._is_coefficient(t.args[1], numbers_only)
-                  and not (t.args[1].op is CONST and t.args[1].value == 0.0)):
+            elif (op is _DIV and self._is_coefficient(t.args[1], numbers_only)
+                  and not (t.args[1].op is _CONST and t.args[1].value == 0.0)):
                 stack.append((t.args[0], _divided(c, t.args[1])))
             else:
                 # the commonest leaves inline: a variable, and a square already lowered
-                n = self._var_index.get(id(t)) if op is VAR else by_term.get(id(t))
+                n = var_index.get(id(t)) if op is _VAR else by_term.get(id(t))
                 if n is None:
                     n = self._nonlinear(t)
                 if n in coefs:
@@ -460,7 +478,8 @@ class Program:
                     cancelled = True
                 else:
                     coefs[n] = c
-                    cancelled = cancelled or (type(c) is float and c == 0.0)
+                    if type(c) is float and c == 0.0:
+                        cancelled = True
         if cancelled:  # a coefficient may have become 0 (or been 0): drop its term
             return {n: c for n, c in coefs.items() if not (type(c) is float and c == 0.0)}, offset
         return coefs, offset
@@ -486,7 +505,7 @@ class Program:
 
     def _lower(self, t: Term) -> int:
         op = t.op
-        if op is Op.POW and t.args[1].op is Op.CONST and t.args[1].value == 2.0:  # the commonest power
+        if op is _POW and t.args[1].op is _CONST and t.args[1].value == 2.0:  # the commonest power
             return self._add("sqr", (self.node_of(t.args[0]),), None)
         if op is Op.VAR:
             try:
@@ -551,6 +570,15 @@ class Program:
                 values[computed] = V[k.row[computed], 0]
             self._static_values = (key, values)
         return self._static_values[1]
+
+    def incidence(self, roots: Sequence[int]) -> np.ndarray:
+        """``(roots, variables)``: whether each root depends on each variable (the support bit
+        sets unpacked in one call rather than bit by bit)."""
+        width = max((self.n_vars + 7) // 8, 1)
+        packed = b"".join([self._support[r].to_bytes(width, "little") for r in roots])
+        bits = np.unpackbits(np.frombuffer(packed, dtype=np.uint8).reshape(len(roots), width), axis=1,
+                             bitorder="little")
+        return bits[:, : self.n_vars].astype(bool)
 
     def support_of(self, roots: Sequence[int]) -> frozenset[int]:
         """The variables (indices) some of the given nodes depend on."""

@@ -15,7 +15,7 @@ from collections.abc import Mapping
 from .terms import And, Atom, BoolConst, Formula, Not, Op, Or, Rel, Term, Var, walk_terms
 
 
-_ADD, _SUB, _MUL, _CONST, _VAR = Op.ADD, Op.SUB, Op.MUL, Op.CONST, Op.VAR
+_ADD, _SUB, _MUL, _POW, _CONST, _VAR = Op.ADD, Op.SUB, Op.MUL, Op.POW, Op.CONST, Op.VAR
 
 
 def apply_op(op: Op, args: tuple[float, ...]) -> float:
@@ -83,28 +83,32 @@ class Evaluator:
         found = values.get(id(t))
         if found is not None:
             return found
-        # post-order over the subterms not yet known (iterative: no recursion limit)
+        # post-order over the subterms not yet known (iterative: no recursion limit); constants
+        # and variables are valued on sight, not pushed
         stack = [t]
         keep = self._keep
         while stack:
             s = stack[-1]
-            if id(s) in values:
-                stack.pop()
-                continue
             args = s.args
             ready = True
             for a in args:
                 if id(a) in values:
                     continue
-                if a.op is _CONST:  # leaves are valued on sight, not pushed
+                op = a.op
+                if op is _CONST:
                     values[id(a)] = a.value
-                    keep.append(a)
+                elif op is _VAR:
+                    values[id(a)] = self._variable(a)  # type: ignore[arg-type]
                 else:
                     stack.append(a)
                     ready = False
+                    continue
+                keep.append(a)
             if not ready:
                 continue
             stack.pop()
+            if id(s) in values:  # a shared subterm pushed twice
+                continue
             op = s.op
             # float sums, differences and products raise nothing: no call to apply_op
             if op is _ADD:
@@ -113,38 +117,42 @@ class Evaluator:
                 v = values[id(args[0])] - values[id(args[1])]
             elif op is _MUL:
                 v = values[id(args[0])] * values[id(args[1])]
-            elif op is _CONST:
-                v = s.value
+            elif op is _POW:
+                v = _pow(values[id(args[0])], values[id(args[1])])
             elif op is _VAR:
-                try:
-                    v = float(self._point[s.name])  # type: ignore[attr-defined]
-                except KeyError:
-                    raise KeyError(f"assignment has no value for variable {s.name!r}") from None
+                v = self._variable(s)  # type: ignore[arg-type]
             elif op is Op.PARAM:
                 try:
                     v = float(self._params[s.name])  # type: ignore[attr-defined]
                 except KeyError:
                     raise KeyError(f"no value for parameter {s.name!r} (bind the problem first)") from None
             else:
-                v = apply_op(op, tuple(values[id(a)] for a in args))
+                v = apply_op(op, tuple([values[id(a)] for a in args]))
             values[id(s)] = v
             keep.append(s)
         return values[id(t)]
+
+    def _variable(self, v: Var) -> float:
+        try:
+            return float(self._point[v.name])
+        except KeyError:
+            raise KeyError(f"assignment has no value for variable {v.name!r}") from None
 
     def atom(self, a: Atom) -> bool:
         return compare(self.term(a.lhs), a.rel, self.term(a.rhs), self._eq_tolerance)
 
     def formula(self, f: Formula) -> bool:
-        if isinstance(f, BoolConst):
-            return f.value
-        if isinstance(f, Atom):
-            return self.atom(f)
-        if isinstance(f, Not):
-            return not self.formula(f.arg)
-        if isinstance(f, And):
-            return all(self.formula(g) for g in f.args)
-        if isinstance(f, Or):
-            return any(self.formula(g) for g in f.args)
+        cls = type(f)  # the formula classes are final: exact-class dispatch
+        if cls is Atom:
+            return self.atom(f)  # type: ignore[arg-type]
+        if cls is And:
+            return all(map(self.formula, f.args))  # type: ignore[attr-defined]
+        if cls is Or:
+            return any(map(self.formula, f.args))  # type: ignore[attr-defined]
+        if cls is Not:
+            return not self.formula(f.arg)  # type: ignore[attr-defined]
+        if cls is BoolConst:
+            return f.value  # type: ignore[attr-defined]
         raise TypeError(f"not a formula: {f!r}")
 
 
@@ -209,7 +217,11 @@ def _max(a: float, b: float) -> float:
 
 
 def _pow(a: float, b: float) -> float:
-    return apply_op(Op.POW, (a, b))
+    """``math.pow``, NaN where it is undefined or overflows."""
+    try:
+        return math.pow(a, b)
+    except (ValueError, OverflowError):
+        return _NAN
 
 
 _FUNCTIONS = {Op.SQRT: "_sqrt", Op.SIN: "_sin", Op.COS: "_cos", Op.TAN: "_tan", Op.EXP: "_exp", Op.LOG: "_log",

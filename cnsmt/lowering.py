@@ -39,7 +39,6 @@ class Lowered:
     lo: np.ndarray
     hi: np.ndarray
     all_atoms: LiteralBlock  # every atom, positive, for valuations of the model
-    atom_vars: list[np.ndarray]  # variable indices each atom depends on
     incidence: np.ndarray  # (atoms, variables): whether the atom depends on the variable
     literals: tuple[Literal, ...]  # the atom literal of each CNF literal code 2 * atom + negated
     valuation: NNFValuation
@@ -103,16 +102,13 @@ def lower(problem: Problem, eq_tolerance: float) -> Lowered:
     hi = np.array([v.hi for v in problem.variables], dtype=float)
     literals = tuple(Literal(code >> 1, not code & 1) for code in range(2 * len(nnf.atoms)))
     all_atoms = LiteralBlock(table, literals[0::2])
-    atom_vars = [np.array(sorted(program.support(r)), dtype=np.intp) for r in table.root]
-    incidence = np.zeros((len(atom_vars), len(lo)), dtype=bool)
-    for i, vs in enumerate(atom_vars):
-        incidence[i, vs] = True
+    incidence = program.incidence(table.root)
     cnf = tseitin(nnf)
     width = max((len(c) for c in cnf.clauses), default=1)
     clause_lits = np.full((len(cnf.clauses), width), 2 * cnf.n_vars, dtype=np.intp)
     for i, c in enumerate(cnf.clauses):
         clause_lits[i, : len(c)] = c
-    return Lowered(problem, program, table, nnf, cnf, utility_root, lo, hi, all_atoms, atom_vars, incidence, literals,
+    return Lowered(problem, program, table, nnf, cnf, utility_root, lo, hi, all_atoms, incidence, literals,
                    NNFValuation(nnf), clause_lits, Clauses.of(clause_lits, len(nnf.atoms)))
 
 

@@ -515,9 +515,7 @@ class _Search:
         lo, hi = box
         x0 = np.clip(self.x, lo, hi)
         violated = [lit for lit in lits if not self._literal_holds(lit)]
-        free = np.zeros(low.n_vars, dtype=bool)
-        for lit in violated:
-            free[low.atom_vars[lit.atom]] = True
+        free = low.incidence[[lit.atom for lit in violated]].any(axis=0)
         attempts: list[np.ndarray] = []
         if free.any() and not free.all():
             attempts.append(free)
@@ -608,9 +606,7 @@ class _Search:
             return None
         top = max(counts[lit] for lit in cand)  # only literals closing the most open clauses
         cand = [lit for lit in cand if counts[lit] == top]
-        free = np.zeros(low.n_vars, dtype=bool)
-        for lit in cand:
-            free[low.atom_vars[lit >> 1]] = True
+        free = low.incidence[[lit >> 1 for lit in cand]].any(axis=0)
         roots, touching = self._touching(free)
         asserted = [lit for lit in self._asserted() if lit.atom in touching]
         # the utility joins the kernel only when a floor needs it
