@@ -150,6 +150,7 @@ def tseitin(nnf: NNF) -> CNF:
             clauses.append((literal(i),))
 
     assert_node(len(nnf.nodes) - 1)
+    del literal, assert_node  # empties their cells: recursive closures are reference cycles
     return CNF(atoms, n_vars, tuple(dict.fromkeys(clauses)), aux_nodes=tuple(aux_nodes))
 
 

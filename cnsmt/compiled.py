@@ -286,6 +286,17 @@ def _plus(a: Coefficient, b: Coefficient) -> Coefficient:
     return as_term(a) + b
 
 
+class ParameterValues:
+    """A program's current parameter values and how often they changed (``generation``):
+    kernels keep this, not their program, whose kernel cache holds them (no reference cycle)."""
+
+    __slots__ = ("values", "generation")
+
+    def __init__(self, values: np.ndarray) -> None:
+        self.values = values
+        self.generation = 0
+
+
 class Program:
     """The lowered node table of a problem's terms over a fixed variable order.
 
@@ -308,8 +319,7 @@ class Program:
         # without parameters the only static terms are numbers (and the rare constant term that
         # did not fold, such as log(-1)), so lowering need not look for static subterms
         self._has_params = bool(self.parameters)
-        self.param_values = np.zeros(len(self.parameters))
-        self.param_generation = 0
+        self._parameters = ParameterValues(np.zeros(len(self.parameters)))
         self._by_key: dict[tuple, int] = {}
         self._by_term: dict[int, int] = {}
         self._static_term: dict[int, bool] = {}
@@ -323,13 +333,22 @@ class Program:
     def n_vars(self) -> int:
         return len(self.variables)
 
+    @property
+    def param_values(self) -> np.ndarray:
+        return self._parameters.values
+
+    @property
+    def param_generation(self) -> int:
+        return self._parameters.generation
+
     def set_parameters(self, values: np.ndarray) -> None:
         """The parameter values every kernel and interval propagation reads from now on."""
         if len(values) != len(self.parameters):
             raise ValueError(f"{len(self.parameters)} parameter values needed, got {len(values)}")
-        if not np.array_equal(values, self.param_values):
-            self.param_values = np.array(values, dtype=float)
-            self.param_generation += 1
+        state = self._parameters
+        if not np.array_equal(values, state.values):
+            state.values = np.array(values, dtype=float)
+            state.generation += 1
 
     # lowering -----------------------------------------------------------------------------
     def _add(self, kind: str, args: tuple[int, ...], param: object) -> int:
@@ -405,7 +424,7 @@ class Program:
         coefs, offset = self._linear_form(parts, static)
         if not coefs:
             return self._coefficient(offset)
-        if len(coefs) == 1 and isinstance(offset, float) and offset == 0.0:
+        if len(coefs) == 1 and type(offset) is float and offset == 0.0:
             (n, c), = coefs.items()
             if isinstance(c, float) and c == 1.0:
                 return n
@@ -471,8 +490,9 @@ class Program:
             else:
                 # the commonest leaves inline: a variable, and a square already lowered
                 n = var_index.get(id(t)) if op is _VAR else by_term.get(id(t))
-                if n is None:
-                    n = self._nonlinear(t)
+                if n is None:  # _nonlinear, inlined
+                    n = by_term[id(t)] = self._lower(t)
+                    self._keep.append(t)
                 if n in coefs:
                     coefs[n] = _plus(coefs[n], c)
                     cancelled = True
@@ -649,9 +669,9 @@ class Kernel:
     """
 
     def __init__(self, program: Program, roots: tuple[int, ...]) -> None:
-        self.program = program
+        self.n_vars = nv = program.n_vars
+        self._parameters = program._parameters
         self.roots = roots
-        nv = program.n_vars
         consts, params, static, dynamic = program.layout(roots)
         col = program.columns()
         order = np.concatenate([np.arange(nv), consts, params, static, dynamic]).astype(np.intp)
@@ -868,7 +888,7 @@ class Kernel:
             group_code(dynamic_start + s, dynamic_start + e, fwd, derivatives=True)
         prelude[:0] = static_lines  # static rows first: coefficients and derivatives read them
         self.n_slots = n_d
-        self._fixed_rows = slice(self.program.n_vars, dynamic_start)
+        self._fixed_rows = slice(self.n_vars, dynamic_start)
         self._fixed_d = np.concatenate(fixed_d) if fixed_d else np.zeros(0, dtype=np.intp)
         self._d_const = d_const
         self._has_prelude = bool(prelude)
@@ -876,7 +896,7 @@ class Kernel:
         # backward: per level of the children, top-down; static rows take no adjoint
         bwd: list[str] = []
         if slots:
-            nv = self.program.n_vars
+            nv = self.n_vars
             d_all, p_all, c_all = (np.concatenate(part) for part in zip(*slots))
             keep = (c_all < nv) | (c_all >= dynamic_start)
             d_all, p_all, c_all = d_all[keep], p_all[keep], c_all[keep]
@@ -898,9 +918,11 @@ class Kernel:
         src += ["def backward(V, D, G):"] + ["    " + s for s in bwd or ["pass"]]
         self.source = "\n".join(src) + "\n"
         exec(compiled_code(self.source), ns)  # noqa: S102 - the source is generated above from the node table
-        self._prelude = ns.get("prelude", _no_prelude)
-        self._forward = ns["forward"]
-        self._backward = ns["backward"]
+        # taken out of their own globals: a function in its globals is a reference cycle, which
+        # would leave the kernel's arrays to the cyclic collector
+        self._prelude = ns.pop("prelude", _no_prelude)
+        self._forward = ns.pop("forward")
+        self._backward = ns.pop("backward")
 
     # evaluation ---------------------------------------------------------------------------
     def _new_buffers(self, seeds: int) -> list:
@@ -919,13 +941,13 @@ class Kernel:
             self._buffers[seeds] = bufs
             if len(self._buffers) > BUFFER_SIZES:  # the oldest size goes (dicts keep insertion order)
                 del self._buffers[next(iter(self._buffers))]
-        generation = self.program.param_generation
+        generation = self._parameters.generation
         if bufs[3] != generation:
             # the prelude runs once per set of parameter values, on one column; every buffer
             # copies its rows
             if self._master is None or self._master[3] != generation:
                 master = self._master or self._new_buffers(1)
-                master[0][self.param_rows] = self.program.param_values[self.param_index][:, None]
+                master[0][self.param_rows] = self._parameters.values[self.param_index][:, None]
                 with np.errstate(all="ignore"):
                     self._prelude(master[0], master[1])
                 master[3] = generation
@@ -966,4 +988,4 @@ class Kernel:
         """Gradient of the adjoints set in :meth:`adjoints` with respect to the variables."""
         V, D, G, _ = self._buffers[self._pending]
         self._backward(V, D, G)
-        return G[: self.program.n_vars]
+        return G[: self.n_vars]

@@ -291,7 +291,7 @@ class CompiledCheck:
         result = f"{fname[id(constraint)]}, " + (name[id(utility)] if utility is not None else "None")
         src = "def check(x, p):\n" + "".join(f"    {line}\n" for line in lines) + f"    return {result}\n"
         exec(compile(src, "<cnsmt exact check>", "exec"), ns)  # noqa: S102 - generated from the terms above
-        self.check = ns["check"]
+        self.check = ns.pop("check")  # not left in its own globals (a reference cycle)
 
 
 def _formulas_of(f: Formula) -> list[Formula]:

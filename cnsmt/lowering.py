@@ -28,9 +28,9 @@ OBJECTIVE_CACHE = 256  # local-search objectives a lowered problem keeps
 
 @dataclass
 class Lowered:
-    """Everything the searches need about one problem."""
+    """Everything the searches need about one problem (not the problem itself: a problem's
+    memo holds its lowered form, and a reference back would make a cycle)."""
 
-    problem: Problem
     program: Program
     table: AtomTable
     nnf: NNF
@@ -108,7 +108,7 @@ def lower(problem: Problem, eq_tolerance: float) -> Lowered:
     clause_lits = np.full((len(cnf.clauses), width), 2 * cnf.n_vars, dtype=np.intp)
     for i, c in enumerate(cnf.clauses):
         clause_lits[i, : len(c)] = c
-    return Lowered(problem, program, table, nnf, cnf, utility_root, lo, hi, all_atoms, incidence, literals,
+    return Lowered(program, table, nnf, cnf, utility_root, lo, hi, all_atoms, incidence, literals,
                    NNFValuation(nnf), clause_lits, Clauses.of(clause_lits, len(nnf.atoms)))
 
 

@@ -89,7 +89,7 @@ class Problem:
         object.__setattr__(self, "parameters", tuple(params))
         object.__setattr__(self, "values", MappingProxyType({}))
         object.__setattr__(self, "bounds", MappingProxyType({}))
-        object.__setattr__(self, "_template", self)
+        object.__setattr__(self, "_template", None)  # itself; no self-reference, see template
         object.__setattr__(self, "_var_index", {v.name: i for i, v in enumerate(vs)})
         object.__setattr__(self, "_param_index", {p.name: i for i, p in enumerate(params)})
         object.__setattr__(self, "_lo", _frozen(np.array([v.lo for v in vs], dtype=float)))
@@ -116,8 +116,12 @@ class Problem:
     @property
     def template(self) -> Problem:
         """The unbound problem this one binds (itself for a template or a problem without
-        parameters)."""
-        return self._template  # type: ignore[attr-defined]
+        parameters). Kept as None for the latter, so that problems, their memo and their
+        lowered forms hold no reference cycle: a dropped problem is freed at once, not left to
+        the cyclic garbage collector, whose full passes over thousands of lowered nodes cost
+        more than a small query."""
+        t = self._template  # type: ignore[attr-defined]
+        return self if t is None else t
 
     @property
     def domains(self) -> tuple[tuple[float, float], ...]:
@@ -151,7 +155,7 @@ class Problem:
         result shares the template's terms and lowered form. Errors name the parameter or
         variable and the value.
         """
-        t: Problem = self._template  # type: ignore[attr-defined]
+        t = self.template
         given: dict[str, float] = dict(values) if values is not None else {}
         if named:
             both = sorted(set(given) & set(named))

@@ -60,3 +60,17 @@ def test_clause_count_is_linear_and_flat_cnf_needs_no_auxiliaries():
     cnf = tseitin(negation_normal_form(f))
     assert len(cnf.clauses) <= 3 * 30 and cnf.n_vars - len(cnf.atoms) <= 2 * 30
     assert len(atoms_of(f)) == len(cnf.atoms)
+
+
+def test_nnf_numbers_atoms_in_first_occurrence_order():
+    # shared subformulas met under both polarities must not reorder the atoms
+    rng = random.Random(11)
+    for _ in range(200):
+        f = random_formula(rng, 4)
+        if not hasattr(f, "args") and not isinstance(f, Not):
+            continue
+        shared = Or(f, Not(f), And(Not(f), ATOMS[0]))
+        for g in (f, shared):
+            nnf = negation_normal_form(g)
+            assert nnf.atoms == tuple(atoms_of(g))
+            assert all(0 <= lit.atom < len(nnf.atoms) for lit in nnf.literals)

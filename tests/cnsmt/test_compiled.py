@@ -116,3 +116,16 @@ def test_distinct_values_and_their_counts():
     assert values.tolist() == [1, 2, 3] and counts.tolist() == [1, 1, 3]
     values, counts = distinct(np.array([], dtype=np.intp))
     assert len(values) == 0 and len(counts) == 0
+
+
+def test_incidence_matrix_matches_each_roots_support():
+    vs = [Var(f"v{i}", 0.0, 1.0) for i in range(19)]  # more than two bytes of support bits
+    p = Program(vs)
+    roots = [p.node_of(vs[i] * vs[(7 * i) % 19] + sin(vs[(3 * i + 1) % 19])) for i in range(19)]
+    roots.append(p.node_of(vs[0] - vs[0] + 2.0))  # a constant: no variable at all
+    inc = p.incidence(roots)
+    assert inc.shape == (20, 19) and inc.dtype == bool
+    for j, r in enumerate(roots):
+        assert set(np.flatnonzero(inc[j]).tolist()) == set(p.support(r))
+    assert not inc[-1].any()
+    assert p.incidence([]).shape == (0, 19)

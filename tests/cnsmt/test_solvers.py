@@ -162,3 +162,30 @@ def test_z3_solver_behind_the_interface():
     assert Z3Solver().solve(Problem(And(x * x + y * y < 1, x > 2)), time_budget=5).status is Status.UNSAT
     with pytest.raises(UnsupportedByZ3, match="sin"):
         Z3Solver().solve(Problem(sin(x) > 0))
+
+
+@pytest.mark.parametrize("make", [lambda: CNSMT(seed=0, cache=False), lambda: GSolver(seed=0)], ids=["cnsmt", "gsolver"])
+def test_a_dropped_problem_is_freed_without_the_cycle_collector(make):
+    # problems, their lowered forms and kernels hold no reference cycle: a bench or a caller
+    # dropping a solved problem frees its thousands of lowered nodes at once, instead of
+    # leaving them to the cyclic collector's full passes (measured at 15 ms each, more than a
+    # small query); the garbage collector stays off while the objects die
+    import gc
+    import weakref
+
+    gc.collect()
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        problem = allocation(5, 4, np.random.default_rng(3))
+        solver = make()
+        result = solver.solve(problem, work_budget=400)
+        assert result.status is Status.SAT
+        lowered = next(v for k, v in problem._memo.items() if k[0] == "lowered")
+        alive = [weakref.ref(problem), weakref.ref(lowered), weakref.ref(lowered.program),
+                 weakref.ref(lowered.all_atoms.kernel)]
+        del problem, solver, result, lowered
+        assert [r() is None for r in alive] == [True] * len(alive)
+    finally:
+        if was_enabled:
+            gc.enable()

@@ -49,6 +49,13 @@ def test_every_function_evaluates_exactly():
         assert value(t, p) == pytest.approx(expected, rel=1e-15)
     assert math.isnan(value(log(x), {"x": -1.0}))
     assert not holds(log(x) < 10, {"x": -1.0})  # undefined points satisfy no comparison
+    # powers outside their domain or range are undefined too, not errors
+    assert math.isnan(value(x ** 0.5, {"x": -1.0})) and math.isnan(value(x ** -1, {"x": 0.0}))
+    assert math.isnan(value(exp(x) ** 400, {"x": 3.0}))  # overflow
+    assert holds(Not(x ** 0.5 < 0), {"x": -1.0})  # the negation of an undefined comparison holds
+    assert value(x, {"x": 2}) == 2.0 and isinstance(value(x, {"x": 2}), float)
+    with pytest.raises(KeyError, match="no value for variable 'x'"):
+        value(x + 1, {})
 
 
 def test_misuse_raises_clear_errors():
