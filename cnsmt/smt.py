@@ -439,28 +439,78 @@ class _Search:
         return np.stack([b[0] for b in boxes], axis=1), np.stack([b[1] for b in boxes], axis=1)
 
     def _first_feasible(self, asserted: list[Literal], clause: list[Literal], utility: int | None,
-                        X: np.ndarray) -> bool:
+                        X: np.ndarray, closing: np.ndarray | None = None) -> bool:
         """Whether some seed (column of ``X``) satisfies ``asserted`` and one literal of
         ``clause``, by one evaluation through the problem's full kernel; if so the model moves
         to the such seed nearest to it (box-scaled distance: the decision stays guided by the
         model, whose neighbourhood an optimisation keeps good), or under a utility floor to the
-        one of highest utility, its valuation read from the same evaluation when it can be."""
+        one of highest utility, its valuation read from the same evaluation when it can be.
+        With ``closing`` (CNF clause numbers), a feasible seed satisfying more of those clauses
+        wins over a nearer one."""
         self.budget.spend()
         probe = ConjunctionWithClause(self.low.table, asserted, clause, utility_root=utility).with_floor(self.floor)
         with np.errstate(all="ignore"):
             ok, V = probe.feasible(X)
         if not ok.any():
             return False
+        shared = probe.block.kernel is self._model_block().kernel
         if self.floor is not None:  # branch and bound: the best utility raises the floor most
             j = int(np.argmax(np.where(ok, probe.block.utility(V), -np.inf)))
         else:
             lo, hi = self.box
             distance = np.sum(((X - self.x[:, None]) / np.maximum(hi - lo, 1e-300)[:, None]) ** 2, axis=0)
-            j = int(np.argmin(np.where(ok, distance, np.inf)))
+            if closing is not None and shared:
+                closed = self._clauses_true(closing, self._model_block().memberships_of(V)[2])
+                j = int(np.lexsort((np.where(ok, distance, np.inf), -np.where(ok, closed, -1)))[0])
+            else:
+                j = int(np.argmin(np.where(ok, distance, np.inf)))
         self.x = X[:, j].copy()
-        shared = probe.block.kernel is self._model_block().kernel
         self._evaluate_model(V[:, j: j + 1] if shared else None)
         return True
+
+    def _clauses_true(self, clauses: np.ndarray, holds: np.ndarray) -> np.ndarray:
+        """Per seed, how many of the CNF ``clauses`` a literal on an atom satisfies, from every
+        atom's truth per seed (``holds``, atoms x seeds; auxiliary literals count as false)."""
+        n_atoms = self.n_atoms
+        lit_true = np.zeros((2 * self.low.cnf.n_vars + 2, holds.shape[1]), dtype=bool)
+        lit_true[0 : 2 * n_atoms : 2] = holds
+        lit_true[1 : 2 * n_atoms : 2] = ~holds
+        return lit_true[self.clause_lits[clauses]].any(axis=1).sum(axis=0)
+
+    def _joint_seeds(self, probe: np.ndarray, free: np.ndarray, ci: int, ranked: np.ndarray,
+                     val: np.ndarray) -> np.ndarray | None:
+        """Copies of the probe's seeds (all but the model) in which further open clauses of
+        ``ranked`` move too, each on variables that neither clause ``ci`` (``free``) nor
+        another moved clause touches, into the boxes of its literals in turn, staggered by
+        clause (so that clauses with the same literal boxes, such as robots choosing among the
+        same locations, try different ones in one seed). One evaluation then may close several
+        variable-disjoint clauses, which sequential decisions would close one per decision.
+        None when no other clause can move."""
+        low = self.low
+        taken = free.copy()
+        J = probe[:, 1:].copy()
+        none = np.zeros(0, dtype=np.intp)
+        moved = 0
+        for c in ranked.tolist():
+            if taken.all():
+                break
+            if c == ci:
+                continue
+            codes = [lit for lit in low.cnf.clauses[c] if val[lit] == 0]
+            if not codes or any((lit >> 1) >= self.n_atoms for lit in codes):
+                continue
+            mask = low.incidence[[lit >> 1 for lit in codes]].any(axis=0)
+            if (mask & taken).any():
+                continue
+            boxes = self._literal_boxes(codes, none)
+            if boxes is None:
+                continue
+            taken |= mask
+            moved += 1
+            pick = (np.arange(J.shape[1]) + moved) % boxes[0].shape[1]
+            slo, shi = boxes[0][:, pick], boxes[1][:, pick]
+            J[mask] = (slo + (shi - slo) * self.rng.random(slo.shape))[mask]
+        return J if moved else None
 
     def _clause_seeds(self, boxes: tuple[np.ndarray, np.ndarray] | None, mask: np.ndarray, n_seeds: int) -> np.ndarray:
         """Seeds for a clause search moving the ``mask`` variables: the model point, then points
@@ -578,7 +628,7 @@ class _Search:
                 j = int(np.lexsort((-np.arange(len(lits)), act, m, counts[lits], on_atom))[-1])
                 best_lit, best_clause = int(lits[j]), int(owner[j])
         if best_lit is not None:
-            found = self._clause_search(best_clause, val, counts, distinct(lits[on_atom])[0])
+            found = self._clause_search(best_clause, val, counts, distinct(lits[on_atom])[0], open_clauses[:64])
             if found is not None:
                 best_lit = found
         if best_lit is None:
@@ -593,12 +643,15 @@ class _Search:
             best_lit = 2 * v + (0 if truth else 1)
         sat.decide(best_lit)
 
-    def _clause_search(self, ci: int, val: np.ndarray, counts: np.ndarray, batch: np.ndarray) -> int | None:
+    def _clause_search(self, ci: int, val: np.ndarray, counts: np.ndarray, batch: np.ndarray,
+                       ranked: np.ndarray) -> int | None:
         """Local search for a point satisfying the asserted literals and the open clause ``ci``
         (sum-based conjunction with the clause's ``max``), moving only the clause's variables.
         On success the model moves there and the clause literal now true is returned: deciding it
         costs the theory nothing. Lets the local search, not the order of literals, pick which
-        disjunct is reachable."""
+        disjunct is reachable. ``batch``: the literal codes and ``ranked`` the open clauses the
+        decision ranked (their literal boxes are computed together; the first probe may close
+        several of them, see :meth:`_joint_seeds`)."""
         low = self.low
         clause = low.cnf.clauses[ci]
         cand = [lit for lit in clause if val[lit] == 0]
@@ -626,8 +679,13 @@ class _Search:
         # seeds inside the literals' boxes often satisfy the clause at once: one evaluation
         # through the problem's kernel then spares generating the clause's own
         # (the model point and one seed per literal box: the full kernel is dear per seed)
-        if not (boxes is not None and roots
-                and self._first_feasible(asserted, clause_lits, utility, X[:, : 1 + boxes[0].shape[1]])):
+        probe = None if boxes is None else X[:, : 1 + boxes[0].shape[1]]
+        joint = None if probe is None or self.floor is not None else self._joint_seeds(probe, free, ci, ranked, val)
+        probed = asserted
+        if joint is not None:  # seeds moving other clauses' variables too must hold every asserted literal
+            probed, probe = self._asserted(), np.concatenate([probe, joint], axis=1)
+        if not (probe is not None and roots
+                and self._first_feasible(probed, clause_lits, utility, probe, None if joint is None else ranked)):
             obj = ConjunctionWithClause(low.table, asserted, clause_lits, roots, utility).with_floor(self.floor)
             for attempt, (n_seeds, mask) in enumerate([(S, free)] + retries):
                 if mask is everything:

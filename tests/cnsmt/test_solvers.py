@@ -76,14 +76,17 @@ def test_benchmark_problems_are_solved_with_exact_solutions():
 def test_clause_searches_start_inside_the_literals_interval_boxes():
     # allocation 10.5: each robot's clause "near one of the locations"; seeds drawn in each
     # literal's own box (its location's 2 eps square) satisfy the clause at once, where seeds
-    # from the whole 10 km square need Rprop steps to reach a location
+    # from the whole 10 km square need Rprop steps to reach a location; and since the robots'
+    # clauses share no variable, one probe moves the other robots into staggered boxes too
+    # (joint seeds), closing most clauses in one decision instead of one clause per decision
     for i in range(3):
         p = allocation(5, 8, np.random.default_rng([7, i]))
         with_ip = CNSMT(seed=i, cache=False).solve(p, work_budget=20_000)
         without = CNSMT(seed=i, interval_propagation=False, cache=False).solve(p, work_budget=20_000)
         check_sat(p, with_ip)
         check_sat(p, without)
-        assert with_ip.stats["clause_searches"] == 8 and with_ip.stats["ls_steps"] == 0
+        assert with_ip.stats["clause_searches"] <= 2 and with_ip.stats["ls_steps"] <= 1
+        assert without.stats["clause_searches"] == 8
         assert without.stats["ls_steps"] >= 3 * without.stats["clause_searches"]
 
 
