@@ -470,12 +470,17 @@ class _Search:
 
     def _clauses_true(self, clauses: np.ndarray, holds: np.ndarray) -> np.ndarray:
         """Per seed, how many of the CNF ``clauses`` a literal on an atom satisfies, from every
-        atom's truth per seed (``holds``, atoms x seeds; auxiliary literals count as false)."""
-        n_atoms = self.n_atoms
-        lit_true = np.zeros((2 * self.low.cnf.n_vars + 2, holds.shape[1]), dtype=bool)
-        lit_true[0 : 2 * n_atoms : 2] = holds
-        lit_true[1 : 2 * n_atoms : 2] = ~holds
-        return lit_true[self.clause_lits[clauses]].any(axis=1).sum(axis=0)
+        atom's truth per seed (``holds``, atoms x seeds)."""
+        return self._literal_truth(holds)[self.clause_lits[clauses]].any(axis=1).sum(axis=0)
+
+    def _literal_truth(self, atoms: np.ndarray) -> np.ndarray:
+        """The truth of every literal code (rows; auxiliary literals and the clause padding
+        false) from the atoms' truth (rows, and optionally a column per seed)."""
+        n = self.n_atoms
+        out = np.zeros((2 * self.low.cnf.n_vars + 2, *atoms.shape[1:]), dtype=bool)
+        out[0 : 2 * n : 2] = atoms
+        out[1 : 2 * n : 2] = ~atoms
+        return out
 
     def _joint_seeds(self, probe: np.ndarray, free: np.ndarray, ci: int, ranked: np.ndarray,
                      val: np.ndarray) -> np.ndarray | None:
@@ -598,9 +603,7 @@ class _Search:
         n_atoms = self.n_atoms
         val = np.array(sat.val + [-1, -1], dtype=np.int8)
         # model truth of every literal: atoms from the model point, auxiliaries from their gates
-        model = np.zeros(2 * low.cnf.n_vars + 2, dtype=bool)
-        model[0 : 2 * n_atoms : 2] = self.atom_true
-        model[1 : 2 * n_atoms : 2] = ~self.atom_true
+        model = self._literal_truth(self.atom_true)
         if low.cnf.aux_nodes:
             gates = self.node_true[np.array(low.cnf.aux_nodes, dtype=np.intp)]
             model[2 * n_atoms : 2 * low.cnf.n_vars : 2] = gates
