@@ -683,7 +683,9 @@ class _Search:
         # through the problem's kernel then spares generating the clause's own
         # (the model point and one seed per literal box: the full kernel is dear per seed)
         probe = None if boxes is None else X[:, : 1 + boxes[0].shape[1]]
-        joint = None if probe is None or self.floor is not None else self._joint_seeds(probe, free, ci, ranked, val)
+        # joint seeds only for satisfaction: with a utility, the model's neighbourhood (started
+        # at high utility, or the incumbent's) is worth more than closing clauses elsewhere
+        joint = None if probe is None or low.utility_root is not None else self._joint_seeds(probe, free, ci, ranked, val)
         probed = asserted
         if joint is not None:  # seeds moving other clauses' variables too must hold every asserted literal
             probed, probe = self._asserted(), np.concatenate([probe, joint], axis=1)
