@@ -112,7 +112,7 @@ class _Search:
         self.tightened_floor: float | None = None  # the floor level-0 propagation last ran with
         self.climbed: np.ndarray | None = None  # the point the last climb returned
         self.counts = dict(ls_calls=0, ls_steps=0, theory_conflicts=0, ip_conflicts=0, ip_units=0,
-                           unsafe_deletions=0, solutions=0, clause_searches=0, bound_units=0)
+                           unsafe_deletions=0, solutions=0, clause_searches=0, bound_units=0, ip_refutations=0)
         self.clause_lits = low.clause_lits
 
     # helpers --------------------------------------------------------------------------------
@@ -517,6 +517,21 @@ class _Search:
             J[mask] = (slo + (shi - slo) * self.rng.random(slo.shape))[mask]
         return J if moved else None
 
+    def _refuted(self, asserted: list[Literal], clause: list[Literal], mask: np.ndarray) -> bool:
+        """Whether interval propagation proves that no point moving only the ``mask``
+        variables (the others staying at the model) satisfies ``asserted`` and some literal of
+        ``clause`` (6.5.3 used on the search's own question; each literal with the asserted
+        ones, to a fixpoint: narrowing the box by the asserted literals first and testing the
+        literals in what is left refutes far less, as the bounds must flow both ways). A local
+        search over those variables must then fail, and the clause search moves every variable
+        at once instead of spending its focused attempts first (in a chain, only the links next
+        to the base can reach it, and moving them alone cannot)."""
+        self.budget.spend()
+        lo, hi = self.box
+        x = np.clip(self.x, lo, hi)
+        box = (np.where(mask, lo, x), np.where(mask, hi, x))
+        return all(self._propagate([*asserted, lit], box, self.floor) is None for lit in clause)
+
     def _clause_seeds(self, boxes: tuple[np.ndarray, np.ndarray] | None, mask: np.ndarray, n_seeds: int) -> np.ndarray:
         """Seeds for a clause search moving the ``mask`` variables: the model point, then points
         drawn in turn inside each literal's box (:meth:`_literal_boxes`), so that every disjunct
@@ -691,14 +706,19 @@ class _Search:
             probed, probe = self._asserted(), np.concatenate([probe, joint], axis=1)
         if not (probe is not None and roots
                 and self._first_feasible(probed, clause_lits, utility, probe, None if joint is None else ranked)):
-            obj = ConjunctionWithClause(low.table, asserted, clause_lits, roots, utility).with_floor(self.floor)
-            for attempt, (n_seeds, mask) in enumerate([(S, free)] + retries):
+            plan = [(S, free)] + retries
+            if boxes is not None and not free.all() and self._refuted(asserted, clause_lits, free):
+                self.counts["ip_refutations"] += 1
+                plan = [(S, everything)]
+            for attempt, (n_seeds, mask) in enumerate(plan):
                 if mask is everything:
                     if free.all():
                         continue
                     obj = ConjunctionWithClause(low.table, self._asserted(), clause_lits,
                                                 utility_root=utility).with_floor(self.floor)
-                if attempt:
+                elif attempt == 0:
+                    obj = ConjunctionWithClause(low.table, asserted, clause_lits, roots, utility).with_floor(self.floor)
+                if attempt or mask is everything:
                     X = self._clause_seeds(boxes, mask, n_seeds)
                 res = rprop(obj, X, lo, hi, mask, self.cfg.rprop, self.budget)
                 self.counts["ls_steps"] += res.steps

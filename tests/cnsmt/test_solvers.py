@@ -192,3 +192,21 @@ def test_a_dropped_problem_is_freed_without_the_cycle_collector(make):
     finally:
         if was_enabled:
             gc.enable()
+
+
+def test_interval_propagation_refutes_focused_clause_searches_in_chains(monkeypatch):
+    # the clause "some node near the base": with the chain's links asserted, moving only the
+    # nodes that could reach the base (the others at the model) is provably hopeless, so the
+    # clause search moves everything at once instead of failing its focused attempts first
+    refuted, steps = [], []
+    for i in range(3):
+        r = CNSMT(seed=i, cache=False).solve(chain(8, np.random.default_rng([5, i])), work_budget=20_000)
+        check_sat(chain(8, np.random.default_rng([5, i])), r)
+        refuted.append(r.stats["ip_refutations"])
+        steps.append(r.stats["ls_steps"])
+    monkeypatch.setattr(cnsmt.smt._Search, "_refuted", lambda self, asserted, clause, mask: False)
+    unrefuted = [CNSMT(seed=i, cache=False).solve(chain(8, np.random.default_rng([5, i])), work_budget=20_000)
+                 for i in range(3)]
+    assert all(k >= 1 for k in refuted)
+    assert all(u.status is Status.SAT for u in unrefuted)
+    assert sum(steps) * 3 < sum(u.stats["ls_steps"] for u in unrefuted)
