@@ -704,10 +704,12 @@ class _Search:
         probed = asserted
         if joint is not None:  # seeds moving other clauses' variables too must hold every asserted literal
             probed, probe = self._asserted(), np.concatenate([probe, joint], axis=1)
-        if not (probe is not None and roots
+        if not (probe is not None
                 and self._first_feasible(probed, clause_lits, utility, probe, None if joint is None else ranked)):
             plan = [(S, free)] + retries
-            if boxes is not None and not free.all() and self._refuted(asserted, clause_lits, free):
+            # the literals' boxes hold no feasible seed: worth asking whether any point moving
+            # only the clause's variables can do
+            if probe is not None and not free.all() and self._refuted(asserted, clause_lits, free):
                 self.counts["ip_refutations"] += 1
                 plan = [(S, everything)]
             for attempt, (n_seeds, mask) in enumerate(plan):
