@@ -693,7 +693,8 @@ class _Search:
         wide = (4 * S, free)
         retries = [(S, everything), wide] if 2 * free.sum() >= len(free) else [wide, (S, everything)]
         boxes = self._literal_boxes(cand, batch)
-        X = self._clause_seeds(boxes, free, S)
+        # at least one seed per literal box: the probe below tries each disjunct
+        X = self._clause_seeds(boxes, free, S if boxes is None else max(S, 1 + boxes[0].shape[1]))
         # seeds inside the literals' boxes often satisfy the clause at once: one evaluation
         # through the problem's kernel then spares generating the clause's own
         # (the model point and one seed per literal box: the full kernel is dear per seed)
