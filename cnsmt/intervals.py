@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .compiled import KINDS, Columns, Program
+from .compiled import KINDS, Columns, Program, distinct
 
 _INF = np.inf
 _TWO_PI = 2.0 * np.pi
@@ -222,30 +222,30 @@ class IntervalPropagator:
             self._narrows = ok
         return self._narrows[np.asarray(roots, dtype=np.intp)]
 
-    def _copies(self, roots: tuple[int, ...]) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[_Group]]:
-        """A private copy of each root's cone, all in one plan: row ``i`` holds node
-        ``node[i]`` of root ``copy[i]``'s copy, and ``top[j]`` is the row of root ``j`` itself.
-        One propagation of this plan is one independent propagation per root, at the cost of
-        one (the plan is kept for the last few root lists)."""
-        found = self._copy_plans.get(roots)
+    def _copies(self, groups: tuple[tuple[int, ...], ...]) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[_Group]]:
+        """A private copy of the cone of each group of roots, all in one plan: row ``i`` holds
+        node ``node[i]`` of copy ``copy[i]``, and ``top`` the rows of the groups' roots, group
+        by group. One propagation of this plan is one independent propagation per group, at the
+        cost of one (the plan is kept for the last few group lists)."""
+        found = self._copy_plans.get(groups)
         if found is not None:
             return found
         program = self.program
         col = program.columns()
         size = len(program.nodes)
-        copy, node = col.cones(np.array(roots, dtype=np.intp), size)
-        by_key = np.argsort(copy * size + node)  # rows in (copy, node) order: found by bisection
-        copy, node = copy[by_key], node[by_key]
-        keys = copy * size + node
+        flat = np.array([r for g in groups for r in g], dtype=np.intp)
+        owner = np.repeat(np.arange(len(groups)), [len(g) for g in groups])
+        at, node = col.cones(flat, size)
+        keys = distinct(owner[at] * size + node)[0]  # each (copy, node) once, in that order
+        copy, node = keys // size, keys % size
 
         def row(of_copy: np.ndarray, of_node: np.ndarray) -> np.ndarray:
             return np.searchsorted(keys, of_copy * size + of_node)
 
         dynamic = np.flatnonzero(~col.static[node] & (col.kind[node] != KINDS.index("var")))
         by = dynamic[np.lexsort((col.kind[node[dynamic]], col.glevel[node[dynamic]]))]  # rows by level
-        top = row(np.arange(len(roots)), np.array(roots, dtype=np.intp))
-        found = (node, copy, top, _groups(col, node[by], (row, copy[by])))
-        self._copy_plans[roots] = found
+        found = (node, copy, row(owner, flat), _groups(col, node[by], (row, copy[by])))
+        self._copy_plans[groups] = found
         while len(self._copy_plans) > COPY_PLANS:
             del self._copy_plans[next(iter(self._copy_plans))]
         return found
@@ -326,24 +326,46 @@ class IntervalPropagator:
         forward and backward passes. Returns ``(lo, hi)`` of shape ``(n_vars, len(roots))``
         (a variable outside a root's cone keeps the box) and, per root, whether its box is
         non-empty (an empty one proves the literal false in the box)."""
-        node, copy, r, plan = self._copies(tuple(roots))
-        L, H = self.initial(var_lo, var_hi, node)
+        node, copy, L, H, possible = self._propagate_copies(
+            var_lo, var_hi, tuple((r,) for r in roots), root_lo, root_hi, rounds)
         k = len(roots)
+        lo, hi = np.repeat(var_lo[:, None], k, axis=1), np.repeat(var_hi[:, None], k, axis=1)
+        at = np.flatnonzero(node < len(var_lo))
+        lo[node[at], copy[at]], hi[node[at], copy[at]] = L[at], H[at]
+        return lo, hi, possible
+
+    def each_with(self, var_lo: np.ndarray, var_hi: np.ndarray, shared: list[int], shared_lo: np.ndarray,
+                  shared_hi: np.ndarray, roots: list[int], root_lo: np.ndarray, root_hi: np.ndarray,
+                  rounds: int) -> np.ndarray:
+        """Per root ``j``: whether it can lie in ``[root_lo[j], root_hi[j]]`` together with the
+        ``shared`` roots in their bounds, in the box (False: proved impossible). Each pair is
+        one private copy of the cones of the shared roots and root ``j``, all propagated in one
+        plan (``rounds`` passes): the disjuncts of a clause each with the asserted literals."""
+        groups = tuple((*shared, r) for r in roots)
+        bound_lo = np.concatenate([np.append(shared_lo, lo) for lo in root_lo]) if len(roots) else root_lo
+        bound_hi = np.concatenate([np.append(shared_hi, hi) for hi in root_hi]) if len(roots) else root_hi
+        return self._propagate_copies(var_lo, var_hi, groups, bound_lo, bound_hi, rounds)[4]
+
+    def _propagate_copies(self, var_lo: np.ndarray, var_hi: np.ndarray, groups: tuple[tuple[int, ...], ...],
+                          bound_lo: np.ndarray, bound_hi: np.ndarray, rounds: int
+                          ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """``rounds`` forward and backward passes over private copies of the groups' cones with
+        the groups' roots bounded (``bound_lo/hi`` group by group, root by root): the rows'
+        nodes and copies, their intervals, and per group whether none became empty."""
+        node, copy, r, plan = self._copies(groups)
+        L, H = self.initial(var_lo, var_hi, node)
         with np.errstate(all="ignore"):
             for _ in range(rounds):
                 for g in plan:
                     lo, hi = self._forward(g, L, H)
                     L[g.nodes] = np.maximum(L[g.nodes], lo)
                     H[g.nodes] = np.minimum(H[g.nodes], hi)
-                L[r], H[r] = np.maximum(L[r], root_lo), np.minimum(H[r], root_hi)
+                np.maximum.at(L, r, bound_lo)
+                np.minimum.at(H, r, bound_hi)
                 for g in reversed(plan):
                     self._backward(g, L, H)
             empty = (L > H) | np.isnan(L) | np.isnan(H)
-        possible = np.bincount(copy[empty], minlength=k) == 0
-        lo, hi = np.repeat(var_lo[:, None], k, axis=1), np.repeat(var_hi[:, None], k, axis=1)
-        at = np.flatnonzero(node < len(var_lo))
-        lo[node[at], copy[at]], hi[node[at], copy[at]] = L[at], H[at]
-        return lo, hi, possible
+        return node, copy, L, H, np.bincount(copy[empty], minlength=len(groups)) == 0
 
     # forward ------------------------------------------------------------------------------
     def _forward(self, g: _Group, L: np.ndarray, H: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -53,6 +53,7 @@ from .seeds import rank_by_support
 CLIMB_VARIABLES = 4  # up to this many variables, optimisation climbs by batched gradient projection
 LEVEL0_CACHE = 4  # bindings whose level-0 interval propagation a lowering remembers
 PROBE_CORNERS = 5  # up to this many variables, the first probe includes every corner of the box
+REFUTE_ROUNDS = 4  # forward and backward passes of a focused clause search's refutation (as a propagation's most)
 
 
 class CNSMT(SearchSolver):
@@ -520,17 +521,26 @@ class _Search:
     def _refuted(self, asserted: list[Literal], clause: list[Literal], mask: np.ndarray) -> bool:
         """Whether interval propagation proves that no point moving only the ``mask``
         variables (the others staying at the model) satisfies ``asserted`` and some literal of
-        ``clause`` (6.5.3 used on the search's own question; each literal with the asserted
-        ones, to a fixpoint: narrowing the box by the asserted literals first and testing the
-        literals in what is left refutes far less, as the bounds must flow both ways). A local
-        search over those variables must then fail, and the clause search moves every variable
-        at once instead of spending its focused attempts first (in a chain, only the links next
-        to the base can reach it, and moving them alone cannot)."""
+        ``clause`` (6.5.3 used on the search's own question): each literal propagated with the
+        asserted ones, all in one batched pass of private cone copies (narrowing the box by the
+        asserted literals first and testing the literals in what is left refutes far less, as
+        the bounds must flow both ways). A local search over those variables must then fail,
+        and the clause search moves every variable at once instead of spending its focused
+        attempts first (in a chain, only the links next to the base can reach it, and moving
+        them alone cannot)."""
+        assert self.ip is not None
         self.budget.spend()
         lo, hi = self.box
         x = np.clip(self.x, lo, hi)
-        box = (np.where(mask, lo, x), np.where(mask, hi, x))
-        return all(self._propagate([*asserted, lit], box, self.floor) is None for lit in clause)
+        shared, slo, shi = self._root_bounds(asserted)
+        if self.floor is not None:
+            shared.append(self.low.utility_root)
+            slo.append(self.floor)
+            shi.append(np.inf)
+        roots, rlo, rhi = self._root_bounds(clause)
+        possible = self.ip.each_with(np.where(mask, lo, x), np.where(mask, hi, x), shared, np.array(slo),
+                                     np.array(shi), roots, np.array(rlo), np.array(rhi), REFUTE_ROUNDS)
+        return not possible.any()
 
     def _clause_seeds(self, boxes: tuple[np.ndarray, np.ndarray] | None, mask: np.ndarray, n_seeds: int) -> np.ndarray:
         """Seeds for a clause search moving the ``mask`` variables: the model point, then points

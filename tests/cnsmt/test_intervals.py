@@ -83,6 +83,25 @@ def test_literal_boxes_propagate_each_root_on_its_own():
         np.testing.assert_array_equal(bhi[:, j], one[1])
 
 
+def test_each_literal_is_propagated_with_the_shared_roots_in_its_own_copy():
+    # shared: x + y <= 4 (x, y >= 0 from the box); alone each literal is possible in the box,
+    # with the shared root x >= 5 and x^2 >= 20 are not, y >= 3 is; the same answers as one
+    # propagation of the shared roots and that literal, per literal
+    p = Program([x, y])
+    shared = [p.node_of(4 - (x + y))]
+    roots = [p.node_of(x - 5), p.node_of(y - 3), p.node_of(x * x - 20)]
+    ip = IntervalPropagator(p)
+    lo, hi = np.zeros(2), np.full(2, 10.0)
+    alone = ip.literal_boxes(lo, hi, roots, np.zeros(3), np.full(3, np.inf))[2]
+    joint = ip.each_with(lo, hi, shared, np.zeros(1), np.full(1, np.inf), roots, np.zeros(3), np.full(3, np.inf), 4)
+    assert alone.tolist() == [True, True, True]
+    assert joint.tolist() == [False, True, False]
+    for r, ok in zip(roots, joint):
+        one = ip.propagate(lo, hi, [*shared, r], np.zeros(2), np.full(2, np.inf))
+        assert (one is not None) == ok
+    assert ip.each_with(lo, hi, shared, np.zeros(1), np.full(1, np.inf), [], np.zeros(0), np.zeros(0), 4).shape == (0,)
+
+
 def test_only_roots_with_a_projecting_path_to_a_variable_can_narrow():
     p = Program([x, y])
     roots = [p.node_of(1 - (x - 3) ** 2), p.node_of(0.5 - sin(x) * sin(y)), p.node_of(sin(x) + y), p.node_of(cos(x + y))]
