@@ -14,7 +14,10 @@ when the optional extra is installed.
 Times are wall-clock per ``solve`` call, lowering included; an unsolved instance counts with the
 time it took (normally the time-out), so medians are lower bounds when instances fail. With
 ``--compare S2`` each instance is also solved by ``S2`` in the same process and ``ratio_median``
-is the median of ``time(S2) / time(S)``: above 1 means ``S`` is faster. ``false_solutions`` counts
+is the median of ``time(S2) / time(S)``: above 1 means ``S`` is faster; ``ratio_of_means`` is
+``mean(time(S2)) / mean(time(S))``, the comparison of the dissertation's figures (averages),
+which a few very slow instances dominate where the median ignores them. ``mean_ms`` is the mean
+time of ``S``. ``false_solutions`` counts
 SAT answers whose assignment fails an independent exact re-evaluation.
 """
 
@@ -91,7 +94,7 @@ def run(problem: str, ns: Sequence[float], k: int, solver: str, seed: int, timeo
     key = "ratio" if problem == "sat-sine" else "n"
     rows = []
     for n in ns:
-        times, ratios, utilities, optima = [], [], [], []
+        times, other_times, ratios, utilities, optima = [], [], [], [], []
         solved = false = 0
         ticking = make_solver(solver, seed) if problem == "tick" else None
         for i in range(k):
@@ -114,12 +117,15 @@ def run(problem: str, ns: Sequence[float], k: int, solver: str, seed: int, timeo
                 # solver, and the second solver must not be spared the lowering the first paid
                 again, _ = make_instance(problem, n, np.random.default_rng(instance_seed))
                 other = _solve(make_solver(compare, seed + i), again, limit, work)
+                other_times.append(other.elapsed_s)
                 ratios.append(other.elapsed_s / max(res.elapsed_s, 1e-9))
             if progress:
                 progress(f"{problem} {key}={n:g} instance {i}: {res.status.value} in {res.elapsed_s * 1e3:.1f} ms")
         row = {key: n if key == "ratio" else int(n), "instances": k, "solved": solved,
                "median_ms": float(np.median(times) * 1e3), "p95_ms": float(np.percentile(times, 95) * 1e3),
-               "false_solutions": false, "ratio_median": float(np.median(ratios)) if ratios else None}
+               "mean_ms": float(np.mean(times) * 1e3), "false_solutions": false,
+               "ratio_median": float(np.median(ratios)) if ratios else None,
+               "ratio_of_means": float(np.mean(other_times) / max(np.mean(times), 1e-9)) if other_times else None}
         if problem in ("optimize", "junction"):
             row["utility_mean"] = float(np.mean(utilities)) if utilities else None
             row["optimum_mean"] = float(np.mean(optima)) if optima else None

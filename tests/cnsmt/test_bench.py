@@ -11,8 +11,10 @@ def test_bench_cli_prints_the_issue_json_keys(capsys):
     assert set(report) == {"problem", "solver", "results"} and report["problem"] == "allocation-5"
     assert [r["n"] for r in report["results"]] == [2, 3]
     for r in report["results"]:
-        assert set(r) == {"n", "instances", "solved", "median_ms", "p95_ms", "false_solutions", "ratio_median"}
-        assert r["solved"] == 2 and r["false_solutions"] == 0 and r["ratio_median"] > 0
+        assert set(r) == {"n", "instances", "solved", "median_ms", "p95_ms", "mean_ms", "false_solutions",
+                          "ratio_median", "ratio_of_means"}
+        assert r["solved"] == 2 and r["false_solutions"] == 0 and r["ratio_median"] > 0 and r["ratio_of_means"] > 0
+        assert r["mean_ms"] > 0
 
 
 def test_bench_compare_solver_lowers_its_own_copy(monkeypatch):
@@ -28,7 +30,7 @@ def test_bench_compare_solver_lowers_its_own_copy(monkeypatch):
 def test_bench_sat_sine_uses_ratio_and_optimize_reports_utility(capsys):
     assert main(["sat-sine", "--n", "1", "--instances", "1", "--json", "--quiet", "--timeout", "5"]) == 0
     r = json.loads(capsys.readouterr().out)["results"][0]
-    assert r["ratio"] == 1.0 and r["ratio_median"] is None and r["solved"] == 1
+    assert r["ratio"] == 1.0 and r["ratio_median"] is None and r["ratio_of_means"] is None and r["solved"] == 1
     assert main(["optimize", "--n", "2", "--instances", "1", "--json", "--quiet"]) == 0
     r = json.loads(capsys.readouterr().out)["results"][0]
     assert r["solved"] == 1 and 0 < r["utility_mean"] <= r["optimum_mean"] + 1e-6
