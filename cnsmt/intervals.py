@@ -276,10 +276,7 @@ class IntervalPropagator:
         """One upward pass: the interval of every node of the roots' cone over the box."""
         L, H = self.initial(var_lo, var_hi)
         with np.errstate(all="ignore"):
-            for g in self._plan(self._all_roots(roots)):
-                lo, hi = self._forward(g, L, H)
-                L[g.nodes] = np.maximum(L[g.nodes], lo)
-                H[g.nodes] = np.minimum(H[g.nodes], hi)
+            self._upward(self._plan(self._all_roots(roots)), L, H)
         return L, H
 
     def propagate(self, var_lo: np.ndarray, var_hi: np.ndarray, roots: list[int],
@@ -299,10 +296,7 @@ class IntervalPropagator:
         with np.errstate(all="ignore"):
             for _ in range(self.max_rounds):
                 before_lo, before_hi = L[:nv].copy(), H[:nv].copy()
-                for g in plan:
-                    lo, hi = self._forward(g, L, H)
-                    L[g.nodes] = np.maximum(L[g.nodes], lo)
-                    H[g.nodes] = np.minimum(H[g.nodes], hi)
+                self._upward(plan, L, H)
                 np.maximum.at(L, r, root_lo)
                 np.minimum.at(H, r, root_hi)
                 if np.any(L > H):
@@ -356,10 +350,7 @@ class IntervalPropagator:
         L, H = self.initial(var_lo, var_hi, node)
         with np.errstate(all="ignore"):
             for _ in range(rounds):
-                for g in plan:
-                    lo, hi = self._forward(g, L, H)
-                    L[g.nodes] = np.maximum(L[g.nodes], lo)
-                    H[g.nodes] = np.minimum(H[g.nodes], hi)
+                self._upward(plan, L, H)
                 np.maximum.at(L, r, bound_lo)
                 np.minimum.at(H, r, bound_hi)
                 for g in reversed(plan):
@@ -368,6 +359,14 @@ class IntervalPropagator:
         return node, copy, L, H, np.bincount(copy[empty], minlength=len(groups)) == 0
 
     # forward ------------------------------------------------------------------------------
+    def _upward(self, plan: list[_Group], L: np.ndarray, H: np.ndarray) -> None:
+        """One upward pass: every group's interval from its arguments', intersected with what
+        its rows already hold."""
+        for g in plan:
+            lo, hi = self._forward(g, L, H)
+            L[g.nodes] = np.maximum(L[g.nodes], lo)
+            H[g.nodes] = np.minimum(H[g.nodes], hi)
+
     def _forward(self, g: _Group, L: np.ndarray, H: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         k = g.kind
         al, ah = L[g.args[0]], H[g.args[0]]
