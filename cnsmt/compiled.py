@@ -490,9 +490,8 @@ class Program:
             else:
                 # the commonest leaves inline: a variable, and a square already lowered
                 n = var_index.get(id(t)) if op is _VAR else by_term.get(id(t))
-                if n is None:  # _nonlinear, inlined
-                    n = by_term[id(t)] = self._lower(t)
-                    self._keep.append(t)
+                if n is None:
+                    n = self._nonlinear(t)
                 if n in coefs:
                     coefs[n] = _plus(coefs[n], c)
                     cancelled = True
