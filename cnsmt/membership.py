@@ -16,6 +16,7 @@ Everything is evaluated through a compiled :class:`~cnsmt.compiled.Kernel` for a
 from __future__ import annotations
 
 import copy
+import itertools
 from collections.abc import Sequence
 from typing import NamedTuple
 
@@ -61,6 +62,7 @@ class AtomTable:
         self.code_sign = np.where(positive != eq, 1.0, -1.0)
         self.code_offset = np.where(eq, np.where(positive, eq_tolerance, -eq_tolerance), 0.0)
         self.code_strict = np.where(eq, ~positive, positive == lt)
+        self.root_nodes = np.array(self.root, dtype=np.intp)
         self._all_roots = sorted(set(self.root))
 
     def kernel(self, roots: Sequence[int] | None, utility_root: int | None) -> Kernel:
@@ -92,20 +94,26 @@ class LiteralBlock:
         # cost more than the searches it serves; a caller moving only some variables passes the
         # atoms touching them, a set that recurs
         self.kernel: Kernel = table.kernel(roots, utility_root)
-        pos = self.kernel.root_position
-        self.root_pos = np.array([pos[table.root[lit.atom]] for lit in self.literals], dtype=np.intp)
-        self.utility_pos = pos[utility_root] if utility_root is not None else None
-        self.rows = self.kernel.root_rows[self.root_pos]
-        codes = np.array([2 * lit.atom + (not lit.positive) for lit in self.literals], dtype=np.intp)
+        # (atom, positive) per literal; from the flattened tuples, as ``np.array`` of tuples is slow
+        pairs = np.fromiter(itertools.chain.from_iterable(self.literals), dtype=np.intp,
+                            count=2 * len(self.literals)).reshape(-1, 2)
+        codes = 2 * pairs[:, 0] + 1 - pairs[:, 1]
+        self.rows = self.kernel.row[table.root_nodes[pairs[:, 0]]]
         self.sign = table.code_sign[codes][:, None]
         self.offset = table.code_offset[codes][:, None]
         strict = table.code_strict[codes][:, None]
         # m > 0 for strict literals, m >= 0 otherwise, as one comparison: no float lies strictly
         # between -5e-324 (the least subnormal) and -0.0, so m >= 0 iff m > -5e-324
         self.threshold = np.where(strict, 0.0, -5e-324)
-        self.unique_roots = len(set(self.root_pos.tolist())) == len(self.root_pos)
+        # literals sharing a root (an atom and its negation, an atom in several clauses) add
+        # their adjoints: sorted by row, one segmented sum per root instead of ``np.add.at``
+        self._by_row = np.argsort(self.rows, kind="stable")
+        sorted_rows = self.rows[self._by_row]
+        first = np.flatnonzero(np.diff(sorted_rows, prepend=-1))  # rows are >= 0
+        self._row_starts, self._distinct_rows = first, sorted_rows[first]
+        self.unique_roots = len(first) == len(self.rows)
         self.has_offsets = bool(np.any(self.offset != 0.0))
-        self.utility_row = None if utility_root is None else int(self.kernel.root_rows[self.utility_pos])
+        self.utility_row = None if utility_root is None else int(self.kernel.row[utility_root])
 
     def memberships(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """``(V, m, holds)``: node values, memberships and truth of every literal, per seed."""
@@ -131,7 +139,7 @@ class LiteralBlock:
         if self.unique_roots:
             G[self.rows] = contrib
         else:
-            np.add.at(G, self.rows, contrib)
+            G[self._distinct_rows] = np.add.reduceat(contrib.take(self._by_row, 0), self._row_starts, 0)
         if utility_adjoint is not None and self.utility_row is not None:
             G[self.utility_row] += utility_adjoint
         return self.kernel.backpropagate()
@@ -269,22 +277,34 @@ class FormulaFitness(Objective):
         return fitness, feasible, grad, V
 
 
-class ConjunctionWithClause(Objective):
+class ConjunctionWithClauses(Objective):
     """The T-solver query of a decision (see ``CNSMT``): the sum-based conjunction of the asserted
-    literals plus one open clause combined by ``max``, as in ``FormulaFitness`` but without its
-    general Boolean machinery (this runs at every decision)."""
+    literals plus clauses, each combined by ``max`` (a clause's fitness is its best disjunct's),
+    as in ``FormulaFitness`` but without its general Boolean machinery (this runs at every
+    decision). The first clause is the one the decision would close; the others are clauses the
+    model satisfies that the search must not break."""
 
-    def __init__(self, table: AtomTable, asserted: Sequence[Literal], clause: Sequence[Literal],
+    def __init__(self, table: AtomTable, asserted: Sequence[Literal], clauses: Sequence[Sequence[Literal]],
                  roots: Sequence[int] | None = None, utility_root: int | None = None) -> None:
-        self.block = LiteralBlock(table, list(asserted) + list(clause), utility_root, roots)
-        self.n_asserted = len(asserted)
+        if not clauses or not all(clauses):
+            raise ValueError("ConjunctionWithClauses needs at least one clause and no empty clause")
+        self.block = LiteralBlock(table, list(asserted) + [lit for c in clauses for lit in c], utility_root, roots)
+        self.n_asserted = k = len(asserted)
+        sizes = np.array([len(c) for c in clauses], dtype=np.intp)
+        self.starts = np.concatenate(([0], np.cumsum(sizes)[:-1])).astype(np.intp)
+        self.owner = np.repeat(np.arange(len(clauses)), sizes)
+        self.single = len(clauses) == 1
+
+    def _clauses_hold(self, holds: np.ndarray) -> np.ndarray:
+        """Per clause (rows) and seed, whether some literal of it holds."""
+        h = holds[self.n_asserted:]
+        return np.logical_or.reduce(h, 0, keepdims=True) if self.single else np.logical_or.reduceat(h, self.starts, 0)
 
     def feasible(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Per seed, whether it satisfies the asserted literals, the clause and the floor (no
+        """Per seed, whether it satisfies the asserted literals, the clauses and the floor (no
         gradient: one forward pass), and the node values of that pass."""
         V, _, holds = self.block.memberships(X)
-        k = self.n_asserted
-        ok = np.logical_and.reduce(holds[:k], 0) & np.logical_or.reduce(holds[k:], 0)
+        ok = np.logical_and.reduce(holds[: self.n_asserted], 0) & np.logical_and.reduce(self._clauses_hold(holds), 0)
         if self.floor is not None:
             ok &= V[self.block.utility_row] >= self.floor
         return ok, V
@@ -296,14 +316,14 @@ class ConjunctionWithClause(Objective):
         violated = ~holds[:k]
         fitness = np.add.reduce(np.minimum(m[:k], 0.0), 0)  # literals that hold have m >= 0
         cm = np.fmax(m[k:], -np.inf)
-        clause_holds = np.logical_or.reduce(holds[k:], 0)
-        best = np.argmax(cm, axis=0)
-        columns = np.arange(X.shape[1])
-        fitness += np.where(clause_holds, 0.0, np.minimum(cm[best, columns], 0.0))
-        feasible = ~np.logical_or.reduce(violated, 0) & clause_holds
+        clause_holds = self._clauses_hold(holds)
+        best = np.max(cm, 0, keepdims=True) if self.single else np.maximum.reduceat(cm, self.starts, 0)
+        fitness += np.add.reduce(np.where(clause_holds, 0.0, np.minimum(best, 0.0)), 0)
+        feasible = ~np.logical_or.reduce(violated, 0) & np.logical_and.reduce(clause_holds, 0)
         floor_adjoint = self._floored(V, fitness, feasible)
         fitness[feasible] = 1.0
         adj = np.zeros_like(m)
         adj[:k] = violated
-        adj[k + best, columns] = ~clause_holds
+        # the best disjuncts of each violated clause pull (all of them on a tie)
+        adj[k:] = (cm == best.take(self.owner, 0)) & ~clause_holds.take(self.owner, 0)
         return fitness, feasible, self.block.gradient(adj, self._utility_adjoint(feasible, floor_adjoint, ascent)), V

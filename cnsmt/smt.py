@@ -36,13 +36,14 @@ one interval propagation or one exact check of a candidate solution.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Mapping, Sequence
 
 import numpy as np
 
 from .compiled import distinct
-from .localsearch import RpropConfig, ascend_utility, rprop
-from .membership import Conjunction, ConjunctionWithClause, Literal, LiteralBlock
+from .localsearch import RpropConfig, SearchResult, ascend_utility, rprop
+from .membership import Conjunction, ConjunctionWithClauses, Literal, LiteralBlock
 from .problem import DEFAULT_EQ_TOLERANCE, Problem, Result, Status, verified
 from .refine import CANDIDATES, climb
 from .sat import CDCL, Taint
@@ -52,6 +53,8 @@ from .seeds import rank_by_support
 
 CLIMB_VARIABLES = 4  # up to this many variables, optimisation climbs by batched gradient projection
 LEVEL0_CACHE = 4  # bindings whose level-0 interval propagation a lowering remembers
+GUARD_SCALES = 5  # a guarded clause search's seeds lie around the model at this many scales
+GUARD_SLACK = 1  # a call stops its guarded clause searches once their failures exceed their successes by more
 PROBE_CORNERS = 5  # up to this many variables, the first probe includes every corner of the box
 REFUTE_ROUNDS = 4  # forward and backward passes of a focused clause search's refutation (as a propagation's most)
 
@@ -59,7 +62,10 @@ REFUTE_ROUNDS = 4  # forward and backward passes of a focused clause search's re
 class CNSMT(SearchSolver):
     """The CNSMT solver (chapter 6). ``interval_propagation=False`` is the dissertation's
     "CNSMT-no IP". ``cache`` keeps the last solution of each variable set as a seed for the next
-    call (6.5.4); with it off, a call's result depends only on its arguments and the seed."""
+    call (6.5.4); with it off, a call's result depends only on its arguments and the seed.
+    ``guard_seeds`` and ``guard_steps`` size a decision's guarded clause search
+    (:meth:`_Search._guarded_search`); ``guard_seeds=0`` leaves it out, so that each clause search
+    keeps only the asserted literals."""
 
     name = "cnsmt"
 
@@ -67,11 +73,13 @@ class CNSMT(SearchSolver):
                  restarts: int = 1, rprop: RpropConfig = RpropConfig(max_steps=150, patience=15),
                  eq_tolerance: float = DEFAULT_EQ_TOLERANCE, cache: bool = True,
                  utility_steps: int = 40, default_work_budget: int = DEFAULT_WORK_BUDGET,
-                 probe_seeds: int = 64, utility_tolerance: float = 1e-3, refine_rounds: int = 12) -> None:
+                 probe_seeds: int = 64, utility_tolerance: float = 1e-3, refine_rounds: int = 12,
+                 guard_seeds: int = 16, guard_steps: int = 20) -> None:
         super().__init__(seed, n_seeds, rprop, eq_tolerance, cache, utility_steps, default_work_budget)
-        if restarts < 0 or clause_seeds < 1 or probe_seeds < 0:
-            raise ValueError(f"CNSMT needs restarts >= 0, clause_seeds >= 1 and probe_seeds >= 0, "
-                             f"got {restarts}, {clause_seeds}, {probe_seeds}")
+        if restarts < 0 or clause_seeds < 1 or probe_seeds < 0 or guard_seeds < 0 or guard_steps < 1:
+            raise ValueError(f"CNSMT needs restarts, probe_seeds and guard_seeds >= 0 and clause_seeds and "
+                             f"guard_steps >= 1, got {restarts}, {probe_seeds}, {guard_seeds}, {clause_seeds}, "
+                             f"{guard_steps}")
         if not utility_tolerance >= 0.0:
             raise ValueError(f"utility_tolerance must be >= 0, got {utility_tolerance!r}")
         self.interval_propagation = interval_propagation
@@ -80,6 +88,8 @@ class CNSMT(SearchSolver):
         self.probe_seeds = probe_seeds
         self.utility_tolerance = utility_tolerance
         self.refine_rounds = refine_rounds
+        self.guard_seeds = guard_seeds
+        self.guard_rprop = dataclasses.replace(rprop, max_steps=min(guard_steps, rprop.max_steps))
 
     def solve(self, problem: Problem, time_budget: float | None = None,
               seeds: Sequence[Mapping[str, float]] = (), *, work_budget: int | None = None) -> Result:
@@ -113,8 +123,11 @@ class _Search:
         self.tightened_floor: float | None = None  # the floor level-0 propagation last ran with
         self.climbed: np.ndarray | None = None  # the point the last climb returned
         self.counts = dict(ls_calls=0, ls_steps=0, theory_conflicts=0, ip_conflicts=0, ip_units=0,
-                           unsafe_deletions=0, solutions=0, clause_searches=0, bound_units=0, ip_refutations=0)
+                           unsafe_deletions=0, solutions=0, clause_searches=0, bound_units=0, ip_refutations=0,
+                           guarded_searches=0, guarded_failures=0)
         self.clause_lits = low.clause_lits
+        self.closed: np.ndarray | None = None  # the clauses closed at the last decision
+        self.broken = False  # whether some move of the model has opened a closed clause
 
     # helpers --------------------------------------------------------------------------------
     def _random(self, lo: np.ndarray, hi: np.ndarray, k: int) -> np.ndarray:
@@ -449,7 +462,7 @@ class _Search:
         With ``closing`` (CNF clause numbers), a feasible seed satisfying more of those clauses
         wins over a nearer one."""
         self.budget.spend()
-        probe = ConjunctionWithClause(self.low.table, asserted, clause, utility_root=utility).with_floor(self.floor)
+        probe = ConjunctionWithClauses(self.low.table, asserted, [clause], utility_root=utility).with_floor(self.floor)
         with np.errstate(all="ignore"):
             ok, V = probe.feasible(X)
         if not ok.any():
@@ -468,6 +481,63 @@ class _Search:
         self.x = X[:, j].copy()
         self._evaluate_model(V[:, j: j + 1] if shared else None)
         return True
+
+    def _guarded(self, ci: int, val: np.ndarray) -> list[list[Literal]]:
+        """The clauses a search closing clause ``ci`` could break: those the model satisfies
+        through unassigned literals only (a true assigned literal keeps holding), each as its
+        unassigned literals. Clauses with an unassigned auxiliary literal are left out: their
+        truth rests on Tseitin gates, not on atoms alone."""
+        L = self.clause_lits
+        v = val[L]
+        unassigned = v == 0
+        model_true = self._literal_truth(self.atom_true)[L] & unassigned
+        keep = model_true.any(axis=1) & ~(v == 1).any(axis=1) & ~(unassigned & ((L >> 1) >= self.n_atoms)).any(axis=1)
+        keep[ci] = False
+        literals = self.low.literals
+        flat = [literals[c] for c in L[keep][unassigned[keep]].tolist()]  # clause by clause
+        ends = np.cumsum(unassigned[keep].sum(axis=1)).tolist()
+        return [flat[a:b] for a, b in zip([0, *ends[:-1]], ends)]
+
+    def _guarded_search(self, ci: int, val: np.ndarray, clause: list[Literal], utility: int | None,
+                        free: np.ndarray) -> SearchResult | None:
+        """Rprop on the asserted literals, the decision's ``clause`` (CNF clause ``ci``) and
+        every clause the model satisfies that the move could break (:meth:`_guarded`), all
+        variables free (to repair what the clause's variables break), for at most
+        ``guard_steps`` steps from ``guard_seeds`` seeds around the model. On success the
+        decision closes its clause and opens none, where a search holding only the asserted
+        literals often breaks others that the next decisions must close again (at 3-SAT-sine
+        ratio 3, about 20 decisions per instance instead of 2-3).
+
+        None when it does not run: nothing to guard; no move of the model has yet opened a
+        closed clause in this call (as in most chains, where the guard only costs); or this
+        call's guarded searches have failed more than ``GUARD_SLACK`` times more often than
+        they succeeded (a formula too tight for it, where the focused searches do better)."""
+        c = self.counts
+        failures = c["guarded_failures"]
+        if not self.cfg.guard_seeds or not self.broken or failures > c["guarded_searches"] - failures + GUARD_SLACK:
+            return None
+        guarded = self._guarded(ci, val)
+        if not guarded:
+            return None
+        lo, hi = self.box
+        obj = ConjunctionWithClauses(self.low.table, self._asserted(), [clause, *guarded],
+                                     utility_root=utility).with_floor(self.floor)
+        c["guarded_searches"] += 1
+        # the model, and points around it moving only the clause's (``free``) variables, within
+        # cubes whose half-widths halve from half the box's, seed by seed: wide moves reach the
+        # clause's far disjuncts, narrow ones keep the guarded clauses holding from the start
+        k = self.cfg.guard_seeds
+        x = np.clip(self.x, lo, hi)
+        G = np.repeat(x[:, None], k, axis=1)
+        radius = (hi - lo)[:, None] / 2 * 0.5 ** (np.arange(k) % GUARD_SCALES)
+        around = np.clip(x[:, None] + radius * (2 * self.rng.random((len(x), k)) - 1), lo[:, None], hi[:, None])
+        G[free, 1:] = around[free, 1:]
+        res = rprop(obj, G, lo, hi, np.ones(self.low.n_vars, dtype=bool),
+                    self.cfg.guard_rprop, self.budget)
+        c["ls_steps"] += res.steps
+        if res.solution is None:
+            c["guarded_failures"] += 1
+        return res
 
     def _clauses_true(self, clauses: np.ndarray, holds: np.ndarray) -> np.ndarray:
         """Per seed, how many of the CNF ``clauses`` a literal on an atom satisfies, from every
@@ -635,6 +705,10 @@ class _Search:
             model[2 * n_atoms + 1 : 2 * low.cnf.n_vars : 2] = ~gates
         true_now = (val == 1) | ((val == 0) & model)
         open_mask = ~true_now[self.clause_lits].any(axis=1)
+        # clauses open now that were closed at the previous decision: moves of the model broke them
+        if self.closed is not None and (open_mask & self.closed).any():
+            self.broken = True
+        self.closed = ~open_mask
         open_clauses = np.flatnonzero(open_mask)
         best_lit, best_clause = None, -1
         if len(open_clauses):
@@ -720,24 +794,28 @@ class _Search:
             plan = [(S, free)] + retries
             # the literals' boxes hold no feasible seed: worth asking whether any point moving
             # only the clause's variables can do
-            if probe is not None and not free.all() and self._refuted(asserted, clause_lits, free):
+            refuted = probe is not None and not free.all() and self._refuted(asserted, clause_lits, free)
+            if refuted:
                 self.counts["ip_refutations"] += 1
                 plan = [(S, everything)]
+            res = None if refuted else self._guarded_search(ci, val, clause_lits, utility, free)
+            if res is not None and (res.solution is not None or self.budget.exhausted()):
+                plan = []
             for attempt, (n_seeds, mask) in enumerate(plan):
                 if mask is everything:
                     if free.all():
                         continue
-                    obj = ConjunctionWithClause(low.table, self._asserted(), clause_lits,
-                                                utility_root=utility).with_floor(self.floor)
+                    obj = ConjunctionWithClauses(low.table, self._asserted(), [clause_lits],
+                                                 utility_root=utility).with_floor(self.floor)
                 elif attempt == 0:
-                    obj = ConjunctionWithClause(low.table, asserted, clause_lits, roots, utility).with_floor(self.floor)
+                    obj = ConjunctionWithClauses(low.table, asserted, [clause_lits], roots, utility).with_floor(self.floor)
                 if attempt or mask is everything:
                     X = self._clause_seeds(boxes, mask, n_seeds)
                 res = rprop(obj, X, lo, hi, mask, self.cfg.rprop, self.budget)
                 self.counts["ls_steps"] += res.steps
                 if res.solution is not None or self.budget.exhausted():
                     break
-            if res.solution is None:
+            if res is None or res.solution is None:
                 return None
             self.x = res.solution
             self._evaluate_model()

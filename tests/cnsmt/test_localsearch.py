@@ -5,7 +5,7 @@ from cnsmt import Var
 from cnsmt.cnf import negation_normal_form
 from cnsmt.compiled import Program
 from cnsmt.localsearch import Budget, RpropConfig, rprop
-from cnsmt.membership import AtomTable, Conjunction, FormulaFitness, Literal
+from cnsmt.membership import AtomTable, BoolNode, Conjunction, ConjunctionWithClauses, FormulaFitness, Literal
 from cnsmt.terms import And, Or
 
 x, y = Var("x", -10.0, 10.0), Var("y", -10.0, 10.0)
@@ -59,6 +59,37 @@ def test_formula_fitness_takes_the_best_disjunct():
     fit, feas, grad, _ = obj.evaluate(np.array([[4.0, 6.0], [1.0, 0.0]]))
     assert fit[0] == pytest.approx(-1.0) and not feas[0] and feas[1]
     assert grad[0, 0] == 1.0 and grad[1, 0] == 0.0  # only the best disjunct (x > 5) pulls
+
+
+def test_conjunction_with_clauses_is_the_formula_fitness_of_its_cnf():
+    # asserted x + y < 3 and the clauses (x > 5 or y > 5), (x <= 5 or x y > 1), (y > 5 or x y > 1):
+    # atoms recur across clauses, so their adjoints add up on shared kernel roots
+    t = table_for(x > 5, y > 5, x + y < 3, x * y > 1)
+    lits = [Literal(2, True), Literal(0, True), Literal(1, True), Literal(0, False), Literal(3, True),
+            Literal(1, True), Literal(3, True)]
+    nodes = [BoolNode("lit", i) for i in range(7)] + [BoolNode("or", children=(1, 2)), BoolNode("or", children=(3, 4)),
+                                                      BoolNode("or", children=(5, 6)),
+                                                      BoolNode("and", children=(0, 7, 8, 9))]
+    whole = FormulaFitness(t, lits, nodes)
+    cw = ConjunctionWithClauses(t, lits[:1], [lits[1:3], lits[3:5], lits[5:7]])
+    X = np.random.default_rng(0).uniform(-10.0, 10.0, (2, 200))
+    X[:, 0] = [-4.0, 6.0]  # a solution: y > 5, x <= 5, x + y < 3 (x y = -24 fails, x <= 5 holds)
+    fw, sw, gw, _ = whole.evaluate(X)
+    fc, sc, gc, _ = cw.evaluate(X)
+    np.testing.assert_allclose(fc, fw)
+    assert sc.tolist() == sw.tolist() and sc[0] and 0 < sc.sum() < len(sc)
+    np.testing.assert_allclose(gc, gw)
+    # and the fitness's own gradient, by central differences away from solutions
+    h = 1e-6
+    for v in range(2):
+        step = np.zeros_like(X)
+        step[v] = h
+        up, down = cw.evaluate(X + step)[0], cw.evaluate(X - step)[0]
+        smooth = (up < 1.0) & (down < 1.0) & ~sc
+        np.testing.assert_allclose(gc[v, smooth], (up - down)[smooth] / (2 * h), atol=1e-5)
+    assert cw.feasible(X)[0].tolist() == sw.tolist()
+    with pytest.raises(ValueError, match="at least one clause"):
+        ConjunctionWithClauses(t, lits[:1], [])
 
 
 def test_budget_counts_steps_and_config_is_validated():

@@ -124,6 +124,8 @@ def test_bad_seeds_and_budgets_are_rejected_clearly():
         CNSMT().solve(p, work_budget=0)
     with pytest.raises(ValueError, match="time_budget"):
         GSolver().solve(p, time_budget=-1)
+    with pytest.raises(ValueError, match="guard_seeds >= 0.*got 1, 64, -1, 32, 20"):
+        CNSMT(guard_seeds=-1)
 
 
 def test_optimisation_keeps_the_best_utility_over_propositional_solutions():
@@ -210,3 +212,24 @@ def test_interval_propagation_refutes_focused_clause_searches_in_chains(monkeypa
     assert all(k >= 1 for k in refuted)
     assert all(u.status is Status.SAT for u in unrefuted)
     assert sum(steps) * 3 < sum(u.stats["ls_steps"] for u in unrefuted)
+
+
+def test_guarded_clause_searches_close_clauses_without_opening_others():
+    # 3-SAT-sine at ratio 3: a clause search holding only the asserted literals breaks clauses
+    # the model satisfied, which later decisions must close again; guarding them closes the
+    # formula in a few decisions. Where guarded searches keep failing (ratio 10) they stop.
+    for i in range(3):
+        p = sat_sine(3, np.random.default_rng([9, i]))
+        guarded = CNSMT(seed=i, cache=False).solve(p, work_budget=20_000)
+        plain = CNSMT(seed=i, cache=False, guard_seeds=0).solve(p, work_budget=20_000)
+        check_sat(p, guarded)
+        check_sat(p, plain)
+        assert guarded.stats["guarded_searches"] >= 1 and plain.stats["guarded_searches"] == 0
+        assert 3 * guarded.stats["decisions"] <= plain.stats["decisions"]
+        assert 2 * guarded.stats["ls_steps"] <= plain.stats["ls_steps"]
+    p = sat_sine(10, np.random.default_rng([9, 0]))
+    tight = CNSMT(seed=0, cache=False).solve(p, work_budget=20_000)
+    check_sat(p, tight)
+    failures = tight.stats["guarded_failures"]
+    assert failures >= 1 and failures <= tight.stats["guarded_searches"] - failures + cnsmt.smt.GUARD_SLACK + 1
+    assert tight.stats["guarded_searches"] < tight.stats["decisions"]
