@@ -141,7 +141,7 @@ def rprop(objective: Objective, X: np.ndarray, lo: np.ndarray, hi: np.ndarray, f
     n = 0
     with np.errstate(all="ignore"):
         while True:
-            fitness, feasible, grad, _ = objective.evaluate(X)
+            fitness, feasible, _, gradient = objective.score(X)
             budget.spend()
             n += 1
             if feasible.any():
@@ -166,7 +166,7 @@ def rprop(objective: Objective, X: np.ndarray, lo: np.ndarray, hi: np.ndarray, f
             stall = 0 if improved else stall + 1
             if n >= config.max_steps or stall >= config.patience or budget.exhausted():
                 return SearchResult(None, best_x, best_fit, n)
-            steps.move(X, grad)
+            steps.move(X, gradient(None))
 
 
 def ascend_utility(objective: Objective, X: np.ndarray, lo: np.ndarray, hi: np.ndarray, free: np.ndarray,

@@ -17,13 +17,16 @@ from __future__ import annotations
 
 import copy
 import itertools
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import NamedTuple
 
 import numpy as np
 
 from .compiled import Kernel, Program
 from .terms import Atom, Rel, abs_
+
+
+Gradient = Callable[[tuple[float, float] | None], np.ndarray]  # see :meth:`Objective.score`
 
 
 class Literal(NamedTuple):
@@ -155,13 +158,20 @@ class Objective:
     block: LiteralBlock
     floor: float | None = None
 
-    def evaluate(self, X: np.ndarray, ascent: tuple[float, float] | None = None
-                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """``(fitness, feasible, gradient, V)`` for the seeds in the columns of ``X``.
+    def score(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, Gradient]:
+        """``(fitness, feasible, V, gradient)`` for the seeds in the columns of ``X``, where
+        ``gradient(ascent)`` runs the backward pass only when called (before the next
+        evaluation with as many seeds): a search stopping at a feasible seed needs none.
 
         With ``ascent = (w_in, w_out)`` the gradient also carries the utility's, weighted
         ``w_in`` at feasible seeds and ``w_out`` elsewhere (one backward pass for both)."""
         raise NotImplementedError
+
+    def evaluate(self, X: np.ndarray, ascent: tuple[float, float] | None = None
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """``(fitness, feasible, gradient, V)``: :meth:`score` with its gradient."""
+        fitness, feasible, V, gradient = self.score(X)
+        return fitness, feasible, gradient(ascent), V
 
     def _utility_adjoint(self, feasible: np.ndarray, floor_adjoint: np.ndarray | None,
                          ascent: tuple[float, float] | None) -> np.ndarray | None:
@@ -197,16 +207,17 @@ class Conjunction(Objective):
                  roots: Sequence[int] | None = None) -> None:
         self.block = LiteralBlock(table, literals, utility_root, roots)
 
-    def evaluate(self, X: np.ndarray, ascent: tuple[float, float] | None = None
-                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    def score(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, Gradient]:
         V, m, holds = self.block.memberships(X)
         fitness = np.add.reduce(np.minimum(m, 0.0), 0)  # literals that hold have m >= 0
         feasible = np.logical_and.reduce(holds, 0)
         floor_adjoint = self._floored(V, fitness, feasible)
         fitness[feasible] = 1.0
-        # the violated literals' memberships pull
-        grad = self.block.gradient(~holds, self._utility_adjoint(feasible, floor_adjoint, ascent))
-        return fitness, feasible, grad, V
+
+        def gradient(ascent: tuple[float, float] | None = None) -> np.ndarray:
+            # the violated literals' memberships pull
+            return self.block.gradient(~holds, self._utility_adjoint(feasible, floor_adjoint, ascent))
+        return fitness, feasible, V, gradient
 
 
 class BoolNode(NamedTuple):
@@ -244,8 +255,7 @@ class FormulaFitness(Objective):
                 starts = np.cumsum([0] + [len(nodes[i].children) for i in members[:-1]]).astype(np.intp)
                 self.groups.append((kind, np.array(members, dtype=np.intp), children, owner, starts))
 
-    def evaluate(self, X: np.ndarray, ascent: tuple[float, float] | None = None
-                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    def score(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, Gradient]:
         V, m, holds = self.block.memberships(X)
         S = X.shape[1]
         B = np.empty((len(self.nodes), S))
@@ -260,21 +270,23 @@ class FormulaFitness(Objective):
                 B[members] = np.maximum.reduceat(c, starts, axis=0)
         fitness = B[-1].copy()
         feasible = fitness == 1.0
-        A = np.zeros_like(B)
-        A[-1] = 1.0
-        for kind, members, children, owner, _ in reversed(self.groups):
-            pa = A[members][owner]
-            c = B[children]
-            if kind == "and":
-                contrib = pa * (c < 1.0)
-            else:
-                pv = B[members][owner]
-                contrib = pa * ((c == pv) & (pv < 1.0))
-            np.add.at(A, children, contrib)
-        lit_adj = np.zeros((len(self.block.literals), S))
-        np.add.at(lit_adj, self.lit_index, A[self.lit_nodes] * ~holds[self.lit_index])
-        grad = self.block.gradient(lit_adj, self._utility_adjoint(feasible, None, ascent))
-        return fitness, feasible, grad, V
+
+        def gradient(ascent: tuple[float, float] | None = None) -> np.ndarray:
+            A = np.zeros_like(B)
+            A[-1] = 1.0
+            for kind, members, children, owner, _ in reversed(self.groups):
+                pa = A[members][owner]
+                c = B[children]
+                if kind == "and":
+                    contrib = pa * (c < 1.0)
+                else:
+                    pv = B[members][owner]
+                    contrib = pa * ((c == pv) & (pv < 1.0))
+                np.add.at(A, children, contrib)
+            lit_adj = np.zeros((len(self.block.literals), S))
+            np.add.at(lit_adj, self.lit_index, A[self.lit_nodes] * ~holds[self.lit_index])
+            return self.block.gradient(lit_adj, self._utility_adjoint(feasible, None, ascent))
+        return fitness, feasible, V, gradient
 
 
 class ConjunctionWithClauses(Objective):
@@ -300,17 +312,7 @@ class ConjunctionWithClauses(Objective):
         h = holds[self.n_asserted:]
         return np.logical_or.reduce(h, 0, keepdims=True) if self.single else np.logical_or.reduceat(h, self.starts, 0)
 
-    def feasible(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Per seed, whether it satisfies the asserted literals, the clauses and the floor (no
-        gradient: one forward pass), and the node values of that pass."""
-        V, _, holds = self.block.memberships(X)
-        ok = np.logical_and.reduce(holds[: self.n_asserted], 0) & np.logical_and.reduce(self._clauses_hold(holds), 0)
-        if self.floor is not None:
-            ok &= V[self.block.utility_row] >= self.floor
-        return ok, V
-
-    def evaluate(self, X: np.ndarray, ascent: tuple[float, float] | None = None
-                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    def score(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, Gradient]:
         V, m, holds = self.block.memberships(X)
         k = self.n_asserted
         violated = ~holds[:k]
@@ -322,8 +324,11 @@ class ConjunctionWithClauses(Objective):
         feasible = ~np.logical_or.reduce(violated, 0) & np.logical_and.reduce(clause_holds, 0)
         floor_adjoint = self._floored(V, fitness, feasible)
         fitness[feasible] = 1.0
-        adj = np.zeros_like(m)
-        adj[:k] = violated
-        # the best disjuncts of each violated clause pull (all of them on a tie)
-        adj[k:] = (cm == best.take(self.owner, 0)) & ~clause_holds.take(self.owner, 0)
-        return fitness, feasible, self.block.gradient(adj, self._utility_adjoint(feasible, floor_adjoint, ascent)), V
+
+        def gradient(ascent: tuple[float, float] | None = None) -> np.ndarray:
+            adj = np.zeros_like(m)
+            adj[:k] = violated
+            # the best disjuncts of each violated clause pull (all of them on a tie)
+            adj[k:] = (cm == best.take(self.owner, 0)) & ~clause_holds.take(self.owner, 0)
+            return self.block.gradient(adj, self._utility_adjoint(feasible, floor_adjoint, ascent))
+        return fitness, feasible, V, gradient

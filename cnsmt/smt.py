@@ -464,7 +464,7 @@ class _Search:
         self.budget.spend()
         probe = ConjunctionWithClauses(self.low.table, asserted, [clause], utility_root=utility).with_floor(self.floor)
         with np.errstate(all="ignore"):
-            ok, V = probe.feasible(X)
+            _, ok, V, _ = probe.score(X)
         if not ok.any():
             return False
         shared = probe.block.kernel is self._model_block().kernel

@@ -87,7 +87,6 @@ def test_conjunction_with_clauses_is_the_formula_fitness_of_its_cnf():
         up, down = cw.evaluate(X + step)[0], cw.evaluate(X - step)[0]
         smooth = (up < 1.0) & (down < 1.0) & ~sc
         np.testing.assert_allclose(gc[v, smooth], (up - down)[smooth] / (2 * h), atol=1e-5)
-    assert cw.feasible(X)[0].tolist() == sw.tolist()
     with pytest.raises(ValueError, match="at least one clause"):
         ConjunctionWithClauses(t, lits[:1], [])
 
