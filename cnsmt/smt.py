@@ -124,7 +124,7 @@ class _Search:
         self.climbed: np.ndarray | None = None  # the point the last climb returned
         self.counts = dict(ls_calls=0, ls_steps=0, theory_conflicts=0, ip_conflicts=0, ip_units=0,
                            unsafe_deletions=0, solutions=0, clause_searches=0, bound_units=0, ip_refutations=0,
-                           guarded_searches=0, guarded_failures=0)
+                           guarded_searches=0, guarded_failures=0, whole_failures=0)
         self.clause_lits = low.clause_lits
         self.closed: np.ndarray | None = None  # the clauses closed at the last decision
         self.broken = False  # whether some move of the model has opened a closed clause
@@ -482,31 +482,38 @@ class _Search:
         self._evaluate_model(V[:, j: j + 1] if shared else None)
         return True
 
-    def _guarded(self, ci: int, val: np.ndarray) -> list[list[Literal]]:
-        """The clauses a search closing clause ``ci`` could break: those the model satisfies
-        through unassigned literals only (a true assigned literal keeps holding), each as its
-        unassigned literals. Clauses with an unassigned auxiliary literal are left out: their
-        truth rests on Tseitin gates, not on atoms alone."""
+    def _unsettled(self, ci: int, val: np.ndarray) -> tuple[list[list[Literal]], list[list[Literal]]]:
+        """The CNF clauses other than ``ci`` that the assignment ``val`` leaves to the model (no
+        true assigned literal), each as its unassigned literals: those the model satisfies,
+        which a move could break, and those still open. Clauses with an unassigned auxiliary
+        literal are left out: their truth rests on Tseitin gates, not on atoms alone."""
         L = self.clause_lits
         v = val[L]
         unassigned = v == 0
-        model_true = self._literal_truth(self.atom_true)[L] & unassigned
-        keep = model_true.any(axis=1) & ~(v == 1).any(axis=1) & ~(unassigned & ((L >> 1) >= self.n_atoms)).any(axis=1)
+        model_true = (self._literal_truth(self.atom_true)[L] & unassigned).any(axis=1)
+        keep = unassigned.any(axis=1) & ~(v == 1).any(axis=1) & ~(unassigned & ((L >> 1) >= self.n_atoms)).any(axis=1)
         keep[ci] = False
         literals = self.low.literals
-        flat = [literals[c] for c in L[keep][unassigned[keep]].tolist()]  # clause by clause
-        ends = np.cumsum(unassigned[keep].sum(axis=1)).tolist()
-        return [flat[a:b] for a, b in zip([0, *ends[:-1]], ends)]
+
+        def clauses(rows: np.ndarray) -> list[list[Literal]]:
+            flat = [literals[c] for c in L[rows][unassigned[rows]].tolist()]  # clause by clause
+            ends = np.cumsum(unassigned[rows].sum(axis=1)).tolist()
+            return [flat[a:b] for a, b in zip([0, *ends[:-1]], ends)]
+        return clauses(keep & model_true), clauses(keep & ~model_true)
 
     def _guarded_search(self, ci: int, val: np.ndarray, clause: list[Literal], utility: int | None,
                         free: np.ndarray) -> SearchResult | None:
         """Rprop on the asserted literals, the decision's ``clause`` (CNF clause ``ci``) and
-        every clause the model satisfies that the move could break (:meth:`_guarded`), all
+        every clause the model satisfies that the move could break (:meth:`_unsettled`), all
         variables free (to repair what the clause's variables break), for at most
         ``guard_steps`` steps from ``guard_seeds`` seeds around the model. On success the
         decision closes its clause and opens none, where a search holding only the asserted
         literals often breaks others that the next decisions must close again (at 3-SAT-sine
-        ratio 3, about 20 decisions per instance instead of 2-3).
+        ratio 3, about 20 decisions per instance instead of 2-3). Until such an attempt has
+        failed once in this call, the same search first also has to close every other open
+        clause: where the formula is loose, one search then finishes it (as the GSolver's
+        batched search over the whole formula does at low clause ratios), and where it is not,
+        the attempt costs at most ``guard_steps`` steps once.
 
         None when it does not run: nothing to guard; no move of the model has yet opened a
         closed clause in this call (as in most chains, where the guard only costs); or this
@@ -516,12 +523,12 @@ class _Search:
         failures = c["guarded_failures"]
         if not self.cfg.guard_seeds or not self.broken or failures > c["guarded_searches"] - failures + GUARD_SLACK:
             return None
-        guarded = self._guarded(ci, val)
+        guarded, opened = self._unsettled(ci, val)
         if not guarded:
             return None
         lo, hi = self.box
-        obj = ConjunctionWithClauses(self.low.table, self._asserted(), [clause, *guarded],
-                                     utility_root=utility).with_floor(self.floor)
+        asserted = self._asserted()
+        obj = ConjunctionWithClauses(self.low.table, asserted, [clause, *guarded], utility_root=utility).with_floor(self.floor)
         c["guarded_searches"] += 1
         # the model, and points around it moving only the clause's (``free``) variables, within
         # cubes whose half-widths halve from half the box's, seed by seed: wide moves reach the
@@ -532,8 +539,17 @@ class _Search:
         radius = (hi - lo)[:, None] / 2 * 0.5 ** (np.arange(k) % GUARD_SCALES)
         around = np.clip(x[:, None] + radius * (2 * self.rng.random((len(x), k)) - 1), lo[:, None], hi[:, None])
         G[free, 1:] = around[free, 1:]
-        res = rprop(obj, G, lo, hi, np.ones(self.low.n_vars, dtype=bool),
-                    self.cfg.guard_rprop, self.budget)
+        free_all = np.ones(self.low.n_vars, dtype=bool)
+        if opened and not c["whole_failures"]:
+            # first the boldest move: every open clause at once (at most one failure per call)
+            whole = ConjunctionWithClauses(self.low.table, asserted, [clause, *guarded, *opened],
+                                           utility_root=utility).with_floor(self.floor)
+            res = rprop(whole, G.copy(), lo, hi, free_all, self.cfg.guard_rprop, self.budget)
+            c["ls_steps"] += res.steps
+            if res.solution is not None or self.budget.exhausted():
+                return res
+            c["whole_failures"] += 1
+        res = rprop(obj, G, lo, hi, free_all, self.cfg.guard_rprop, self.budget)
         c["ls_steps"] += res.steps
         if res.solution is None:
             c["guarded_failures"] += 1

@@ -216,20 +216,23 @@ def test_interval_propagation_refutes_focused_clause_searches_in_chains(monkeypa
 
 def test_guarded_clause_searches_close_clauses_without_opening_others():
     # 3-SAT-sine at ratio 3: a clause search holding only the asserted literals breaks clauses
-    # the model satisfied, which later decisions must close again; guarding them closes the
-    # formula in a few decisions. Where guarded searches keep failing (ratio 10) they stop.
+    # the model satisfied, which later decisions must close again (14-24 decisions); once the
+    # first decision has broken some, the next one's guarded search closes every open clause
+    # at once while keeping the others. Where guarded searches keep failing (ratio 10), the
+    # whole-formula attempt fails once and the guarded ones stop after GUARD_SLACK + 1.
     for i in range(3):
         p = sat_sine(3, np.random.default_rng([9, i]))
         guarded = CNSMT(seed=i, cache=False).solve(p, work_budget=20_000)
         plain = CNSMT(seed=i, cache=False, guard_seeds=0).solve(p, work_budget=20_000)
         check_sat(p, guarded)
         check_sat(p, plain)
-        assert guarded.stats["guarded_searches"] >= 1 and plain.stats["guarded_searches"] == 0
-        assert 3 * guarded.stats["decisions"] <= plain.stats["decisions"]
-        assert 2 * guarded.stats["ls_steps"] <= plain.stats["ls_steps"]
+        assert guarded.stats["guarded_searches"] == 1 and guarded.stats["whole_failures"] == 0
+        assert plain.stats["guarded_searches"] == 0 and plain.stats["decisions"] >= 10
+        assert guarded.stats["decisions"] <= 3
+        assert 4 * guarded.stats["ls_steps"] <= plain.stats["ls_steps"]
     p = sat_sine(10, np.random.default_rng([9, 0]))
     tight = CNSMT(seed=0, cache=False).solve(p, work_budget=20_000)
     check_sat(p, tight)
-    failures = tight.stats["guarded_failures"]
-    assert failures >= 1 and failures <= tight.stats["guarded_searches"] - failures + cnsmt.smt.GUARD_SLACK + 1
-    assert tight.stats["guarded_searches"] < tight.stats["decisions"]
+    assert tight.stats["whole_failures"] == 1
+    assert tight.stats["guarded_failures"] == tight.stats["guarded_searches"] == cnsmt.smt.GUARD_SLACK + 1
+    assert tight.stats["decisions"] >= 10
