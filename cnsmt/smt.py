@@ -16,7 +16,10 @@ activity. For the best literal's clause it first runs a *clause search*: Rprop o
 literals plus that clause (combined by ``max``), moving only the clause's variables (with more seeds,
 or all variables, on a retry). If it succeeds, the model moves there and the literal now true is
 decided at no cost to the theory; only otherwise is the ranked literal decided blind. Literals
-already true at the model need no decision at all.
+already true at the model need no decision at all. Where interval propagation can aim the clause
+search (literal boxes, 6.5.3), its seeds start inside them; where it cannot (literals below a
+sine), the clause search is *guarded*: it must keep every clause the model satisfies, moving all
+variables, and first tries to close all open clauses at once.
 
 Optimisation (6.5.5) takes one of two forms. With many variables, as in the dissertation, each
 propositional solution is improved by Rprop on the utility while staying feasible; then a
@@ -126,8 +129,6 @@ class _Search:
                            unsafe_deletions=0, solutions=0, clause_searches=0, bound_units=0, ip_refutations=0,
                            guarded_searches=0, guarded_failures=0, whole_failures=0)
         self.clause_lits = low.clause_lits
-        self.closed: np.ndarray | None = None  # the clauses closed at the last decision
-        self.broken = False  # whether some move of the model has opened a closed clause
 
     # helpers --------------------------------------------------------------------------------
     def _random(self, lo: np.ndarray, hi: np.ndarray, k: int) -> np.ndarray:
@@ -515,13 +516,12 @@ class _Search:
         batched search over the whole formula does at low clause ratios), and where it is not,
         the attempt costs at most ``guard_steps`` steps once.
 
-        None when it does not run: nothing to guard; no move of the model has yet opened a
-        closed clause in this call (as in most chains, where the guard only costs); or this
-        call's guarded searches have failed more than ``GUARD_SLACK`` times more often than
-        they succeeded (a formula too tight for it, where the focused searches do better)."""
+        None when it does not run: nothing to guard, or this call's guarded searches have failed
+        more than ``GUARD_SLACK`` times more often than they succeeded (a formula too tight for
+        it, where the focused searches do better)."""
         c = self.counts
         failures = c["guarded_failures"]
-        if not self.cfg.guard_seeds or not self.broken or failures > c["guarded_searches"] - failures + GUARD_SLACK:
+        if not self.cfg.guard_seeds or failures > c["guarded_searches"] - failures + GUARD_SLACK:
             return None
         guarded, opened = self._unsettled(ci, val)
         if not guarded:
@@ -721,10 +721,6 @@ class _Search:
             model[2 * n_atoms + 1 : 2 * low.cnf.n_vars : 2] = ~gates
         true_now = (val == 1) | ((val == 0) & model)
         open_mask = ~true_now[self.clause_lits].any(axis=1)
-        # clauses open now that were closed at the previous decision: moves of the model broke them
-        if self.closed is not None and (open_mask & self.closed).any():
-            self.broken = True
-        self.closed = ~open_mask
         open_clauses = np.flatnonzero(open_mask)
         best_lit, best_clause = None, -1
         if len(open_clauses):
@@ -814,7 +810,13 @@ class _Search:
             if refuted:
                 self.counts["ip_refutations"] += 1
                 plan = [(S, everything)]
-            res = None if refuted else self._guarded_search(ci, val, clause_lits, utility, free)
+            # a clause no interval reasoning can aim at (no literal box narrower than the search
+            # box; without propagation, literals that only reach the variables through sin, cos
+            # or tan) is searched for blind: keep what the model satisfies (see
+            # :meth:`_guarded_search`)
+            aimless = boxes is None and (self.ip is not None or not low.intervals.narrows(
+                [low.table.root[lit >> 1] for lit in cand]).any())
+            res = self._guarded_search(ci, val, clause_lits, utility, free) if aimless and not refuted else None
             if res is not None and (res.solution is not None or self.budget.exhausted()):
                 plan = []
             for attempt, (n_seeds, mask) in enumerate(plan):

@@ -215,20 +215,22 @@ def test_interval_propagation_refutes_focused_clause_searches_in_chains(monkeypa
 
 
 def test_guarded_clause_searches_close_clauses_without_opening_others():
-    # 3-SAT-sine at ratio 3: a clause search holding only the asserted literals breaks clauses
-    # the model satisfied, which later decisions must close again (14-24 decisions); once the
-    # first decision has broken some, the next one's guarded search closes every open clause
-    # at once while keeping the others. Where guarded searches keep failing (ratio 10), the
-    # whole-formula attempt fails once and the guarded ones stop after GUARD_SLACK + 1.
+    # 3-SAT-sine at ratio 3, whose literals interval propagation cannot aim at (below sines):
+    # a clause search holding only the asserted literals breaks clauses the model satisfied,
+    # which later decisions must close again (14-24 decisions); the guarded search of the first
+    # decision closes every open clause at once while keeping the others (with or without
+    # interval propagation). Where guarded searches keep failing (ratio 10), the whole-formula
+    # attempt fails once and the guarded ones stop after GUARD_SLACK + 1.
     for i in range(3):
         p = sat_sine(3, np.random.default_rng([9, i]))
         guarded = CNSMT(seed=i, cache=False).solve(p, work_budget=20_000)
+        no_ip = CNSMT(seed=i, cache=False, interval_propagation=False).solve(p, work_budget=20_000)
         plain = CNSMT(seed=i, cache=False, guard_seeds=0).solve(p, work_budget=20_000)
-        check_sat(p, guarded)
-        check_sat(p, plain)
+        for r in (guarded, no_ip, plain):
+            check_sat(p, r)
         assert guarded.stats["guarded_searches"] == 1 and guarded.stats["whole_failures"] == 0
+        assert guarded.stats["decisions"] == 1 and no_ip.stats["guarded_searches"] >= 1
         assert plain.stats["guarded_searches"] == 0 and plain.stats["decisions"] >= 10
-        assert guarded.stats["decisions"] <= 3
         assert 4 * guarded.stats["ls_steps"] <= plain.stats["ls_steps"]
     p = sat_sine(10, np.random.default_rng([9, 0]))
     tight = CNSMT(seed=0, cache=False).solve(p, work_budget=20_000)
@@ -236,3 +238,14 @@ def test_guarded_clause_searches_close_clauses_without_opening_others():
     assert tight.stats["whole_failures"] == 1
     assert tight.stats["guarded_failures"] == tight.stats["guarded_searches"] == cnsmt.smt.GUARD_SLACK + 1
     assert tight.stats["decisions"] >= 10
+
+
+@pytest.mark.parametrize("ip", [True, False], ids=["ip", "no-ip"])
+def test_clauses_interval_reasoning_can_aim_at_get_no_guarded_search(ip):
+    # chains and allocations are polynomial: their literals narrow the box (with propagation,
+    # the decision's probe seeds go into each literal's box), so their clause searches stay the
+    # focused ones, with and without interval propagation alike
+    for p in (chain(8, np.random.default_rng([5, 0])), allocation(4, 6, np.random.default_rng([5, 1]))):
+        r = CNSMT(seed=0, cache=False, interval_propagation=ip).solve(p, work_budget=20_000)
+        check_sat(p, r)
+        assert r.stats["clause_searches"] >= 1 and r.stats["guarded_searches"] == 0
