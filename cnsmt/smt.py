@@ -17,9 +17,10 @@ literals plus that clause (combined by ``max``), moving only the clause's variab
 or all variables, on a retry). If it succeeds, the model moves there and the literal now true is
 decided at no cost to the theory; only otherwise is the ranked literal decided blind. Literals
 already true at the model need no decision at all. Where interval propagation can aim the clause
-search (literal boxes, 6.5.3), its seeds start inside them; where it cannot (literals below a
-sine), the clause search is *guarded*: it must keep every clause the model satisfies, moving all
-variables, and first tries to close all open clauses at once.
+search (literal boxes, 6.5.3), its seeds start inside them; where it cannot (literals reaching
+the variables only through sin, cos or tan), the clause search is *guarded*: it must keep every
+clause the model satisfies, moving all variables, and first tries to close all open clauses at
+once.
 
 Optimisation (6.5.5) takes one of two forms. With many variables, as in the dissertation, each
 propositional solution is improved by Rprop on the utility while staying feasible; then a
@@ -510,7 +511,7 @@ class _Search:
         ``guard_steps`` steps from ``guard_seeds`` seeds around the model. On success the
         decision closes its clause and opens none, where a search holding only the asserted
         literals often breaks others that the next decisions must close again (at 3-SAT-sine
-        ratio 3, about 20 decisions per instance instead of 2-3). Until such an attempt has
+        ratio 3, 14-24 decisions per instance instead of 1). Until such an attempt has
         failed once in this call, the same search first also has to close every other open
         clause: where the formula is loose, one search then finishes it (as the GSolver's
         batched search over the whole formula does at low clause ratios), and where it is not,
@@ -528,7 +529,6 @@ class _Search:
             return None
         lo, hi = self.box
         asserted = self._asserted()
-        obj = ConjunctionWithClauses(self.low.table, asserted, [clause, *guarded], utility_root=utility).with_floor(self.floor)
         c["guarded_searches"] += 1
         # the model, and points around it moving only the clause's (``free``) variables, within
         # cubes whose half-widths halve from half the box's, seed by seed: wide moves reach the
@@ -549,6 +549,7 @@ class _Search:
             if res.solution is not None or self.budget.exhausted():
                 return res
             c["whole_failures"] += 1
+        obj = ConjunctionWithClauses(self.low.table, asserted, [clause, *guarded], utility_root=utility).with_floor(self.floor)
         res = rprop(obj, G, lo, hi, free_all, self.cfg.guard_rprop, self.budget)
         c["ls_steps"] += res.steps
         if res.solution is None:
@@ -810,12 +811,10 @@ class _Search:
             if refuted:
                 self.counts["ip_refutations"] += 1
                 plan = [(S, everything)]
-            # a clause no interval reasoning can aim at (no literal box narrower than the search
-            # box; without propagation, literals that only reach the variables through sin, cos
-            # or tan) is searched for blind: keep what the model satisfies (see
-            # :meth:`_guarded_search`)
-            aimless = boxes is None and (self.ip is not None or not low.intervals.narrows(
-                [low.table.root[lit >> 1] for lit in cand]).any())
+            # a clause no interval reasoning can aim at (its literals reach the variables only
+            # through sin, cos or tan: no literal box, with or without propagation) is searched
+            # for blind: keep what the model satisfies (see :meth:`_guarded_search`)
+            aimless = not low.intervals.narrows([low.table.root[lit >> 1] for lit in cand]).any()
             res = self._guarded_search(ci, val, clause_lits, utility, free) if aimless and not refuted else None
             if res is not None and (res.solution is not None or self.budget.exhausted()):
                 plan = []
