@@ -112,9 +112,12 @@ class LiteralBlock:
         # their adjoints: sorted by row, one segmented sum per root instead of ``np.add.at``
         self._by_row = np.argsort(self.rows, kind="stable")
         sorted_rows = self.rows[self._by_row]
-        first = np.flatnonzero(np.diff(sorted_rows, prepend=-1))  # rows are >= 0
-        self._row_starts, self._distinct_rows = first, sorted_rows[first]
-        self.unique_roots = len(first) == len(self.rows)
+        repeats = sorted_rows[1:] == sorted_rows[:-1]
+        self.unique_roots = not repeats.any()
+        if not self.unique_roots:
+            first = np.flatnonzero(~repeats) + 1
+            self._row_starts = np.concatenate(([0], first))
+            self._distinct_rows = sorted_rows[self._row_starts]
         self.has_offsets = bool(np.any(self.offset != 0.0))
         self.utility_row = None if utility_root is None else int(self.kernel.row[utility_root])
 
