@@ -297,14 +297,15 @@ class ConjunctionWithClauses(Objective):
     literals plus clauses, each combined by ``max`` (a clause's fitness is its best disjunct's),
     as in ``FormulaFitness`` but without its general Boolean machinery (this runs at every
     decision). The first clause is the one the decision would close; the others are clauses the
-    model satisfies that the search must not break."""
+    search must satisfy too (those the model satisfies, which a guarded search must not break,
+    and, for the whole-formula attempt, every open one)."""
 
     def __init__(self, table: AtomTable, asserted: Sequence[Literal], clauses: Sequence[Sequence[Literal]],
                  roots: Sequence[int] | None = None, utility_root: int | None = None) -> None:
         if not clauses or not all(clauses):
             raise ValueError("ConjunctionWithClauses needs at least one clause and no empty clause")
         self.block = LiteralBlock(table, list(asserted) + [lit for c in clauses for lit in c], utility_root, roots)
-        self.n_asserted = k = len(asserted)
+        self.n_asserted = len(asserted)
         sizes = np.array([len(c) for c in clauses], dtype=np.intp)
         self.starts = np.concatenate(([0], np.cumsum(sizes)[:-1])).astype(np.intp)
         self.owner = np.repeat(np.arange(len(clauses)), sizes)
