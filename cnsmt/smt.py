@@ -518,8 +518,8 @@ class _Search:
         the attempt costs at most ``guard_steps`` steps once.
 
         None when it does not run: nothing to guard, or this call's guarded searches have failed
-        more than ``GUARD_SLACK`` times more often than they succeeded (a formula too tight for
-        it, where the focused searches do better)."""
+        more than ``GUARD_SLACK`` times beyond their successes (a formula too tight for them,
+        where the focused searches do better)."""
         c = self.counts
         failures = c["guarded_failures"]
         if not self.cfg.guard_seeds or failures > c["guarded_searches"] - failures + GUARD_SLACK:
@@ -761,8 +761,9 @@ class _Search:
     def _clause_search(self, ci: int, val: np.ndarray, counts: np.ndarray, batch: np.ndarray,
                        ranked: np.ndarray) -> int | None:
         """Local search for a point satisfying the asserted literals and the open clause ``ci``
-        (sum-based conjunction with the clause's ``max``), moving only the clause's variables.
-        On success the model moves there and the clause literal now true is returned: deciding it
+        (sum-based conjunction with the clause's ``max``), moving only the clause's variables
+        (for a clause interval reasoning cannot aim at, first a guarded search moving all of
+        them, see :meth:`_guarded_search`). On success the model moves there and the clause literal now true is returned: deciding it
         costs the theory nothing. Lets the local search, not the order of literals, pick which
         disjunct is reachable. ``batch``: the literal codes and ``ranked`` the open clauses the
         decision ranked (their literal boxes are computed together; the first probe may close
