@@ -3,6 +3,9 @@
     python -m traffic.bench baseline [--seeds 5] [--duration 600] [--jobs 1] [--json]
     python -m traffic.bench negotiated [--controllers provide-slots,provide-mutex]
         [--scales 0.5,1,2] [--loss 0,0.1,0.3,0.5] [--seeds 5] [--duration 600] [--jobs 2] [--json]
+    python -m traffic.bench safety [--networks cross,cross2,tee,grid]
+        [--controllers provide-slots,provide-mutex] [--loss 0.9,0.95,1] [--seeds 3] [--duration 60]
+        [--jobs 2] [--json]
 
 ``baseline`` reproduces DESIGN.md 6.1 on the single 4-arm junction (the bundled ``cross``
 scenario: 600 veh/h per direction N-S, 400 veh/h per direction E-W, 600 s): SUMO's static and
@@ -104,6 +107,51 @@ def negotiated(controllers: list[str], scales: list[float], losses: list[float],
     return {"scenario": "cross", "duration_s": duration, "seeds": seeds, "rows": rows}
 
 
+SAFETY_NETWORKS = ("cross", "cross2", "tee", "grid")
+
+
+def safety(networks: list[str], controllers: list[str], losses: list[float], seeds: int,
+           duration: float, jobs: int, out: Path) -> dict[str, Any]:
+    """Every bundled network's scenario under each controller and base loss up to a radio that
+    hears nothing: collisions (SUMO's and the occupancy check's), entries without a right and
+    unfinished vehicles summed over the seeds (each must be 0), the cost of safety averaged."""
+    rows: list[dict[str, Any]] = []
+    for name in networks:
+        scenario = load_scenario(name).with_overrides(duration=duration)
+        results = compare(scenario, controllers, losses, [scenario.seed + i for i in range(seeds)],
+                          out / name, jobs, progress=False)
+        groups: dict[tuple[str, float | None], list[tuple[dict[str, Any], dict[str, Any]]]] = {}
+        for run, summary in results:
+            details = json.loads((run.folder(out / name) / "details.json").read_text())
+            groups.setdefault((run.controller, run.loss), []).append((summary, details))
+        for (controller, loss), runs in groups.items():
+            rows.append({
+                "network": name, "controller": controller, "loss": loss, "seeds": len(runs),
+                "vehicles": sum(s["vehicles"] for s, _ in runs),
+                "collisions": sum(s["collisions"] for s, _ in runs),
+                "entered_without_right": sum(len(d["entered_without_right"]) for _, d in runs),
+                "unfinished": sum(s["unfinished"] for s, _ in runs),
+                "near_misses": sum(s["near_misses"] for s, _ in runs),
+                "yielded_to_unheard": sum(d["yielded_to_unheard"] for _, d in runs),
+                "mean_time_loss_s": round(statistics.fmean(float(s["mean_time_loss_s"] or 0.0)
+                                                           for s, _ in runs), 3),
+                "max_time_loss_s": max(float(d["max_time_loss_s"] or 0.0) for _, d in runs),
+            })
+    return {"duration_s": duration, "seeds": seeds, "rows": rows}
+
+
+def _print_safety(report: dict[str, Any]) -> None:
+    print(f"{report['duration_s']:g} s of demand, {report['seeds']} seeds: counts summed over the "
+          "seeds, time loss averaged")
+    print(f"{'network':8s} {'controller':14s} {'loss':>5s} {'veh':>5s} {'coll':>5s} {'no right':>8s} "
+          f"{'unfin':>5s} {'near':>5s} {'yields':>6s} {'time loss':>9s} {'max':>6s}")
+    for r in report["rows"]:
+        loss = "-" if r["loss"] is None else f"{r['loss']:g}"
+        print(f"{r['network']:8s} {r['controller']:14s} {loss:>5s} {r['vehicles']:5d} {r['collisions']:5d} "
+              f"{r['entered_without_right']:8d} {r['unfinished']:5d} {r['near_misses']:5d} "
+              f"{r['yielded_to_unheard']:6d} {r['mean_time_loss_s']:9.2f} {r['max_time_loss_s']:6.1f}")
+
+
 def _print_negotiated(report: dict[str, Any]) -> None:
     print(f"cross, {report['duration_s']:g} s of demand, {report['seeds']} seeds: collisions and "
           "unfinished summed, the rest averaged over the seeds")
@@ -161,21 +209,32 @@ def main(argv: list[str] | None = None) -> int:
     neg.add_argument("--jobs", type=int, default=2)
     neg.add_argument("--out", type=Path, help="keep the runs here (default: a temporary folder)")
     neg.add_argument("--json", action="store_true", help="print the report as JSON")
+    safe = sub.add_parser("safety", help="every network, up to a radio that hears nothing")
+    safe.add_argument("--networks", default=",".join(SAFETY_NETWORKS))
+    safe.add_argument("--controllers", default="provide-slots,provide-mutex")
+    safe.add_argument("--loss", default="0.9,0.95,1", help="base loss rates of the radio")
+    safe.add_argument("--seeds", type=int, default=3)
+    safe.add_argument("--duration", type=float, default=60.0)
+    safe.add_argument("--jobs", type=int, default=2)
+    safe.add_argument("--out", type=Path, help="keep the runs here (default: a temporary folder)")
+    safe.add_argument("--json", action="store_true", help="print the report as JSON")
     args = parser.parse_args(argv)
     with tempfile.TemporaryDirectory() as tmp:
         out = args.out or Path(tmp)
         if args.bench == "baseline":
             report = baseline(args.seeds, args.duration, args.jobs, out)
+        elif args.bench == "safety":
+            report = safety([n for n in args.networks.split(",") if n],
+                            [c for c in args.controllers.split(",") if c], _floats(args.loss, "--loss"),
+                            args.seeds, args.duration, args.jobs, out)
         else:
             report = negotiated([c for c in args.controllers.split(",") if c],
                                 _floats(args.scales, "--scales"), _floats(args.loss, "--loss"),
                                 args.seeds, args.duration, args.jobs, out)
     if args.json:
         print(json.dumps(report, indent=2))
-    elif args.bench == "baseline":
-        _print(report)
     else:
-        _print_negotiated(report)
+        {"baseline": _print, "safety": _print_safety, "negotiated": _print_negotiated}[args.bench](report)
     return 0
 
 

@@ -20,6 +20,7 @@ runtime condition, as an ALICA query (3.4) answered by CNSMT.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
@@ -27,12 +28,15 @@ from alica import (BasicBehaviour, Behaviour, Condition, EntryPoint, Plan, Progr
                    StateKind, Status, Task, Transition, Variable)
 from alica.context import ConstraintContext, Context
 from provide import Node
-from traffic.geometry import NetworkGeometry
+from traffic.geometry import Link, NetworkGeometry
 from traffic.occupancy import Kinematics
+from traffic.perception import View, objection
 from traffic.zones import Approach
 
 __all__ = ["CrossingStrategy", "VehicleBeliefs", "crossing_program"]
 
+#: What a vehicle without a sensor view of its junction objects to every right with.
+BLIND = "(no view)"
 #: Domains of the plan variables: entry time from now (s) and entry speed (m/s).
 PLAN_HORIZON_S = 120.0
 MIN_ENTRY_SPEED = 0.5
@@ -40,7 +44,9 @@ MAX_ENTRY_SPEED = 40.0
 
 
 class CrossingStrategy(Protocol):
-    """How a controller negotiates and drives a crossing; called by the plan's behaviours."""
+    """How a controller negotiates and drives a crossing; called by the plan's behaviours (and,
+    for :meth:`right_link`, :meth:`clearance` and :meth:`give_up`, by the controller's checks
+    every step)."""
 
     def joined(self, beliefs: VehicleBeliefs) -> None: ...
     def left(self, beliefs: VehicleBeliefs) -> None: ...
@@ -52,6 +58,14 @@ class CrossingStrategy(Protocol):
     def violates(self, beliefs: VehicleBeliefs) -> bool: ...
     def envelope(self, beliefs: VehicleBeliefs) -> float | None: ...
     def constraint(self, cctx: ConstraintContext) -> Any: ...
+    def right_link(self, beliefs: VehicleBeliefs) -> str | None:
+        """The link the vehicle's right (or the right it is about to take) is for."""
+    def clearance(self, beliefs: VehicleBeliefs) -> dict[str, float]:
+        """Per conflict area of that link, the seconds from now before which no other vehicle
+        may arrive there: when this one will have left it, plus its safety gap."""
+    def give_up(self, beliefs: VehicleBeliefs) -> None:
+        """Drop the right while the vehicle can still stop (it keeps its stopping distance and
+        negotiates again)."""
 
 
 @dataclass
@@ -77,13 +91,39 @@ class VehicleBeliefs:
     runs from here to the right."""
     memory: dict[str, Any] = field(default_factory=dict)
     """The strategy's per-vehicle state."""
+    view: View | None = None
+    """Its rank in the fixed right of way and the other vehicles of the junction its sensors see
+    (:mod:`traffic.perception`); None before the first step, or with no move at the junction."""
+    heard: frozenset[str] = frozenset()
+    """The vehicles in its PROViDE team: the ones the negotiation reaches."""
+    covered: frozenset[str] = frozenset()
+    """The vehicles in its team when it took its current right: they agreed to it."""
 
-    def observe(self, sim_now: float, local_now: float, approach: Approach, leader: Approach | None) -> None:
+    def observe(self, sim_now: float, local_now: float, approach: Approach, leader: Approach | None,
+                view: View | None, heard: frozenset[str]) -> None:
         """Take in this step's sensing; the behaviours' last speed wish stands until they run."""
         self.sim_now = sim_now
         self.local_now = local_now
         self.approach = approach
         self.leader = leader
+        self.view = view
+        self.heard = heard
+
+    def objection(self, link: Link, clear: Mapping[str, float]) -> str | None:
+        """The vehicle outside the negotiation that forbids a right on ``link`` with the occupancy
+        ``clear`` (:func:`traffic.perception.objection`), or None; without a view of its own,
+        the vehicle's sensors object."""
+        if self.view is None:
+            return BLIND
+        exempt = self.heard | self.covered
+        other = objection(link, self.view.rank, clear, [s for s in self.view.seen if s.vehicle not in exempt],
+                          self.geometry, self.step)
+        return None if other is None else other.vehicle
+
+    def take_right(self) -> None:
+        """The right is decided: the vehicles heard now are the ones that agreed to it."""
+        self.has_right = True
+        self.covered = self.heard
 
     @property
     def sync_now(self) -> float:

@@ -32,6 +32,7 @@ __all__ = [
     "JunctionGeometry",
     "Link",
     "NetworkGeometry",
+    "precedence",
 ]
 
 Point = tuple[float, float]
@@ -62,6 +63,9 @@ class Link:
     speed_limit: float
     direction: str
     shape: tuple[Point, ...]
+    priority: int = 0
+    """The road priority of the approach edge (netconvert's ``priority``): the first key of the
+    right of way that vehicles fall back on without communication (:func:`precedence`)."""
 
     @property
     def from_edge(self) -> str:
@@ -138,6 +142,8 @@ class NetworkGeometry:
     lane_speeds: Mapping[str, float] = field(repr=False)
     connections: Mapping[tuple[str, str], tuple[str, ...]] = field(repr=False)
     """(incoming lane, next edge) -> ids of the links that make that move."""
+    areas: Mapping[str, ConflictArea] = field(default_factory=dict, repr=False)
+    """Conflict area id -> the area, over every junction."""
 
     @classmethod
     def from_net_file(
@@ -199,6 +205,7 @@ class NetworkGeometry:
             exits={lane: tuple(js) for lane, js in exit_map.items()},
             lane_speeds=lane_speeds,
             connections={key: tuple(ids) for key, ids in connections.items()},
+            areas={area.id: area for j in junctions.values() for area in j.areas},
         )
 
     def link(self, link_id: str) -> Link:
@@ -206,6 +213,22 @@ class NetworkGeometry:
 
     def spans(self, link_id: str) -> tuple[ConflictSpan, ...]:
         return self.junctions[self.links[link_id].junction].spans(link_id)
+
+
+#: Straight before right before left turns before U-turns (SUMO's direction codes; ``R`` and
+#: ``L`` are partial turns), as the rules of the road order movements of one priority.
+_TURN_ORDER = {"s": 0, "r": 1, "R": 1, "l": 2, "L": 2, "t": 3}
+
+
+def precedence(link: Link) -> tuple[int, int, int]:
+    """The fixed right of way between links, lower first: higher road priority, then straight
+    before turning, then SUMO's link index.
+
+    A total order, so it has no cycles: among vehicles that wait for each other by it, the first
+    may always go, which is what lets traffic flow when vehicles cannot negotiate (the fallback of
+    :mod:`traffic.perception`). On a priority junction it agrees with the road priority of the
+    net; it is used only between vehicles that cannot hear each other."""
+    return (-link.priority, _TURN_ORDER.get(link.direction, 4), link.index)
 
 
 def _junction(
@@ -280,6 +303,7 @@ def _link(net: sumolib.net.Net, node: sumolib.net.node.Node, conn) -> Link:
         speed_limit=speed,
         direction=conn.getDirection(),
         shape=tuple(shape),
+        priority=int(conn.getFrom().getPriority()),
     )
 
 

@@ -66,6 +66,9 @@ class ControlRecorder:
     unauthorised: set[tuple[str, str]] = field(default_factory=set)
     """(vehicle, junction) pairs where the vehicle passed the stop line without a right to cross:
     the safety invariant of the coordinated controllers says this never happens."""
+    yielded: set[tuple[str, str]] = field(default_factory=set)
+    """(vehicle, junction) pairs where the vehicle withheld or gave up a right because it saw a
+    vehicle it could not hear that could contest it (:mod:`traffic.perception`)."""
 
     def message(self, sender: str, nbytes: int) -> None:
         """One message put on the medium by ``sender`` (a vehicle id, or infrastructure)."""
@@ -81,6 +84,9 @@ class ControlRecorder:
 
     def entered_without_right(self, vehicle: str, junction: str) -> None:
         self.unauthorised.add((vehicle, junction))
+
+    def yielded_to_unheard(self, vehicle: str, junction: str) -> None:
+        self.yielded.add((vehicle, junction))
 
 
 @dataclass(frozen=True, slots=True)
@@ -324,6 +330,7 @@ def summarise(run: RunRecord) -> tuple[dict[str, Any], dict[str, Any]]:
         "max_decision_latency_s": _round(lat_max),
         "decisions": len(latencies),
         "entered_without_right": sorted(map(list, run.recorder.unauthorised)),
+        "yielded_to_unheard": len(run.recorder.yielded),
         "messages": messages,
         "bytes": nbytes,
         "finished": len(finished),

@@ -38,6 +38,7 @@ from traffic.geometry import ConflictSpan
 __all__ = [
     "BRAKING_SHARE",
     "EntryPlan",
+    "achievable",
     "Kinematics",
     "Window",
     "behind_plan",
@@ -286,7 +287,22 @@ def behind_plan(
     close to the line to get up to speed) both delay every window behind it."""
     if kin.stopping_distance(speed) + margin >= distance:
         return False
-    dt, _ = earliest_entry(distance, speed, kin, lane_speed, link_speed)
-    reachable = min(plan.speed, link_speed, math.sqrt(speed * speed + 2.0 * kin.accel * distance))
-    best = EntryPlan(plan.link, max(plan.time, now + dt), reachable, plan.cross_speed, plan.accel)
+    best = achievable(now, distance, speed, plan, kin, lane_speed, link_speed)
     return best.time_at(clear_s) > plan.time_at(clear_s) + tolerance
+
+
+def achievable(
+    now: float,
+    distance: float,
+    speed: float,
+    plan: EntryPlan,
+    kin: Kinematics,
+    lane_speed: float,
+    link_speed: float,
+) -> EntryPlan:
+    """The best the vehicle can still do of ``plan`` from its state ``distance`` before the line:
+    enter at its earliest entry time, if that is later than planned, at the highest speed it can
+    reach by the line, if that is below the planned one."""
+    dt, _ = earliest_entry(distance, speed, kin, lane_speed, link_speed)
+    reachable = min(plan.speed, link_speed, math.sqrt(speed * speed + 2.0 * kin.accel * max(distance, 0.0)))
+    return EntryPlan(plan.link, max(plan.time, now + dt), reachable, plan.cross_speed, plan.accel)

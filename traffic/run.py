@@ -14,6 +14,7 @@ It stops when the demand period is over and every vehicle has left, or ``drain``
 from __future__ import annotations
 
 import json
+import math
 import random
 import sys
 import time as wallclock
@@ -26,6 +27,7 @@ from traffic.controllers import CONTROLLERS
 from traffic.controllers.base import ControlContext, Traffic
 from traffic.demand import write_routes
 from traffic.geometry import NetworkGeometry
+from traffic.perception import required_range
 from traffic.metrics import (
     Body,
     ControlRecorder,
@@ -61,6 +63,13 @@ def run_scenario(
         geometry = NetworkGeometry.from_net_file(net_file)
     except ValueError as err:
         raise ScenarioError(scenario.source, "network", str(err)) from None
+    if cls.uses_perception:
+        for junction in geometry.junctions.values():
+            needed = required_range(junction, geometry.lane_speeds, scenario.step_length)
+            if scenario.perception.range_m < needed:
+                raise ScenarioError(scenario.source, "perception.range_m",
+                                    f"must be at least {math.ceil(needed)} m for junction {junction.id!r} "
+                                    f"of {net_file.name}, got {scenario.perception.range_m:g}")
     routes = write_routes(scenario, net_file, out / "routes.rou.xml")
     session = SumoSession(
         SessionConfig(
@@ -84,6 +93,7 @@ def run_scenario(
         zone_m=scenario.zone_m,
         radio=scenario.radio,
         infos=session.infos,
+        perception=scenario.perception,
     )
     controller = cls(scenario.controller.params, context)
     zones = ZoneTracker(geometry, scenario.zone_m, session.next_via_lanes)

@@ -28,6 +28,7 @@ __all__ = [
     "Demand",
     "Flow",
     "MetricsConfig",
+    "PerceptionConfig",
     "RadioConfig",
     "Scenario",
     "ScenarioError",
@@ -91,6 +92,19 @@ class RadioConfig:
 
 
 @dataclass(frozen=True)
+class PerceptionConfig:
+    """On-board sensors (DESIGN.md 6.5): every vehicle sees the vehicles of its junction within
+    ``range_m`` of it, and never takes a right that a seen vehicle it cannot hear could contest
+    (:mod:`traffic.perception`). The negotiating controllers check that the range is long enough
+    for the net before the simulation starts."""
+
+    range_m: float = 150.0
+
+    def problems(self) -> dict[str, str]:
+        return positive_problems(self, "range_m")
+
+
+@dataclass(frozen=True)
 class MetricsConfig:
     near_miss_s: float = 1.0
     """Two vehicles of conflicting links in one conflict area less than this apart is a near miss."""
@@ -143,6 +157,7 @@ class Scenario:
     radio: RadioConfig = field(default_factory=RadioConfig)
     metrics: MetricsConfig = field(default_factory=MetricsConfig)
     description: str = ""
+    perception: PerceptionConfig = field(default_factory=PerceptionConfig)
 
     def net_path(self, variant: networks.Variant) -> Path:
         """The net to run: the bundled variant a controller asks for, or the user's own net."""
@@ -214,7 +229,7 @@ def scenario_for_files(
 
 _TOP_KEYS = {
     "name", "description", "duration", "drain", "step_length", "seed", "time_to_teleport",
-    "network", "demand", "zone", "radio", "controller", "metrics",
+    "network", "demand", "zone", "radio", "perception", "controller", "metrics",
 }
 
 
@@ -275,6 +290,8 @@ def scenario_from_mapping(
         metrics=_checked(parse_table(MetricsConfig, _table(data, "metrics", source, required=False),
                                      source, "metrics"), source, "metrics"),
         description=desc,
+        perception=_checked(parse_table(PerceptionConfig, _table(data, "perception", source, required=False),
+                                        source, "perception"), source, "perception"),
     )
 
 

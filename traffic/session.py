@@ -22,12 +22,21 @@ import libsumo
 
 from traffic.occupancy import Kinematics
 
-__all__ = ["SUMO_VEHICLE_VARIABLES", "SessionConfig", "SumoSession", "VehicleInfo", "VehicleState"]
+__all__ = ["LANE_CHANGE_MODE_LOCKED", "LANE_CHANGE_MODE_STRATEGIC", "LANE_CHANGE_MODE_SUMO",
+           "SUMO_VEHICLE_VARIABLES", "SessionConfig", "SumoSession", "VehicleInfo", "VehicleState"]
 
 SPEED_MODE_SUMO = 31
 """SUMO's default: safe speed, accel/decel limits, right of way at junctions, red lights."""
 SPEED_MODE_OWN_RIGHT_OF_WAY = 55
 """Safe following and accel/decel limits kept, junction right of way ignored (DESIGN.md 6.1)."""
+
+LANE_CHANGE_MODE_SUMO = 1621
+"""SUMO's default lane-change mode: strategic, cooperative, speed-gain and keep-right changes."""
+LANE_CHANGE_MODE_STRATEGIC = 513
+"""Only the changes the route needs (strategic), none for speed or to keep right; requested
+changes respect the gaps of others."""
+LANE_CHANGE_MODE_LOCKED = 512
+"""No lane change of the vehicle's own (a right to cross is for one link)."""
 
 SUMO_VEHICLE_VARIABLES = (
     libsumo.VAR_LANE_ID,
@@ -177,6 +186,9 @@ class SumoSession:
 
     def set_speed_mode(self, vehicle: str, mode: int) -> None:
         libsumo.vehicle.setSpeedMode(vehicle, mode)
+
+    def set_lane_change_mode(self, vehicle: str, mode: int) -> None:
+        libsumo.vehicle.setLaneChangeMode(vehicle, mode)
 
     def set_speed(self, vehicle: str, speed: float) -> None:
         """Hold ``speed`` (reached within the vehicle's accel/decel limits); -1 hands back."""

@@ -71,10 +71,35 @@ def test_queued_vehicles_join_the_team_as_those_ahead_cross(tmp_path: Path) -> N
     assert single["messages_per_vehicle"] < 0.5 * queued["messages_per_vehicle"]
 
 
-@pytest.mark.parametrize("name", ["tee", "grid", "cross2"])
-def test_slots_coordinate_every_junction_of_other_networks(tmp_path: Path, name: str) -> None:
-    summary, details = run(tmp_path, "provide-slots", name=name, seed=1, loss=0.2, duration=30.0)
+NETWORKS = ["cross", "cross2", "tee", "grid"]
+
+
+@pytest.mark.parametrize("name", NETWORKS)
+@pytest.mark.parametrize("loss", [0.0, 0.3])
+def test_slots_are_safe_on_every_network(tmp_path: Path, name: str, loss: float) -> None:
+    """``cross2`` at seed 1 without loss collided at 20.5 s before lane changes were locked
+    from commitment on (a vehicle crossed on a slot planned for the other lane's link)."""
+    summary, details = run(tmp_path, "provide-slots", name=name, seed=1, loss=loss, duration=30.0)
     assert_safe_and_complete(summary, details, min_vehicles=10)
+
+
+@pytest.mark.parametrize("name", NETWORKS)
+def test_mutexes_are_safe_on_every_network(tmp_path: Path, name: str) -> None:
+    summary, details = run(tmp_path, "provide-mutex", name=name, seed=2, loss=0.2, duration=30.0)
+    assert_safe_and_complete(summary, details, min_vehicles=10)
+
+
+@pytest.mark.parametrize("name", NETWORKS)
+@pytest.mark.parametrize("controller", ["provide-slots", "provide-mutex"])
+def test_a_radio_that_hears_nothing_is_slow_never_unsafe(tmp_path: Path, name: str, controller: str) -> None:
+    """At loss 1 every vehicle is a team of one: it crosses on what its sensors see, by the
+    fallback right of way, and every vehicle still gets through."""
+    summary, details = run(tmp_path, controller, name=name, seed=1, loss=1.0, duration=30.0)
+    assert summary["collisions"] == 0
+    assert details["sumo_collisions"] == [] and details["area_overlaps"] == []
+    assert details["entered_without_right"] == []
+    assert summary["vehicles"] >= 10 and summary["unfinished"] == 0
+    assert details["yielded_to_unheard"] > 0             # the sensors, not the radio, decided
 
 
 def test_same_seed_same_summary(tmp_path: Path) -> None:

@@ -24,7 +24,7 @@ from networks import Variant
 from traffic.geometry import Link, NetworkGeometry
 from traffic.metrics import ControlRecorder
 from traffic.occupancy import Kinematics
-from traffic.scenario import RadioConfig
+from traffic.scenario import PerceptionConfig, RadioConfig
 from traffic.session import SPEED_MODE_SUMO, VehicleInfo, VehicleState
 from traffic.zones import Approach
 
@@ -37,6 +37,7 @@ class VehicleCommands(Protocol):
     def set_speed(self, vehicle: str, speed: float) -> None: ...
     def slow_down(self, vehicle: str, speed: float, duration: float) -> None: ...
     def set_speed_mode(self, vehicle: str, mode: int) -> None: ...
+    def set_lane_change_mode(self, vehicle: str, mode: int) -> None: ...
 
 
 @dataclass(frozen=True)
@@ -64,6 +65,7 @@ class ControlContext:
     zone_m: float
     radio: RadioConfig
     infos: Mapping[str, VehicleInfo]
+    perception: PerceptionConfig = field(default_factory=PerceptionConfig)
 
     def kinematics(self, vehicle: str) -> Kinematics:
         return self.infos[vehicle].kinematics
@@ -136,6 +138,9 @@ class Controller:
     """Which variant of a bundled network the controller runs on."""
     uses_radio: ClassVar[bool] = False
     """Whether results depend on the radio (``traffic compare`` runs others once per seed)."""
+    uses_perception: ClassVar[bool] = False
+    """Whether vehicles rely on their sensors (``perception.range_m`` is then checked against the
+    net before the simulation starts)."""
 
     @dataclass(frozen=True)
     class Params:

@@ -113,7 +113,12 @@ class MutexStrategy:
                 break                                  # canonical order: one at a time
             self._renew(claims, span.area, mutex, now)
         else:
-            b.has_right = self._secure(b, claims)
+            if not self._secure(b, claims):
+                return
+            if b.objection(self.context.geometry.links[claims.link], self._clearance(b, claims)) is not None:
+                self.context.recorder.yielded_to_unheard(b.vehicle, b.junction)
+                return
+            b.take_right()
 
     def cross(self, b: VehicleBeliefs, ctx: Context) -> None:
         claims: _Claims = b.memory["claims"]
@@ -149,6 +154,27 @@ class MutexStrategy:
                 if claims is None or span.area in claims.released or not claims.mutexes[k].held(b.local_now):
                     return True
         return False
+
+    def right_link(self, b: VehicleBeliefs) -> str | None:
+        claims: _Claims | None = b.memory.get("claims")
+        return None if claims is None else claims.link
+
+    def clearance(self, b: VehicleBeliefs) -> dict[str, float]:
+        claims: _Claims | None = b.memory.get("claims")
+        return {} if claims is None else self._clearance(b, claims)
+
+    def _clearance(self, b: VehicleBeliefs, claims: _Claims) -> dict[str, float]:
+        """Per area not yet released, seconds from now until the vehicle has left it, driving on
+        from its state (plus ``CLEAR_MARGIN_S``, as its holds must last)."""
+        plan = self._onward(b, claims)
+        a, length = b.approach, b.kinematics.length
+        return {span.area: plan.time_at(max(a.distance + span.exit + length, 0.0)) + CLEAR_MARGIN_S
+                for span in claims.spans if span.area not in claims.released}
+
+    def give_up(self, b: VehicleBeliefs) -> None:
+        """Keep the mutexes (the vehicle it yields to cannot hear of them, so they block nobody it
+        waits for) and wait at the line until nothing objects."""
+        b.has_right = False
 
     def constraint(self, cctx: ConstraintContext) -> bool:
         return True                                    # no solver query for mutexes
@@ -190,12 +216,8 @@ class MutexStrategy:
         ends it when its copy expires: better to wait at the line for that than to lose the right
         inside. Renews the claims that fall short (at most once a second)."""
         a = b.approach
-        link = self.context.geometry.links[claims.link]
         far = max(span.exit for span in claims.spans) + b.kinematics.length
-        speed = max(a.speed, CRAWL_SPEED)
-        plan = EntryPlan(claims.link, 0.0, speed, max(speed, b.kinematics.limit(link.speed_limit)),
-                         b.kinematics.accel)
-        needed = b.sync_now + plan.time_at(max(a.distance + far, 0.0)) + CLEAR_MARGIN_S
+        needed = b.sync_now + self._onward(b, claims).time_at(max(a.distance + far, 0.0)) + CLEAR_MARGIN_S
         now = b.local_now
         secure = True
         for span, mutex in zip(claims.spans, claims.mutexes):
@@ -207,6 +229,14 @@ class MutexStrategy:
                 if until > -math.inf:                  # held, but not for long enough
                     self._renew(claims, span.area, mutex, now, every=1.0)
         return secure
+
+    def _onward(self, b: VehicleBeliefs, claims: _Claims) -> EntryPlan:
+        """The vehicle driving on from where it is now (time 0, arc length 0), at least at
+        ``CRAWL_SPEED``, accelerating to its speed on the link."""
+        speed = max(b.approach.speed, CRAWL_SPEED)
+        link = self.context.geometry.links[claims.link]
+        return EntryPlan(claims.link, 0.0, speed, max(speed, b.kinematics.limit(link.speed_limit)),
+                         b.kinematics.accel)
 
     def _stopping(self, b: VehicleBeliefs) -> float | None:
         a = b.approach

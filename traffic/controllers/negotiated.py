@@ -10,10 +10,19 @@ as those ahead cross.
 
 Each simulation step the controller (1) copies every vehicle's position into the media, (2)
 advances the media to the step's time, so every message and protocol timer due since the last
-step is processed at its exact time, (3) ticks every agent's engine at the step's time, (4)
-commands the speeds the behaviours asked for, and (5) checks the safety invariant: a vehicle whose
-front reaches a conflict area without the right to it is recorded (``entered_without_right``),
-one that stands still for lack of a right is recorded as ``stopped_for_agreement``.
+step is processed at its exact time, (3) gives every agent what its sensors see and who its
+radio hears, (4) ticks every agent's engine at the step's time, (5) takes a right back from a
+vehicle that can still stop when a vehicle it sees but cannot hear could contest it, or when it
+is on another link than its right is for (:mod:`traffic.perception`), (6) commands the speeds
+the behaviours asked for, and (7) checks the safety invariant: a vehicle whose front reaches a
+conflict area without the right to it, or on another link than its right, is recorded
+(``entered_without_right``), one that stands still for lack of a right is recorded as
+``stopped_for_agreement``.
+
+Lane changes: a right is for one link, and a lane change moves a vehicle onto another. In a
+zone, vehicles change lanes only where their route needs it (SUMO's strategic changes; none for
+speed or to keep right), and from the moment they hold a right until they leave the zone not at
+all.
 
 The behaviours' speed wishes stand until they run again (ALICA runs behaviours at their own
 frequency); the strategy's *envelope* is applied every step regardless: without a right to
@@ -35,9 +44,12 @@ from provide import LocalClock, Node, NodeConfig, SimNetwork
 from traffic.controllers.base import ControlContext, Controller, Traffic
 from traffic.controllers.speeds import SpeedCommander
 from traffic.crossing import CrossingStrategy, VehicleBeliefs, crossing_program
+from traffic.geometry import Link
 from traffic.occupancy import stopping_speed
+from traffic.perception import Sensors, can_stop
 from traffic.radio import Car2CarRadio
-from traffic.session import SPEED_MODE_OWN_RIGHT_OF_WAY, VehicleState
+from traffic.session import (LANE_CHANGE_MODE_LOCKED, LANE_CHANGE_MODE_STRATEGIC, LANE_CHANGE_MODE_SUMO,
+                             SPEED_MODE_OWN_RIGHT_OF_WAY, VehicleState)
 from traffic.zones import Approach
 
 __all__ = ["CrossingAgent", "JunctionMedium", "NegotiatedController"]
@@ -120,6 +132,12 @@ class JunctionMedium:
     def local_time(self, vehicle: str) -> float:
         return self.net.local_time(self.agents[vehicle])
 
+    def heard_by(self, vehicle: str, local_now: float) -> frozenset[str]:
+        """The vehicles in the vehicle's PROViDE team estimate (those its radio hears)."""
+        node = self.net.nodes[self.agents[vehicle]]
+        names = self.vehicles
+        return frozenset(names[a] for a in node.team(local_now) if a in names and names[a] != vehicle)
+
 
 @dataclass
 class CrossingAgent:
@@ -141,6 +159,7 @@ class NegotiatedController(Controller):
 
     speed_mode = SPEED_MODE_OWN_RIGHT_OF_WAY
     uses_radio = True
+    uses_perception = True
 
     @dataclass(frozen=True)
     class Params(Controller.Params):
@@ -171,6 +190,9 @@ class NegotiatedController(Controller):
         self.engine_config = EngineConfig(plan_tree_period=PLAN_TREE_PERIOD_S)
         self._solver_seed = seeds.randrange(2**31)
         self._arrivals: list[Approach] = []
+        self.sensors = Sensors(context.perception.range_m, context.geometry, context.kinematics, self._moves)
+        self._move_links: dict[tuple[str, str], tuple[Link, ...]] = {}
+        self._lane_modes: dict[str, int] = {}
 
     # ------------------------------------------------------------------ for subclasses
 
@@ -206,12 +228,25 @@ class NegotiatedController(Controller):
 
     def on_zone_leave(self, time: float, vehicle: str, junction: str) -> None:
         self._arrivals = [a for a in self._arrivals if (a.vehicle, a.junction) != (vehicle, junction)]
+        self._move_links.pop((vehicle, junction), None)
         agents = self.junctions[junction]
         agent = agents.agents.pop(vehicle, None)
         if agent is None:
             return
         self.strategy.left(agent.beliefs)
         agents.medium.depart(vehicle, time)
+
+    def on_arrive(self, time: float, vehicle: str) -> None:
+        self._lane_modes.pop(vehicle, None)
+
+    def _moves(self, vehicle: str, junction: str) -> tuple[Link, ...]:
+        """Every link of the vehicle's move through the junction (it may still change lanes)."""
+        key = (vehicle, junction)
+        links = self._move_links.get(key)
+        if links is None:
+            links = next((c.links for c in self.context.route_crossings(vehicle) if c.junction == junction), ())
+            self._move_links[key] = links
+        return links
 
     # ------------------------------------------------------------------ per step
 
@@ -242,23 +277,69 @@ class NegotiatedController(Controller):
                 waiting.append(arrival)
         self._arrivals = waiting
         recorder = self.context.recorder
+        lane_modes: dict[str, int] = {}
         for name, junction in self.junctions.items():
             medium = junction.medium
             medium.update(traffic.states, traffic.time)
-            for vehicle, agent in junction.agents.items():
+            zone = traffic.zone(name)
+            agents = junction.agents
+            sight = self.sensors.scan(traffic.states, (a for a in zone if a.vehicle in agents), name, agents)
+            for a in zone:
+                lane_modes.setdefault(a.vehicle, LANE_CHANGE_MODE_STRATEGIC)
+            for vehicle, agent in agents.items():
                 approach = traffic.approaches.get((vehicle, name))
                 if approach is None:
                     continue
                 beliefs = agent.beliefs
                 had_right = beliefs.has_right
-                beliefs.observe(traffic.time, medium.local_time(vehicle), approach, traffic.leader(approach))
+                local_now = medium.local_time(vehicle)
+                beliefs.observe(traffic.time, local_now, approach, traffic.leader(approach),
+                                sight.get(vehicle), medium.heard_by(vehicle, local_now))
                 agent.engine.tick(beliefs.local_now)
+                self._hold(beliefs)
                 if beliefs.has_right and not had_right and beliefs.asked_at is not None:
                     recorder.decision(vehicle, traffic.time - beliefs.asked_at)
-                if self.strategy.violates(beliefs):
+                if self.strategy.violates(beliefs) or self._off_link(beliefs):
                     recorder.entered_without_right(vehicle, name)
                 elif approach.speed < STOPPED_SPEED and not beliefs.has_right and not approach.inside:
                     recorder.stopped_for_agreement(vehicle, name)
+                if beliefs.has_right:
+                    lane_modes[vehicle] = LANE_CHANGE_MODE_LOCKED
                 self.speeds.want(vehicle, beliefs.speed_wish)
                 self.speeds.want(vehicle, self.strategy.envelope(beliefs))
         self.speeds.apply(traffic.states)
+        self._set_lane_modes(lane_modes, traffic.states)
+
+    def _hold(self, b: VehicleBeliefs) -> None:
+        """Take the right back from a vehicle that can still stop, when it is on another link
+        than the right is for (a lane change) or a vehicle it sees but cannot hear could contest
+        it (:mod:`traffic.perception`)."""
+        a = b.approach
+        if not b.has_right or a.inside or a.link is None:
+            return
+        on_link = self.strategy.right_link(b) == a.link.id
+        if on_link and b.objection(a.link, self.strategy.clearance(b)) is None:
+            return
+        if can_stop(a, b.kinematics, self.context.step_length):
+            self.strategy.give_up(b)
+            if on_link:
+                self.context.recorder.yielded_to_unheard(b.vehicle, b.junction)
+
+    def _off_link(self, b: VehicleBeliefs) -> bool:
+        """Inside the junction on another link than the right it holds is for."""
+        a = b.approach
+        return b.has_right and a.inside and a.link is not None and self.strategy.right_link(b) != a.link.id
+
+    def _set_lane_modes(self, wanted: dict[str, int], states: Mapping[str, VehicleState]) -> None:
+        """Strategic lane changes only in a zone, none while holding a right; SUMO's default
+        again once out of every zone. SUMO is called only on a change."""
+        commands = self.context.commands
+        for vehicle in list(self._lane_modes):
+            if vehicle not in wanted:
+                if vehicle in states:
+                    commands.set_lane_change_mode(vehicle, LANE_CHANGE_MODE_SUMO)
+                del self._lane_modes[vehicle]
+        for vehicle, mode in wanted.items():
+            if self._lane_modes.get(vehicle) != mode and vehicle in states:
+                commands.set_lane_change_mode(vehicle, mode)
+                self._lane_modes[vehicle] = mode

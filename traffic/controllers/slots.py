@@ -33,6 +33,7 @@ store held that plan (committed slots never change) and its own decision saw the
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
@@ -45,8 +46,8 @@ from traffic.controllers.base import ControlContext
 from traffic.controllers.negotiated import NegotiatedController
 from traffic.crossing import MIN_ENTRY_SPEED, VehicleBeliefs
 from traffic.geometry import ConflictSpan
-from traffic.occupancy import (BRAKING_SHARE, EntryPlan, Window, behind_plan, commanded_speed,
-                               earliest_entry)
+from traffic.occupancy import (BRAKING_SHARE, EntryPlan, Window, achievable, behind_plan,
+                               commanded_speed, earliest_entry)
 from traffic.scenario import non_negative_problems, positive_problems
 
 __all__ = ["ProvideSlots", "Slot", "slot_agreement"]
@@ -192,10 +193,13 @@ class SlotStrategy:
         b.speed_wish = self._speed(b, slot)
         if b.approach.distance <= self.params.commit_m and \
                 Slot.parse(b.node.decide(self._variable(b), b.local_now)) == slot:
-            committed = Slot(slot.vehicle, slot.link, slot.time, slot.speed, slot.cross_speed,
-                             slot.accel, slot.length, True, self._first(b, slot), slot.windows)
-            b.node.propose(self._variable(b), committed.value(), b.local_now, self._validity(committed))
-            b.has_right = True
+            if b.objection(b.approach.link, self._clearance(b, slot)) is not None:
+                self.context.recorder.yielded_to_unheard(b.vehicle, b.junction)
+                return
+            if not slot.committed:
+                slot = dataclasses.replace(slot, committed=True, first=self._first(b, slot))
+                b.node.propose(self._variable(b), slot.value(), b.local_now, self._validity(slot))
+            b.take_right()
 
     def cross(self, b: VehicleBeliefs, ctx: Context) -> None:
         slot = self._own(b)
@@ -213,6 +217,34 @@ class SlotStrategy:
                 self._replan(b, ctx, None)
                 return
         b.speed_wish = self._speed(b, slot)
+
+    def right_link(self, b: VehicleBeliefs) -> str | None:
+        slot = self._own(b)
+        return None if slot is None else slot.link
+
+    def clearance(self, b: VehicleBeliefs) -> dict[str, float]:
+        slot = self._own(b)
+        return {} if slot is None else self._clearance(b, slot)
+
+    def _clearance(self, b: VehicleBeliefs, slot: Slot) -> dict[str, float]:
+        """Per area, seconds from now until the slot's window (or, if the vehicle can no longer
+        make the slot, the best it can still do) ends, plus the tolerance and the gap."""
+        a = b.approach
+        now = b.sync_now
+        exits = {w.area: w.exit for w in slot.windows}
+        if not a.inside and a.link is not None:
+            kin = b.kinematics
+            best = achievable(now, a.distance, a.speed, slot.plan(), kin,
+                              kin.limit(self.context.geometry.lane_speeds[a.lane]), kin.limit(a.link.speed_limit))
+            for w in best.windows(self.context.geometry.spans(slot.link), kin.length):
+                exits[w.area] = max(exits.get(w.area, w.exit), w.exit)
+        margin = self.params.late_tolerance_s + self.params.gap_s - now
+        return {area: exit_ + margin for area, exit_ in exits.items()}
+
+    def give_up(self, b: VehicleBeliefs) -> None:
+        """The committed slot stays proposed (others keep planning around it, which is safe) until
+        the vehicle plans again, as it must once it falls behind the slot."""
+        b.has_right = False
 
     def cleared(self, b: VehicleBeliefs) -> bool:
         a = b.approach
