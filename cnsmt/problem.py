@@ -20,7 +20,8 @@ from types import MappingProxyType
 import numpy as np
 
 from .exact import CompiledCheck, Evaluator, within_domains
-from .terms import Formula, FormulaLike, Param, Term, TermLike, Var, as_formula, as_term, atoms_of, leaves_of
+from .terms import (Formula, FormulaLike, Op, Param, Term, TermLike, Var, as_formula, as_term, atoms_of, finite_number,
+                    leaves_of)
 
 
 class Status(enum.Enum):
@@ -57,6 +58,8 @@ class Problem:
                  variables: Sequence[Var] | None = None) -> None:
         f = as_formula(constraint)
         u = None if utility is None else as_term(utility)
+        if u is not None and u.op is Op.CONST and not math.isfinite(u.value):
+            raise ValueError(f"Problem: the utility is the constant {u.value!r}; it must be finite")
         terms: list[Term] = [t for a in atoms_of(f) for t in (a.lhs, a.rhs)]
         if u is not None:
             terms.append(u)
@@ -168,7 +171,7 @@ class Problem:
             i = index.get(name)
             if i is None:
                 raise ValueError(_unknown_parameter(t, name))
-            vec[i] = _finite(val, f"Problem.bind: parameter {name!r}")
+            vec[i] = finite_number(val, f"Problem.bind: parameter {name!r}")
         if len(given) != len(index):
             missing = [p.name for p in t.parameters if p.name not in given]
             raise ValueError(f"Problem.bind: no value for parameters {_listing(missing)}")
@@ -186,8 +189,8 @@ class Problem:
                     b_lo, b_hi = pair
                 except (TypeError, ValueError):
                     raise ValueError(f"Problem.bind: bounds for {name!r} must be a pair (lo, hi), got {pair!r}") from None
-                b_lo = _finite(b_lo, f"Problem.bind: lower bound of {name!r}")
-                b_hi = _finite(b_hi, f"Problem.bind: upper bound of {name!r}")
+                b_lo = finite_number(b_lo, f"Problem.bind: lower bound of {name!r}")
+                b_hi = finite_number(b_hi, f"Problem.bind: upper bound of {name!r}")
                 if b_lo > b_hi:
                     raise ValueError(f"Problem.bind: bounds for {name!r} need lo <= hi, got ({b_lo!r}, {b_hi!r})")
                 lo[i], hi[i] = b_lo, b_hi
@@ -227,15 +230,6 @@ def _unknown_parameter(t: Problem, name: str) -> str:
     known = list(t.parameter_names)
     return (f"Problem.bind: {name!r} is not a parameter of the problem "
             f"(its parameters: {_listing(known) if known else 'none'})")
-
-
-def _finite(value: object, what: str) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
-        raise ValueError(f"{what} must be a number, got {type(value).__name__} {value!r}")
-    f = float(value)
-    if not math.isfinite(f):
-        raise ValueError(f"{what} must be finite, got {value!r}")
-    return f
 
 
 @dataclass(frozen=True)

@@ -850,6 +850,9 @@ class _Search:
         self.budget.spend()  # every exact check is work: a loop of rejected points must end
         point = dict(zip(self.problem.names, map(float, self.x)))
         ok, utility = verified(self.problem, point, low.table.eq_tolerance)
+        if low.utility_root is not None and not (utility is not None and np.isfinite(utility)):
+            ok = False  # the utility is undefined here (a NaN): not a solution of the optimisation,
+            # as for GSolver, so the search goes on elsewhere and ends UNKNOWN if it finds no other
         if not ok:  # rounding at a boundary: treat as a theory failure of this assignment
             self.counts["theory_conflicts"] += 1
             clause = [lit ^ 1 for lit in self._decisions()]

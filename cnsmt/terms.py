@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import enum
 import math
+import numbers
 import weakref
 from collections.abc import Iterable, Iterator
 from typing import Union
@@ -156,9 +157,10 @@ class Var(Term):
     def __new__(cls, name: str, lo: Number, hi: Number) -> Var:  # type: ignore[misc]
         if not isinstance(name, str) or not name:
             raise ValueError(f"variable name must be a non-empty string, got {name!r}")
-        lo_f, hi_f = float(lo), float(hi)
-        if not (math.isfinite(lo_f) and math.isfinite(hi_f)) or lo_f > hi_f:
-            raise ValueError(f"variable {name!r}: domain [{lo!r}, {hi!r}] must be finite with lo <= hi")
+        lo_f = finite_number(lo, f"variable {name!r}: lower bound")
+        hi_f = finite_number(hi, f"variable {name!r}: upper bound")
+        if lo_f > hi_f:
+            raise ValueError(f"variable {name!r}: domain [{lo!r}, {hi!r}] must have lo <= hi")
 
         def init(obj: Var) -> None:
             obj.op, obj.args, obj.value = Op.VAR, (), math.nan
@@ -188,6 +190,17 @@ class Param(Term):
             obj.name = name
 
         return _intern(cls, ("param", name), init)  # type: ignore[return-value]
+
+
+def finite_number(value: object, what: str) -> float:
+    """``value`` as a float, or a ValueError naming ``what``: a real number (numpy's included),
+    not a bool, a string or anything else ``float()`` would also read, and finite."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise ValueError(f"{what} must be a number, got {type(value).__name__} {value!r}")
+    f = float(value)
+    if not math.isfinite(f):
+        raise ValueError(f"{what} must be finite, got {value!r}")
+    return f
 
 
 def _const_key(value: float) -> tuple:

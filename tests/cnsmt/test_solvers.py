@@ -137,6 +137,25 @@ def test_optimisation_keeps_the_best_utility_over_propositional_solutions():
     assert r.stats["solutions"] >= 1
 
 
+def test_a_constant_non_finite_utility_is_rejected_when_the_problem_is_built():
+    for bad in (math.nan, math.inf, -math.inf):
+        with pytest.raises(ValueError, match=f"utility is the constant {bad!r}; it must be finite"):
+            Problem(x < 1, utility=bad)
+
+
+@pytest.mark.parametrize("solver", [CNSMT(seed=0), CNSMT(seed=0, interval_propagation=False), GSolver(seed=0)])
+def test_a_point_where_the_utility_is_undefined_is_no_solution(solver):
+    # sqrt(y - 2) is NaN for y < 2: the solver must look where the utility is defined (y >= 2) ...
+    p = Problem(And(x > 0.5, y > -3), utility=sqrt(y - 2) - x)
+    r = solver.solve(p, work_budget=400)
+    check_sat(p, r)
+    assert r.assignment["y"] >= 2 and math.isfinite(r.utility)
+    # ... and where it is defined nowhere, say UNKNOWN (no bare assertion of the search's state)
+    nowhere = Problem(And(x > 0.5, y > -3), utility=sqrt(-3 - y) + x)
+    r = solver.solve(nowhere, work_budget=200)
+    assert r.status is Status.UNKNOWN and r.assignment is None and r.utility is None
+
+
 def test_a_solution_failing_the_exact_check_is_never_returned(monkeypatch):
     monkeypatch.setattr(cnsmt.smt, "verified", lambda problem, point, tol: (False, None))
     r = CNSMT(seed=0).solve(Problem(And(x > 0.3, Not(y > 2))), work_budget=300)

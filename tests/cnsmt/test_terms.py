@@ -69,8 +69,29 @@ def test_misuse_raises_clear_errors():
         x + "1"
     with pytest.raises(ValueError, match="domain"):
         Var("z", 1, 0)
-    with pytest.raises(ValueError, match="domain"):
+    with pytest.raises(ValueError, match="upper bound must be finite"):
         Var("z", 0, math.inf)
+
+
+@pytest.mark.parametrize(("lo", "hi", "message"), [
+    ("0", 1, "variable 'f': lower bound must be a number, got str '0'"),
+    (0, "1", "variable 'f': upper bound must be a number, got str '1'"),
+    (True, 1, "variable 'f': lower bound must be a number, got bool True"),
+    (0, None, "variable 'f': upper bound must be a number, got NoneType None"),
+    (math.nan, 1, "variable 'f': lower bound must be finite, got nan"),
+])
+def test_variable_bounds_must_be_finite_numbers(lo, hi, message):
+    # float() would read "0" and True: a domain is a pair of numbers, said so by name
+    with pytest.raises(ValueError) as info:
+        Var("f", lo, hi)
+    assert str(info.value) == message
+
+
+def test_numpy_numbers_are_bounds():
+    import numpy as np
+
+    v = Var("f", np.int64(-2), np.float32(0.5))
+    assert (v.lo, v.hi) == (-2.0, 0.5) and type(v.lo) is float
 
 
 def test_problem_collects_variables_and_rejects_clashes():
