@@ -12,9 +12,11 @@ error names the file, the key and the problem, e.g.
 from __future__ import annotations
 
 import dataclasses
+import math
 import tomllib
 import types
 import typing
+import xml.etree.ElementTree as ET
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -28,7 +30,9 @@ __all__ = [
     "Demand",
     "Flow",
     "MetricsConfig",
+    "Numeric",
     "RadioConfig",
+    "SEED",
     "Scenario",
     "ScenarioError",
     "bundled_scenarios",
@@ -38,6 +42,8 @@ __all__ = [
 
 SCENARIO_DIR = Path(__file__).resolve().parent / "scenarios"
 DEFAULT_SCENARIO = "demo"
+SEED_MAX = 2**31 - 1
+"""SUMO reads ``--seed`` into a C int: it refuses 2**31 and beyond."""
 
 
 class ScenarioError(ValueError):
@@ -46,6 +52,49 @@ class ScenarioError(ValueError):
     def __init__(self, source: str, key: str, problem: str) -> None:
         super().__init__(f"{source}: {key}: {problem}")
         self.source, self.key, self.problem = source, key, problem
+
+
+@dataclass(frozen=True)
+class Numeric:
+    """The rule for one number: the same for a scenario key and for the command-line option that
+    overrides it, so that a value is accepted or refused alike wherever it comes from.
+
+    ``kind`` is ``int`` or ``float``; floats must be finite (TOML reads ``nan`` and ``inf``).
+    The value must be at least ``low`` (more than it with ``low_open``) and at most ``high``.
+    """
+
+    kind: type
+    low: float
+    high: float | None = None
+    low_open: bool = False
+
+    def describe(self) -> str:
+        if self.kind is int:
+            return f"an integer in {self.low}..{self.high}" if self.high is not None else \
+                f"an integer >= {self.low}"
+        if self.high is not None:
+            return f"a number in {'(' if self.low_open else '['}{self.low:g}, {self.high:g}]"
+        return f"a finite number {'>' if self.low_open else '>='} {self.low:g}"
+
+    def problem(self, value: Any) -> str | None:
+        """None if ``value`` keeps the rule, else what is wrong with it."""
+        if self.kind is int:
+            ok = isinstance(value, int) and not isinstance(value, bool)
+        else:
+            ok = isinstance(value, int | float) and not isinstance(value, bool) and math.isfinite(value)
+        ok = ok and (value > self.low if self.low_open else value >= self.low)
+        ok = ok and (self.high is None or value <= self.high)
+        return None if ok else f"must be {self.describe()}, got {value!r}"
+
+
+SEED = Numeric(int, 0, SEED_MAX)
+POSITIVE = Numeric(float, 0.0, low_open=True)
+NON_NEGATIVE = Numeric(float, 0.0)
+PROBABILITY = Numeric(float, 0.0, 1.0)
+STEP_LENGTH = Numeric(float, 0.0, 1.0, low_open=True)
+TIME_TO_TELEPORT = Numeric(float, -1.0)
+DURATION = POSITIVE
+"""``duration`` (also ``--duration``): seconds of demand, finite and positive."""
 
 
 @dataclass(frozen=True)
@@ -168,10 +217,10 @@ class Scenario:
             _raise_problems(radio, out.source, "radio")
             out = dataclasses.replace(out, radio=radio)
         if seed is not None:
-            out = dataclasses.replace(out, seed=int(seed))
+            _check(SEED, seed, out.source, "seed")
+            out = dataclasses.replace(out, seed=seed)
         if duration is not None:
-            if duration <= 0:
-                raise ScenarioError(out.source, "duration", f"must be > 0, got {duration}")
+            _check(DURATION, duration, out.source, "duration")
             out = dataclasses.replace(out, duration=float(duration))
         return out
 
@@ -224,7 +273,7 @@ def scenario_from_mapping(
     """Validate a parsed TOML document; relative paths are relative to ``base``."""
     _unknown(data, _TOP_KEYS, source, "")
     network_name, net_file = _network(_table(data, "network", source), source, base)
-    duration = _number(data, "duration", source, 600.0, minimum=0.0, strict=True)
+    duration = _number(data, "duration", source, 600.0, DURATION)
     demand = _demand(_table(data, "demand", source), source, base, network_name, duration)
     zone = _table(data, "zone", source, required=False)
     _unknown(zone, {"length_m"}, source, "zone")
@@ -246,12 +295,9 @@ def scenario_from_mapping(
         parse_table(RadioConfig, radio_table, source, "radio", skip=("burst",)), burst=burst
     )
     _raise_problems(radio, source, "radio")
-    step = _number(data, "step_length", source, 0.1, minimum=0.0, strict=True)
-    if step > 1.0:
-        raise ScenarioError(source, "step_length", f"must be at most 1 s, got {step}")
+    step = _number(data, "step_length", source, 0.1, STEP_LENGTH)
     seed = data.get("seed", 1)
-    if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
-        raise ScenarioError(source, "seed", f"must be a non-negative integer, got {seed!r}")
+    _check(SEED, seed, source, "seed")
     desc = data.get("description", "")
     if not isinstance(desc, str):
         raise ScenarioError(source, "description", "must be a string")
@@ -265,11 +311,11 @@ def scenario_from_mapping(
         net_file=net_file,
         demand=demand,
         duration=duration,
-        drain=_number(data, "drain", source, 300.0, minimum=0.0),
+        drain=_number(data, "drain", source, 300.0, NON_NEGATIVE),
         step_length=step,
         seed=seed,
-        zone_m=_number(zone, "length_m", source, 150.0, minimum=0.0, strict=True, prefix="zone"),
-        time_to_teleport=_number(data, "time_to_teleport", source, -1.0, minimum=-1.0),
+        zone_m=_number(zone, "length_m", source, 150.0, POSITIVE, prefix="zone"),
+        time_to_teleport=_number(data, "time_to_teleport", source, -1.0, TIME_TO_TELEPORT),
         controller=_controller(str(ctrl["name"]), params, source),
         radio=radio,
         metrics=_checked(parse_table(MetricsConfig, _table(data, "metrics", source, required=False),
@@ -313,6 +359,8 @@ def _coerce(value: Any, expected: Any, source: str, key: str) -> Any:
     if expected is float:
         if isinstance(value, bool) or not isinstance(value, int | float):
             raise ScenarioError(source, key, f"must be a number, got {value!r}")
+        if not math.isfinite(value):
+            raise ScenarioError(source, key, f"must be a finite number, got {value!r}")
         return float(value)
     if expected is int:
         if isinstance(value, bool) or not isinstance(value, int):
@@ -364,14 +412,14 @@ def _network(table: Mapping[str, Any], source: str, base: Path) -> tuple[str | N
     path = _path(table["file"], base, source, "network.file")
     if not path.name.endswith(".net.xml"):
         raise ScenarioError(source, "network.file", f"expected a .net.xml file, got {path.name}")
-    return None, path
+    return None, _xml_of(path, "net", "a SUMO net")
 
 
 def _demand(
     table: Mapping[str, Any], source: str, base: Path, network_name: str | None, duration: float
 ) -> Demand:
     _unknown(table, {"routes", "flow", "scale"}, source, "demand")
-    scale = _number(table, "scale", source, 1.0, minimum=0.0, strict=True, prefix="demand")
+    scale = _number(table, "scale", source, 1.0, POSITIVE, prefix="demand")
     has_routes, has_flows = "routes" in table, "flow" in table
     if has_routes == has_flows:
         raise ScenarioError(source, "demand", "give exactly one of routes (a file) or [[demand.flow]]")
@@ -382,7 +430,8 @@ def _demand(
                 raise ScenarioError(source, "demand.routes",
                                     "'default' needs a bundled network; name a routes file")
             return Demand(networks.network(network_name).routes_file, (), scale)
-        return Demand(_path(value, base, source, "demand.routes"), (), scale)
+        return Demand(_xml_of(_path(value, base, source, "demand.routes"), "routes", "a routes file"),
+                      (), scale)
     flows = table["flow"]
     if not isinstance(flows, list) or not flows:
         raise ScenarioError(source, "demand.flow", "must be a non-empty array of tables")
@@ -399,9 +448,9 @@ def _demand(
             raise ScenarioError(source, f"{key}.route", "must be a list of edge ids")
         if "veh_per_hour" not in flow:
             raise ScenarioError(source, f"{key}.veh_per_hour", "missing")
-        vph = _number(flow, "veh_per_hour", source, 0.0, minimum=0.0, strict=True, prefix=key)
-        begin = _number(flow, "begin", source, 0.0, minimum=0.0, prefix=key)
-        end = _number(flow, "end", source, duration, minimum=0.0, prefix=key)
+        vph = _number(flow, "veh_per_hour", source, 0.0, POSITIVE, prefix=key)
+        begin = _number(flow, "begin", source, 0.0, NON_NEGATIVE, prefix=key)
+        end = _number(flow, "end", source, duration, NON_NEGATIVE, prefix=key)
         if end <= begin:
             raise ScenarioError(source, f"{key}.end", f"must be after begin ({begin}), got {end}")
         flow_id = flow.get("id", f"f{i}")
@@ -424,6 +473,18 @@ def _path(value: Any, base: Path, source: str, key: str) -> Path:
     return path
 
 
+def _xml_of(path: Path, root: str, what: str) -> Path:
+    """``path``, checked to be an XML file whose root element is ``<root>`` (only the start of the
+    file is read): SUMO runs a net given as routes, or routes given as a net, as an empty demand."""
+    try:
+        _, elem = next(iter(ET.iterparse(path, events=("start",))))  # an empty file raises
+    except ET.ParseError as err:
+        raise ScenarioError(str(path), "(xml)", str(err)) from None
+    if elem.tag != root:
+        raise ScenarioError(str(path), "(xml)", f"not {what}: its root element is <{elem.tag}>, not <{root}>")
+    return path
+
+
 def _table(data: Mapping[str, Any], key: str, source: str, required: bool = True) -> Mapping[str, Any]:
     if key not in data:
         if required:
@@ -436,17 +497,17 @@ def _table(data: Mapping[str, Any], key: str, source: str, required: bool = True
 
 
 def _number(
-    data: Mapping[str, Any], key: str, source: str, default: float, *, minimum: float,
-    strict: bool = False, prefix: str = "",
+    data: Mapping[str, Any], key: str, source: str, default: float, rule: Numeric, prefix: str = ""
 ) -> float:
     value = data.get(key, default)
-    name = _join(prefix, key)
-    if isinstance(value, bool) or not isinstance(value, int | float):
-        raise ScenarioError(source, name, f"must be a number, got {value!r}")
-    if value < minimum or (strict and value == minimum):
-        bound = ">" if strict else ">="
-        raise ScenarioError(source, name, f"must be {bound} {minimum:g}, got {value}")
+    _check(rule, value, source, _join(prefix, key))
     return float(value)
+
+
+def _check(rule: Numeric, value: Any, source: str, key: str) -> None:
+    problem = rule.problem(value)
+    if problem is not None:
+        raise ScenarioError(source, key, problem)
 
 
 def _unknown(data: Mapping[str, Any], known: set[str], source: str, prefix: str) -> None:
@@ -461,17 +522,19 @@ def _join(prefix: str, key: str) -> str:
     return f"{prefix}.{key}" if prefix else key
 
 
+def rule_problems(rule: Numeric, obj: Any, *names: str) -> dict[str, str]:
+    """The fields among ``names`` of ``obj`` that break ``rule``, with what is wrong."""
+    problems = {n: rule.problem(getattr(obj, n)) for n in names}
+    return {n: p for n, p in problems.items() if p is not None}
+
+
 def probability_problems(obj: Any, *names: str) -> dict[str, str]:
-    return {
-        n: f"must be in [0, 1], got {getattr(obj, n)}"
-        for n in names
-        if not 0.0 <= getattr(obj, n) <= 1.0
-    }
+    return rule_problems(PROBABILITY, obj, *names)
 
 
 def positive_problems(obj: Any, *names: str) -> dict[str, str]:
-    return {n: f"must be > 0, got {getattr(obj, n)}" for n in names if not getattr(obj, n) > 0.0}
+    return rule_problems(POSITIVE, obj, *names)
 
 
 def non_negative_problems(obj: Any, *names: str) -> dict[str, str]:
-    return {n: f"must be >= 0, got {getattr(obj, n)}" for n in names if not getattr(obj, n) >= 0.0}
+    return rule_problems(NON_NEGATIVE, obj, *names)

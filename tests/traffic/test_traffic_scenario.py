@@ -64,15 +64,27 @@ def test_values_and_defaults(tmp_path: Path) -> None:
 @pytest.mark.parametrize(
     ("edit", "key", "problem"),
     [
-        (("duration = 30", "duration = -3"), "duration", "must be > 0"),
-        (("seed = 7", "seed = 1.5"), "seed", "non-negative integer"),
+        (("duration = 30", "duration = -3"), "duration", "must be a finite number > 0, got -3"),
+        (("duration = 30", "duration = nan"), "duration", "must be a finite number > 0, got nan"),
+        (("duration = 30", "duration = inf"), "duration", "must be a finite number > 0, got inf"),
+        (("duration = 30", "duration = 30\ndrain = -inf"), "drain", "must be a finite number >= 0, got -inf"),
+        (("duration = 30", "duration = 30\nstep_length = 2"), "step_length", "must be a number in (0, 1], got 2"),
+        (("seed = 7", "seed = 1.5"), "seed", "must be an integer in 0..2147483647, got 1.5"),
+        (("seed = 7", "seed = -1"), "seed", "must be an integer in 0..2147483647, got -1"),
+        (("seed = 7", "seed = 99999999999999999"), "seed",
+         "must be an integer in 0..2147483647, got 99999999999999999"),
+        (("seed = 7", "seed = 2147483648"), "seed", "must be an integer in 0..2147483647, got 2147483648"),
         (('name = "cross"\n[demand]', 'name = "nowhere"\n[demand]'), "network.name", "no bundled network"),
         (('name = "reservation"', 'name = "magic"'), "controller.name", "unknown controller"),
         (("duration = 30", "duration = 30\nstep_lenght = 0.1"), "step_lenght", "unknown key"),
         (('routes = "default"', 'routes = "missing.rou.xml"'), "demand.routes", "no such file"),
         (('routes = "default"', ""), "demand", "exactly one of routes"),
         (('name = "reservation"', 'name = "reservation"\n[controller.params]\nsafety_gap_s = -1'),
-         "controller.params.safety_gap_s", "must be >= 0"),
+         "controller.params.safety_gap_s", "must be a finite number >= 0, got -1"),
+        (('name = "reservation"', 'name = "reservation"\n[controller.params]\nretry_s = nan'),
+         "controller.params.retry_s", "must be a finite number, got nan"),
+        (('name = "reservation"', 'name = "reservation"\n[controller.params]\nretry_s = inf'),
+         "controller.params.retry_s", "must be a finite number, got inf"),
         (('name = "reservation"', 'name = "reservation"\n[controller.params]\nretry = 1'),
          "controller.params.retry", "unknown key"),
         (('name = "reservation"', 'name = "reservation"\n[controller.params]\nretry_s = "x"'),
@@ -95,20 +107,24 @@ def test_errors_name_file_key_and_problem(tmp_path: Path, edit, key: str, proble
 @pytest.mark.parametrize(
     ("table", "key", "problem"),
     [
-        ("[radio]\nbase_loss = 1.5", "radio.base_loss", "must be in [0, 1]"),
-        ("[radio]\nrange_m = 0", "radio.range_m", "must be > 0"),
-        ("[radio]\nbit_rate_bps = -6e6", "radio.bit_rate_bps", "must be > 0"),
-        ("[radio]\ndelay_diversity_s = -0.1", "radio.delay_diversity_s", "must be >= 0"),
+        ("[radio]\nbase_loss = 1.5", "radio.base_loss", "must be a number in [0, 1], got 1.5"),
+        ("[radio]\nbase_loss = nan", "radio.base_loss", "must be a finite number, got nan"),
+        ("[radio]\nrange_m = 0", "radio.range_m", "must be a finite number > 0, got 0.0"),
+        ("[radio]\nrange_m = inf", "radio.range_m", "must be a finite number, got inf"),
+        ("[radio]\nbit_rate_bps = -6e6", "radio.bit_rate_bps", "must be a finite number > 0, got -6000000.0"),
+        ("[radio]\ndelay_diversity_s = -0.1", "radio.delay_diversity_s",
+         "must be a finite number >= 0, got -0.1"),
         ("[radio]\nloss = 0.1", "radio.loss", "unknown key"),
-        ("[radio.burst]\np_bad_to_good = 2", "radio.burst.p_bad_to_good", "must be in [0, 1]"),
-        ("[zone]\nlength_m = 0", "zone.length_m", "must be > 0"),
+        ("[radio.burst]\np_bad_to_good = 2", "radio.burst.p_bad_to_good", "must be a number in [0, 1], got 2.0"),
+        ("[zone]\nlength_m = 0", "zone.length_m", "must be a finite number > 0, got 0"),
+        ("[zone]\nlength_m = nan", "zone.length_m", "must be a finite number > 0, got nan"),
         ("[metrics]\nnear_miss_s = true", "metrics.near_miss_s", "must be a number"),
     ],
 )
 def test_radio_zone_and_metrics_are_validated(tmp_path: Path, table: str, key: str, problem: str) -> None:
     with pytest.raises(ScenarioError) as info:
         load_scenario(write(tmp_path, GOOD + table + "\n"))
-    assert info.value.key == key and problem in info.value.problem
+    assert info.value.key == key and info.value.problem.startswith(problem)
 
 
 def test_syntax_error_names_the_file(tmp_path: Path) -> None:
@@ -186,3 +202,81 @@ def test_own_net_and_routes_relative_to_the_scenario_file(tmp_path: Path) -> Non
     assert {s.net_path(v) for v in networks.Variant} == {tmp_path / "nets" / "mine.net.xml"}
     with pytest.raises(ScenarioError, match="needs a bundled network"):
         load_scenario(write(tmp_path, text.replace('"nets/mine.rou.xml"', '"default"')))
+
+
+TEE_ROUTES = networks.network("tee").routes_file.read_text()
+
+
+@pytest.mark.parametrize(
+    ("edit", "key", "problem"),
+    [
+        (('type="car" route="r_we"', 'type="car" route="r_nope"'), "flow we",
+         "route 'r_nope' is not defined in the file"),
+        (('type="car" route="r_ew"', 'type="bus" route="r_ew"'), "flow ew",
+         "vehicle type 'bus' is not defined in the file"),
+        (('route="r_se" begin="0"', 'route="r_se" begin="soon"'), "flow se",
+         "begin: must be a finite number of seconds, got 'soon'"),
+        (('route="r_se" begin="0" end="3600"', 'route="r_se" begin="0" end="nan"'), "flow se",
+         "end: must be a finite number of seconds, got 'nan'"),
+        (('begin="0"', 'begin="100"'), "(demand)",
+         "nothing departs before the end of the demand (duration = 45 s)"),
+    ],
+)
+def test_a_routes_file_sumo_would_refuse_fails_before_sumo(tmp_path: Path, edit, key: str, problem: str) -> None:
+    old, new = edit
+    assert old in TEE_ROUTES
+    routes = write(tmp_path, TEE_ROUTES.replace(old, new), "r.rou.xml")
+    spec = networks.network("tee")
+    s = scenario_for_files(spec.net_file(), routes, duration=45)
+    with pytest.raises(ScenarioError) as info:
+        write_routes(s, s.net_path(networks.Variant.PRIORITY), tmp_path / "out.rou.xml")
+    assert (info.value.source, info.value.key, info.value.problem) == (str(routes), key, problem)
+
+
+def test_sumo_default_vehicle_types_need_no_definition(tmp_path: Path) -> None:
+    routes = write(tmp_path, TEE_ROUTES.replace('type="car"', 'type="DEFAULT_VEHTYPE"'), "r.rou.xml")
+    spec = networks.network("tee")
+    s = scenario_for_files(spec.net_file(), routes, duration=45)
+    out = write_routes(s, s.net_path(networks.Variant.PRIORITY), tmp_path / "out.rou.xml")
+    assert len(list(ET.parse(out).iter("flow"))) == 6
+
+
+@pytest.mark.parametrize(
+    ("text", "problem"),
+    [
+        ("", "no element found: line 1, column 0"),
+        ("<routes>\n</routes>\n",
+         "no vehicle, trip or flow (nor person or container) in the file: nothing would run"),
+        ('<routes><vType id="car"/><route id="r" edges="W2C C2E"/></routes>',
+         "no vehicle, trip or flow (nor person or container) in the file: nothing would run"),
+    ],
+)
+def test_an_empty_demand_is_an_error(tmp_path: Path, text: str, problem: str) -> None:
+    routes = write(tmp_path, text, "r.rou.xml")
+    spec = networks.network("tee")
+    with pytest.raises(ScenarioError) as info:
+        s = scenario_for_files(spec.net_file(), routes, duration=45)
+        write_routes(s, s.net_path(networks.Variant.PRIORITY), tmp_path / "out.rou.xml")
+    assert str(info.value).endswith(problem) and str(routes) in str(info.value)
+
+
+def test_inline_flows_that_all_begin_after_the_duration_are_an_error(tmp_path: Path) -> None:
+    text = GOOD.replace('routes = "default"', '[[demand.flow]]\nroute = ["N2C", "C2S"]\nveh_per_hour = 60\n'
+                        'begin = 20\nend = 30').replace("[demand]\n[[demand.flow]]", "[[demand.flow]]")
+    s = load_scenario(write(tmp_path, text)).with_overrides(duration=10)
+    with pytest.raises(ScenarioError) as info:
+        write_routes(s, s.net_path(networks.Variant.PRIORITY), tmp_path / "r.rou.xml")
+    assert info.value.key == "demand.flow" and "no flow begins before the end of the demand" in info.value.problem
+
+
+def test_a_net_given_as_routes_or_routes_given_as_a_net_is_named(tmp_path: Path) -> None:
+    spec = networks.network("tee")
+    with pytest.raises(ScenarioError) as info:
+        scenario_for_files(spec.net_file(), spec.net_file())
+    assert str(info.value) == (f"{spec.net_file()}: (xml): not a routes file: its root element is <net>, "
+                               "not <routes>")
+    fake = tmp_path / "fake.net.xml"
+    fake.write_text(TEE_ROUTES)
+    with pytest.raises(ScenarioError) as info:
+        scenario_for_files(fake, spec.routes_file)
+    assert str(info.value) == f"{fake}: (xml): not a SUMO net: its root element is <routes>, not <net>"
