@@ -18,6 +18,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+import signal
 import statistics
 import sys
 import tempfile
@@ -25,6 +26,8 @@ from pathlib import Path
 from typing import Any
 
 from traffic.compare import GridRun, compare
+from traffic.interrupt import interruptible, signal_of
+from traffic.options import COUNT, CONTROLLER_LIST, DURATION_OPTION, LOSS_LIST, SCALE_LIST, Parser
 from traffic.scenario import load_scenario
 
 REFERENCE = {"sumo-tls-static": 17.7, "sumo-priority": 68.7}
@@ -117,13 +120,6 @@ def _print_negotiated(report: dict[str, Any]) -> None:
               f"{r['stopped_for_agreement']:6.1f} {r['real_time_factor']:6.1f}")
 
 
-def _floats(text: str, option: str) -> list[float]:
-    try:
-        return [float(x) for x in text.split(",") if x.strip()]
-    except ValueError:
-        raise SystemExit(f"{option}: not a comma-separated list of numbers: {text!r}") from None
-
-
 def _print(report: dict[str, Any]) -> None:
     print(f"cross, {report['duration_s']:g} s of demand, {report['seeds']} seeds "
           "(mean [min..max] over seeds)")
@@ -142,34 +138,44 @@ def _print(report: dict[str, Any]) -> None:
     print(f"reservation wall time: {report['controllers']['reservation']['wall_share']}")
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m traffic.bench", description=__doc__,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+def _parser() -> argparse.ArgumentParser:
+    parser = Parser(prog="python -m traffic.bench", description=__doc__,
+                    formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="bench", required=True)
     base = sub.add_parser("baseline", help="DESIGN.md 6.1 on the single junction")
-    base.add_argument("--seeds", type=int, default=5)
-    base.add_argument("--duration", type=float, default=600.0)
-    base.add_argument("--jobs", type=int, default=1)
+    base.add_argument("--seeds", type=COUNT, default=5)
+    base.add_argument("--duration", type=DURATION_OPTION, default=600.0)
+    base.add_argument("--jobs", type=COUNT, default=1)
     base.add_argument("--out", type=Path, help="keep the runs here (default: a temporary folder)")
     base.add_argument("--json", action="store_true", help="print the report as JSON")
     neg = sub.add_parser("negotiated", help="the PROViDE controllers across demand and loss")
-    neg.add_argument("--controllers", default="provide-slots,provide-mutex")
-    neg.add_argument("--scales", default="0.5,1,2", help="demand, times DESIGN.md 6.1's")
-    neg.add_argument("--loss", default="0,0.1,0.3,0.5", help="base loss rates of the radio")
-    neg.add_argument("--seeds", type=int, default=5)
-    neg.add_argument("--duration", type=float, default=600.0)
-    neg.add_argument("--jobs", type=int, default=2)
+    neg.add_argument("--controllers", type=CONTROLLER_LIST, default="provide-slots,provide-mutex")
+    neg.add_argument("--scales", type=SCALE_LIST, default="0.5,1,2", help="demand, times DESIGN.md 6.1's")
+    neg.add_argument("--loss", type=LOSS_LIST, default="0,0.1,0.3,0.5", help="base loss rates of the radio")
+    neg.add_argument("--seeds", type=COUNT, default=5)
+    neg.add_argument("--duration", type=DURATION_OPTION, default=600.0)
+    neg.add_argument("--jobs", type=COUNT, default=2)
     neg.add_argument("--out", type=Path, help="keep the runs here (default: a temporary folder)")
     neg.add_argument("--json", action="store_true", help="print the report as JSON")
-    args = parser.parse_args(argv)
-    with tempfile.TemporaryDirectory() as tmp:
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    with interruptible(), tempfile.TemporaryDirectory() as tmp:
         out = args.out or Path(tmp)
-        if args.bench == "baseline":
-            report = baseline(args.seeds, args.duration, args.jobs, out)
-        else:
-            report = negotiated([c for c in args.controllers.split(",") if c],
-                                _floats(args.scales, "--scales"), _floats(args.loss, "--loss"),
-                                args.seeds, args.duration, args.jobs, out)
+        try:
+            if args.bench == "baseline":
+                report = baseline(args.seeds, args.duration, args.jobs, out)
+            else:
+                report = negotiated(args.controllers, args.scales, args.loss, args.seeds,
+                                    args.duration, args.jobs, out)
+        except KeyboardInterrupt as err:
+            signum = signal_of(err)
+            kept = f"; the finished runs are in {args.out}, the same command resumes" if args.out else ""
+            print(f"python -m traffic.bench: interrupted by {signal.Signals(signum).name}{kept}",
+                  file=sys.stderr)
+            return 128 + signum
     if args.json:
         print(json.dumps(report, indent=2))
     elif args.bench == "baseline":

@@ -12,12 +12,25 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import signal
 import sys
 from pathlib import Path
 
 import networks
 from traffic.controllers import CONTROLLERS
+from traffic.interrupt import interruptible, signal_of
+from traffic.options import (
+    CONTROLLER,
+    CONTROLLER_LIST,
+    COUNT,
+    DURATION_OPTION,
+    LOSS,
+    LOSS_LIST,
+    SEED_OPTION,
+    Parser,
+)
 from traffic.scenario import (
+    SEED_MAX,
     ScenarioError,
     bundled_scenarios,
     load_scenario,
@@ -34,51 +47,57 @@ SHOWN = (
 
 
 def _parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
-        prog="traffic", description="Cooperative intersection scenarios on SUMO (headless)."
-    )
+    parser = Parser(prog="traffic", description="Cooperative intersection scenarios on SUMO (headless).")
     sub = parser.add_subparsers(dest="command")
     run = sub.add_parser("run", help="run one scenario and write its results")
     run.add_argument("scenario", nargs="?", help="a scenario TOML file or a bundled name")
     run.add_argument("--net", type=Path, help="your own .net.xml (with --routes)")
     run.add_argument("--routes", type=Path, help="your own .rou.xml (with --net)")
     _common(run)
-    run.add_argument("--controller", help=f"one of: {', '.join(CONTROLLERS)}")
-    run.add_argument("--loss", type=float, help="base packet loss of the radio, 0..1")
-    run.add_argument("--seed", type=int, help="seed of SUMO and of every controller")
+    run.add_argument("--controller", type=CONTROLLER, help=f"one of: {', '.join(CONTROLLERS)}")
+    run.add_argument("--loss", type=LOSS, help="base packet loss of the radio, 0..1")
+    run.add_argument("--seed", type=SEED_OPTION, help=f"seed of SUMO and of every controller, 0..{SEED_MAX}")
     run.add_argument("--out", type=Path, help="output folder (default runs/NAME-CONTROLLER-sSEED)")
     run.add_argument("--quiet", action="store_true", help="no progress line")
     run.add_argument("--json", action="store_true", help="print the summary as JSON")
 
     cmp = sub.add_parser("compare", help="controllers x loss x seeds, in parallel processes")
     cmp.add_argument("scenario", help="a scenario TOML file or a bundled name")
-    cmp.add_argument("--controllers", required=True, help="comma-separated controller names")
-    cmp.add_argument("--seeds", type=int, default=3, help="number of seeds (from the scenario's)")
-    cmp.add_argument("--loss", default="0", help="comma-separated base loss rates")
+    cmp.add_argument("--controllers", type=CONTROLLER_LIST, required=True,
+                     help="comma-separated controller names")
+    cmp.add_argument("--seeds", type=COUNT, default=3, help="number of seeds (from the scenario's)")
+    cmp.add_argument("--loss", type=LOSS_LIST, default="0", help="comma-separated base loss rates")
     _common(cmp)
     cmp.add_argument("--out", type=Path, help="output folder (default runs/compare-NAME)")
-    cmp.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="parallel processes")
+    cmp.add_argument("--jobs", type=COUNT, default=os.cpu_count() or 1, help="parallel processes")
 
     sub.add_parser("list", help="bundled scenarios, networks and controllers")
     return parser
 
 
 def _common(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--duration", type=float, help="seconds of demand (then vehicles drain)")
+    parser.add_argument("--duration", type=DURATION_OPTION,
+                        help="seconds of demand (then vehicles drain), finite and > 0")
 
 
 def main(argv: list[str] | None = None) -> int:
+    """The command line; SIGINT and SIGTERM end a command cleanly with status 130 or 143."""
     parser = _parser()
     args = parser.parse_args(argv)
-    try:
-        if args.command in (None, "run"):
-            return _run(args if args.command else parser.parse_args(["run"]))
-        if args.command == "compare":
-            return _compare(args)
-        return _list()
-    except ScenarioError as err:
-        print(f"traffic: {err}", file=sys.stderr)
-        return 2
+    with interruptible():
+        try:
+            if args.command in (None, "run"):
+                return _run(args if args.command else parser.parse_args(["run"]))
+            if args.command == "compare":
+                return _compare(args)
+            return _list()
+        except ScenarioError as err:
+            print(f"traffic: {err}", file=sys.stderr)
+            return 2
+        except KeyboardInterrupt as err:  # before or after a run: nothing of it to clean up
+            signum = signal_of(err)
+            print(f"traffic: interrupted by {signal.Signals(signum).name}", file=sys.stderr)
+            return 128 + signum
 
 
 def _run(args: argparse.Namespace) -> int:
@@ -99,7 +118,13 @@ def _run(args: argparse.Namespace) -> int:
         controller=args.controller, loss=args.loss, seed=args.seed, duration=args.duration
     )
     out = args.out or Path("runs") / f"{scenario.name}-{scenario.controller.name}-s{scenario.seed}"
-    summary = run_scenario(scenario, out, progress=not args.quiet)
+    try:
+        summary = run_scenario(scenario, out, progress=not args.quiet)
+    except KeyboardInterrupt as err:
+        signum = signal_of(err)
+        print(f"traffic: interrupted by {signal.Signals(signum).name}; {out} was not written "
+              "(what it held before is unchanged)", file=sys.stderr)
+        return 128 + signum
     if args.json:
         print(json.dumps(summary, indent=2))
     else:
@@ -111,29 +136,29 @@ def _run(args: argparse.Namespace) -> int:
 
 
 def _compare(args: argparse.Namespace) -> int:
-    from traffic.compare import compare, format_table, plot
+    from traffic.compare import GridFailed, GridInterrupted, compare, format_table, plot
 
     scenario = load_scenario(args.scenario)
     if args.duration is not None:
         scenario = scenario.with_overrides(duration=args.duration)
-    controllers = [c.strip() for c in args.controllers.split(",") if c.strip()]
-    for name in controllers:
-        if name not in CONTROLLERS:
-            raise ScenarioError("command line", "--controllers",
-                                f"unknown controller {name!r}; known: {', '.join(CONTROLLERS)}")
-    try:
-        losses = [float(x) for x in args.loss.split(",") if x.strip()]
-    except ValueError:
-        raise ScenarioError("command line", "--loss", f"not a list of numbers: {args.loss!r}") from None
-    for loss in losses:
-        scenario.with_overrides(loss=loss)  # validates the range
-    if args.seeds < 1:
-        raise ScenarioError("command line", "--seeds", f"must be >= 1, got {args.seeds}")
-    if args.jobs < 1:
-        raise ScenarioError("command line", "--jobs", f"must be >= 1, got {args.jobs}")
+    if scenario.seed + args.seeds - 1 > SEED_MAX:
+        raise ScenarioError("command line", "--seeds", f"{args.seeds} seeds from the scenario's seed "
+                            f"{scenario.seed} go past {SEED_MAX}, the largest seed SUMO takes")
     seeds = [scenario.seed + i for i in range(args.seeds)]
     out = args.out or Path("runs") / f"compare-{scenario.name}"
-    results = compare(scenario, controllers, losses or [0.0], seeds, out, args.jobs)
+    try:
+        results = compare(scenario, args.controllers, args.loss, seeds, out, args.jobs)
+    except GridInterrupted as err:
+        if err.results:
+            print(format_table(err.results))
+        print(f"traffic: interrupted by {err.name} with {len(err.results)} of {err.total} runs done; "
+              f"{out / 'comparison.csv'} has those, the same command runs the rest", file=sys.stderr)
+        return err.exit_status
+    except GridFailed as err:
+        if err.results:
+            print(format_table(err.results))
+        print(f"traffic: {err}", file=sys.stderr)
+        return 1
     print(format_table(results))
     print(f"per run: {out / 'comparison.csv'}")
     if plot(results, out / "comparison.png"):

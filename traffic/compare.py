@@ -1,27 +1,44 @@
 """Run a grid of controllers x packet-loss rates x seeds in parallel processes and tabulate it.
 
-libsumo holds one simulation per process, so every run gets a fresh process of its own (spawned,
-one task per worker). A controller that does not use the radio gives the same result at every
+libsumo holds one simulation per process, so every run gets a fresh process of its own (spawned;
+at most ``jobs`` at once). A controller that does not use the radio gives the same result at every
 loss rate, so it runs once per seed and its rows carry no loss value.
+
+A grid resumes: a cell whose folder already holds a complete run with the same
+:func:`~traffic.provenance.run_key` is read, not run again. Interrupted (SIGINT, SIGTERM), the
+grid ends its workers (each removes its unfinished run folder), writes ``comparison.csv`` with the
+cells that finished and raises :class:`GridInterrupted`; running it again runs only the rest. A
+worker also ends itself when the process that started it is gone, however that one ended.
 """
 
 from __future__ import annotations
 
 import csv
+import json
 import multiprocessing
+import os
+import signal
 import statistics
 import sys
-from collections.abc import Sequence
-from concurrent.futures import ProcessPoolExecutor
+import threading
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from multiprocessing.connection import Connection, wait
+from multiprocessing.process import BaseProcess
 from pathlib import Path
 from typing import Any
 
 from traffic.controllers import CONTROLLERS
+from traffic.interrupt import Interrupted, interruptible, signal_of
 from traffic.metrics import SUMMARY_KEYS
-from traffic.scenario import Scenario
+from traffic.provenance import run_key
+from traffic.scenario import Scenario, ScenarioError
 
-__all__ = ["GridRun", "compare", "format_table", "grid"]
+__all__ = ["Cell", "GridFailed", "GridInterrupted", "GridRun", "cells", "compare", "finished",
+           "format_table", "grid"]
+
+STOP_GRACE_S = 10.0
+"""How long an interrupted grid waits for its workers to clean up before it kills them."""
 
 TABLE_COLUMNS = (
     ("collisions", "coll", "{:.1f}"),
@@ -37,6 +54,8 @@ TABLE_COLUMNS = (
     ("real_time_factor", "rtf", "{:.0f}"),
 )
 
+Results = list[tuple["GridRun", dict[str, Any]]]
+
 
 @dataclass(frozen=True)
 class GridRun:
@@ -46,8 +65,36 @@ class GridRun:
     seed: int
 
     def folder(self, root: Path) -> Path:
-        loss = "no-radio" if self.loss is None else f"loss{self.loss:g}"
+        loss = "no-radio" if self.loss is None else f"loss{self.loss!r}"
         return root / self.controller / loss / f"seed{self.seed}"
+
+
+@dataclass(frozen=True)
+class Cell:
+    """One run of a grid: what it is, the scenario it runs, its key and its folder."""
+
+    run: GridRun
+    scenario: Scenario
+    key: str
+    folder: Path
+
+
+class GridInterrupted(Interrupted):
+    """A grid stopped by a signal; ``results`` are the cells that had finished, in grid order."""
+
+    def __init__(self, signum: int, results: Results, total: int) -> None:
+        super().__init__(signum)
+        self.results, self.total = results, total
+
+
+class GridFailed(RuntimeError):
+    """Some runs of a grid failed (their errors went to stderr); the others are in ``results``."""
+
+    def __init__(self, failed: list[tuple[GridRun, int]], results: Results) -> None:
+        names = ", ".join(f"{r.controller}/{'-' if r.loss is None else r.loss}/seed {r.seed} "
+                          f"(exit status {code})" for r, code in failed)
+        super().__init__(f"{len(failed)} run(s) failed: {names}")
+        self.failed, self.results = failed, results
 
 
 def grid(controllers: Sequence[str], losses: Sequence[float], seeds: Sequence[int]) -> list[GridRun]:
@@ -59,13 +106,35 @@ def grid(controllers: Sequence[str], losses: Sequence[float], seeds: Sequence[in
     return runs
 
 
-def _run_one(scenario: Scenario, run: GridRun, root: Path) -> dict[str, Any]:
-    from traffic.run import run_scenario
+def cells(
+    scenario: Scenario, controllers: Sequence[str], losses: Sequence[float], seeds: Sequence[int],
+    root: Path,
+) -> list[Cell]:
+    """The grid's cells, each with its scenario validated (a seed out of range fails here)."""
+    out = []
+    for run in grid(controllers, losses, seeds):
+        chosen = scenario.with_overrides(
+            controller=run.controller, seed=run.seed, loss=0.0 if run.loss is None else run.loss
+        )
+        out.append(Cell(run, chosen, run_key(chosen), run.folder(root)))
+    folders = [c.folder for c in out]
+    if len(set(folders)) != len(folders):
+        raise ScenarioError("grid", "cells", "two runs would write one folder: name each controller, "
+                                             "loss and seed once")
+    return out
 
-    chosen = scenario.with_overrides(
-        controller=run.controller, seed=run.seed, loss=0.0 if run.loss is None else run.loss
-    )
-    return run_scenario(chosen, run.folder(root))
+
+def finished(cell: Cell) -> dict[str, Any] | None:
+    """The summary in the cell's folder if it holds a complete run of the cell's key, else None.
+    (A run's folder appears only complete, :func:`traffic.run.run_scenario`.)"""
+    try:
+        key = json.loads((cell.folder / "run.json").read_text())["key"]
+        summary = json.loads((cell.folder / "summary.json").read_text())
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+    if key != cell.key or not isinstance(summary, dict) or tuple(summary) != SUMMARY_KEYS:
+        return None
+    return summary
 
 
 def compare(
@@ -76,27 +145,121 @@ def compare(
     out: Path,
     jobs: int,
     progress: bool = True,
-) -> list[tuple[GridRun, dict[str, Any]]]:
-    """Run the grid, write ``comparison.csv`` (one row per run) and return the results in order."""
-    runs = grid(controllers, losses, seeds)
+) -> Results:
+    """Run the grid (skipping the cells already done), write ``comparison.csv`` (one row per run)
+    and return the results in grid order.
+
+    Raises :class:`GridInterrupted` on SIGINT/SIGTERM and :class:`GridFailed` when a run failed,
+    after writing ``comparison.csv`` with the cells that finished.
+    """
+    todo = cells(scenario, controllers, losses, seeds, out)
     out.mkdir(parents=True, exist_ok=True)
+    done: dict[GridRun, dict[str, Any]] = {}
+    for cell in todo:
+        summary = finished(cell)
+        if summary is not None:
+            done[cell.run] = summary
+    failed: list[tuple[GridRun, int]] = []
+    say = (lambda text: sys.stderr.write(text)) if progress else (lambda text: None)
+    if done:
+        say(f"compare: {len(done)} of {len(todo)} runs already done in {out}\n")
+
+    def collect(cell: Cell, status: int) -> None:
+        summary = finished(cell) if status == 0 else None
+        if summary is None:
+            failed.append((cell.run, status))
+        else:
+            done[cell.run] = summary
+        say(f"\rcompare: {len(done)}/{len(todo)} runs done ")
+
+    def ordered() -> Results:
+        return [(c.run, done[c.run]) for c in todo if c.run in done]
+
+    try:
+        _execute([c for c in todo if c.run not in done], jobs, collect)
+    except KeyboardInterrupt as err:
+        say("\n")
+        _write_csv(out / "comparison.csv", ordered())
+        raise GridInterrupted(signal_of(err), ordered(), len(todo)) from None
+    say("\n")
+    _write_csv(out / "comparison.csv", ordered())
+    if failed:
+        raise GridFailed(failed, ordered())
+    return ordered()
+
+
+def _execute(todo: list[Cell], jobs: int, collect: Callable[[Cell, int], None]) -> None:
+    """Run every cell in a spawned process of its own, at most ``jobs`` at once; on any way out
+    (an interruption included) no worker is left running."""
     context = multiprocessing.get_context("spawn")
-    results: list[tuple[GridRun, dict[str, Any]]] = []
-    with ProcessPoolExecutor(max_workers=jobs, mp_context=context, max_tasks_per_child=1) as pool:
-        futures = [pool.submit(_run_one, scenario, run, out) for run in runs]
-        for i, (run, future) in enumerate(zip(runs, futures, strict=True)):
-            results.append((run, future.result()))
-            if progress:
-                sys.stderr.write(f"\rcompare: {i + 1}/{len(runs)} runs done ")
-        if progress:
-            sys.stderr.write("\n")
-    with (out / "comparison.csv").open("w", newline="") as fh:
+    parent_alive, held = context.Pipe(duplex=False)  # the workers read; only we hold the writer
+    running: dict[int, tuple[BaseProcess, Cell]] = {}
+    queue = list(todo)
+    try:
+        while queue or running:
+            while queue and len(running) < jobs:
+                cell = queue.pop(0)
+                process = context.Process(target=_work, args=(cell.scenario, cell.folder, parent_alive),
+                                          name=f"traffic-{cell.run.controller}-s{cell.run.seed}")
+                process.start()
+                running[process.sentinel] = (process, cell)
+            for sentinel in wait(list(running)):
+                process, cell = running.pop(sentinel)  # type: ignore[index]
+                process.join()
+                collect(cell, process.exitcode if process.exitcode is not None else -1)
+    finally:
+        _stop([process for process, _ in running.values()])
+        held.close()
+        parent_alive.close()
+
+
+def _stop(processes: list[BaseProcess]) -> None:
+    """SIGTERM every worker (each cleans up its run), wait for them, kill the ones that linger."""
+    for process in processes:
+        process.terminate()
+    for process in processes:
+        process.join(STOP_GRACE_S)
+        if process.is_alive():
+            process.kill()
+            process.join()
+
+
+def _work(scenario: Scenario, folder: Path, parent_alive: Connection) -> None:
+    """A worker: one run; its exit status says how it ended (0, 2 for a bad scenario, 128 +
+    signal when interrupted)."""
+    from traffic.run import run_scenario
+
+    with interruptible():
+        threading.Thread(target=_end_with_parent, args=(parent_alive,), daemon=True).start()
+        try:
+            run_scenario(scenario, folder)
+        except KeyboardInterrupt as err:
+            raise SystemExit(128 + signal_of(err)) from None
+        except ScenarioError as err:
+            print(f"traffic: {err}", file=sys.stderr)
+            raise SystemExit(2) from None
+
+
+def _end_with_parent(parent_alive: Connection) -> None:
+    """Wait until the parent's end of the pipe closes (it exited, or was killed), then stop this
+    worker as the parent would have: SIGTERM, which the worker's handler turns into a clean end."""
+    try:
+        parent_alive.recv()
+    except (EOFError, OSError):
+        pass
+    os.kill(os.getpid(), signal.SIGTERM)
+
+
+def _write_csv(path: Path, results: Results) -> None:
+    """``comparison.csv``, replaced whole (written beside it, then renamed)."""
+    part = path.with_name(path.name + ".part")
+    with part.open("w", newline="") as fh:
         writer = csv.writer(fh)
         writer.writerow(SUMMARY_KEYS)
         for run, summary in results:
             row = dict(summary, loss="" if run.loss is None else run.loss)
             writer.writerow([row[key] for key in SUMMARY_KEYS])
-    return results
+    part.replace(path)
 
 
 def aggregate(

@@ -9,16 +9,22 @@ The loop per simulation step (one per ``step_length``):
 4. the conflict-area monitor and SUMO's collision list are read (:mod:`traffic.metrics`).
 
 It stops when the demand period is over and every vehicle has left, or ``drain`` seconds later.
+
+A run writes into a fresh folder beside its output folder and moves it into place only when it is
+complete, so an output folder always holds one whole run: the new one, or, after a failure or an
+interruption, the previous one as it was (or nothing). libsumo is closed on every way out, so SUMO
+finishes its files before the folder is moved or removed.
 """
 
 from __future__ import annotations
 
 import json
 import random
+import secrets
+import shutil
 import sys
 import time as wallclock
 from collections.abc import Callable
-from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
@@ -35,26 +41,70 @@ from traffic.metrics import (
     read_tripinfo,
     write_outputs,
 )
+from traffic.provenance import provenance
 from traffic.scenario import Scenario, ScenarioError
 from traffic.session import SPEED_MODE_SUMO, SessionConfig, SumoSession
 from traffic.zones import ZoneTracker
 
-__all__ = ["run_scenario"]
+__all__ = ["PARTIAL_SUFFIX", "run_scenario"]
 
 PROGRESS_AFTER_S = 3.0
 """Wall seconds after which a run starts printing its progress line."""
+PARTIAL_SUFFIX = ".partial"
+"""The suffix of the folder a run writes into before it is moved into place."""
 
 
 def run_scenario(
     scenario: Scenario, out_dir: str | Path, *, progress: bool = False
 ) -> dict[str, Any]:
-    """Run ``scenario`` headless, write its outputs to ``out_dir`` and return the summary.
+    """Run ``scenario`` headless, put its outputs in ``out_dir`` and return the summary.
 
     Outputs: ``summary.json`` (stable keys), ``details.json``, ``vehicles.csv``,
-    ``tripinfo.xml`` (SUMO's), ``routes.rou.xml`` (the demand as run), ``sumo.log``.
+    ``tripinfo.xml`` (SUMO's), ``routes.rou.xml`` (the demand as run), ``run.json`` (the inputs
+    and their key, :mod:`traffic.provenance`), ``sumo.log``. They are written into a fresh
+    ``.NAME.*.partial`` folder beside ``out_dir`` that replaces ``out_dir`` once the run is
+    complete; on any exception (``KeyboardInterrupt`` included) it is removed and ``out_dir`` is
+    left as it was.
     """
     out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    work = _fresh_folder(out, PARTIAL_SUFFIX)
+    try:
+        summary = _run(scenario, work, progress)
+        _replace(out, work)
+    finally:
+        shutil.rmtree(work, ignore_errors=True)  # gone already when it was moved into place
+    return summary
+
+
+def _replace(out: Path, new: Path) -> None:
+    """Move the folder ``new`` to ``out``, replacing what is there; ``out`` is never a mix of
+    the two (at worst, for the instant between the two renames, absent)."""
+    if not out.exists():
+        new.rename(out)
+        return
+    if not out.is_dir():
+        raise ScenarioError(str(out), "output folder", "exists and is not a folder")
+    old = _fresh_folder(out, ".old")
+    out.rename(old)  # onto the empty folder just made
+    new.rename(out)
+    shutil.rmtree(old)
+
+
+def _fresh_folder(out: Path, suffix: str) -> Path:
+    """A new empty folder beside ``out`` (same file system, so renames are atomic), made with the
+    user's umask like ``out`` itself would be (``tempfile.mkdtemp`` would make it private)."""
+    while True:
+        path = out.with_name(f".{out.name}.{secrets.token_hex(4)}{suffix}")
+        try:
+            path.mkdir()
+            return path
+        except FileExistsError:
+            continue
+
+
+def _run(scenario: Scenario, out: Path, progress: bool) -> dict[str, Any]:
+    """The run itself, writing every output into the folder ``out``."""
     cls = CONTROLLERS[scenario.controller.name]
     net_file = scenario.net_path(cls.variant)
     try:
@@ -91,10 +141,10 @@ def run_scenario(
     collisions: set[tuple[str, str]] = set()
     end = scenario.duration + scenario.drain
     report = _Progress(scenario, end) if progress else None
-    session.start()
     clock = wallclock.perf_counter
     phases = dict.fromkeys(("sumo", "zones", "controller", "monitor"), 0.0)
     try:
+        session.start()
         wall_start = clock()
         while True:
             t0 = clock()
@@ -134,8 +184,8 @@ def run_scenario(
         controller.close()
     finally:
         session.close()
-    if report is not None:
-        report.done()
+        if report is not None:
+            report.done()
     record = RunRecord(
         scenario=scenario.name,
         controller=scenario.controller.name,
@@ -154,7 +204,7 @@ def run_scenario(
         wall_phases={k: round(v, 3) for k, v in phases.items()},
     )
     summary = write_outputs(out, record)
-    (out / "run.json").write_text(json.dumps(_provenance(scenario, net_file), indent=2) + "\n")
+    (out / "run.json").write_text(json.dumps(provenance(scenario), indent=2) + "\n")
     return summary
 
 
@@ -167,25 +217,6 @@ def _bodies(zones: ZoneTracker, session: SumoSession) -> list[Body]:
             out.append(Body(a.vehicle, a.link.id, a.position, kin.length, kin.width,
                             st.x, st.y, st.angle))
     return out
-
-
-def _provenance(scenario: Scenario, net_file: Path) -> dict[str, Any]:
-    """What ran, so a result folder can be traced back to its inputs."""
-    return {
-        "scenario": scenario.name,
-        "source": scenario.source,
-        "net_file": str(net_file),
-        "demand_scale": scenario.demand.scale,
-        "duration_s": scenario.duration,
-        "drain_s": scenario.drain,
-        "step_length_s": scenario.step_length,
-        "seed": scenario.seed,
-        "zone_m": scenario.zone_m,
-        "controller": scenario.controller.name,
-        "controller_params": asdict(scenario.controller.params),
-        "radio": asdict(scenario.radio),
-        "near_miss_s": scenario.metrics.near_miss_s,
-    }
 
 
 class _Progress:

@@ -118,8 +118,8 @@ class SumoSession:
     def start(self) -> None:
         if self._open:
             raise RuntimeError("session already started")
+        self._open = True  # before the start: a signal right after it must still close SUMO
         libsumo.start(self.command_line())
-        self._open = True
         libsumo.simulation.subscribe(
             [
                 libsumo.VAR_DEPARTED_VEHICLES_IDS,
@@ -169,9 +169,10 @@ class SumoSession:
         return len(libsumo.simulation.getPendingVehicles())
 
     def close(self) -> None:
+        """End the simulation: SUMO completes its output files (tripinfo) and closes them."""
         if self._open:
-            libsumo.close()
             self._open = False
+            libsumo.close()  # harmless when the start itself failed
 
     # commands -----------------------------------------------------------------------------
 

@@ -31,6 +31,9 @@ def test_grid_runs_radio_free_controllers_once_per_seed() -> None:
         ("sumo-priority", None, 1), ("sumo-priority", None, 2),
         ("reservation", None, 1), ("reservation", None, 2)]
     assert runs[0].folder(Path("o")) == Path("o/sumo-priority/no-radio/seed1")
+    # the loss exactly, so that two close rates never share a folder
+    assert GridRun("x", 0.1, 3).folder(Path("o")) != GridRun("x", 0.1000001, 3).folder(Path("o"))
+    assert GridRun("x", 0.1, 3).folder(Path("o")) == Path("o/x/loss0.1/seed3")
 
 
 def test_means_over_seeds_and_table() -> None:

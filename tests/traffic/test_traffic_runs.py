@@ -90,11 +90,13 @@ def test_cli_run_with_own_net_and_routes(tmp_path: Path, capsys) -> None:
 def test_cli_reports_bad_input_without_running(tmp_path: Path, capsys) -> None:
     assert main(["run", "no-such-scenario"]) == 2
     assert "no-such-scenario" in capsys.readouterr().err
-    assert main(["run", "demo", "--loss", "1.5", "--out", str(tmp_path / "x")]) == 2
-    assert "radio.base_loss" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as exit_:
+        main(["run", "demo", "--loss", "1.5", "--out", str(tmp_path / "x")])
+    assert exit_.value.code == 2 and "--loss: must be a number in [0, 1], got 1.5" in capsys.readouterr().err
     assert not (tmp_path / "x").exists()
-    assert main(["compare", "demo", "--controllers", "reservation,bogus"]) == 2
-    assert "bogus" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as exit_:
+        main(["compare", "demo", "--controllers", "reservation,bogus"])
+    assert exit_.value.code == 2 and "unknown controller 'bogus'" in capsys.readouterr().err
 
 
 def test_compare_runs_the_grid_in_processes(tmp_path: Path, capsys) -> None:
