@@ -25,6 +25,7 @@ from .config import NodeConfig
 from .events import ChangeCause, Distributed
 from .methods import Decision, Distribution
 from .node import Node
+from .options import Number, NumberList, OneLineParser
 from .proposal import EMPTY
 from .sim import SimNetwork, UniformChannel
 from .wire import MsgType
@@ -280,87 +281,63 @@ UDP_BENCHES: dict[str, tuple[Callable[[argparse.Namespace, Any], dict[str, Any]]
 }
 
 
+#: Agent ids are 1..2**id_bits - 1 on the wire (8.3), so a team has at most that many agents.
+MAX_AGENTS = (1 << NodeConfig().id_bits) - 1
+COUNT = Number(int, 1)
+MILLISECONDS = Number(float, 0.0)
+POSITIVE = Number(float, 0.0, low_open=True)
+
+
 def _parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="python -m provide.bench", description=__doc__,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = OneLineParser(prog="python -m provide.bench", description=__doc__,
+                           formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="bench", required=True)
     for name, (function, defaults) in BENCHES.items():
         p = sub.add_parser(name, help=(function.__doc__ or "").split("\n")[0])
-        p.add_argument("--agents", type=int)
-        p.add_argument("--loss", help="a loss rate or a comma-separated list (a sweep)")
-        p.add_argument("--delay-ms", type=float, default=10.0)
-        p.add_argument("--diversity-ms", type=float, default=1.0, help="Laplace diversity b")
+        p.add_argument("--agents", type=Number(int, 2, MAX_AGENTS), help=f"team size, 2..{MAX_AGENTS}")
+        p.add_argument("--loss", type=NumberList(Number(float, 0.0, 1.0, high_open=True)),
+                       help="a loss rate in [0, 1) or a comma-separated list (a sweep)")
+        p.add_argument("--delay-ms", type=MILLISECONDS, default=10.0)
+        p.add_argument("--diversity-ms", type=MILLISECONDS, default=1.0, help="Laplace diversity b")
         p.add_argument("--distribution", choices=sorted(DISTRIBUTIONS))
-        p.add_argument("--retries", type=int, default=10)
-        p.add_argument("--p-resend", type=float, default=0.75, help="P(D_e <= t_r) of eq. 7.22")
-        p.add_argument("--heartbeat-ms", type=float, default=100.0)
-        p.add_argument("--trials", type=int)
-        p.add_argument("--interval", type=float, default=1.0, help="seconds between replication trials")
-        p.add_argument("--rate-hz", type=float, default=2.0)
-        p.add_argument("--samples", type=int, default=10000)
-        p.add_argument("--horizon-ms", type=float, default=250.0)
-        p.add_argument("--duration", type=float, default=10.0, help="simulated seconds (throughput)")
+        p.add_argument("--retries", type=Number(int, 0), default=10)
+        p.add_argument("--p-resend", type=Number(float, 0.0, 1.0, low_open=True, high_open=True), default=0.75,
+                       help="P(D_e <= t_r) of eq. 7.22")
+        p.add_argument("--heartbeat-ms", type=POSITIVE, default=100.0)
+        p.add_argument("--trials", type=COUNT)
+        p.add_argument("--interval", type=POSITIVE, default=1.0, help="seconds between replication trials")
+        p.add_argument("--rate-hz", type=POSITIVE, default=2.0)
+        p.add_argument("--samples", type=COUNT, default=10000)
+        p.add_argument("--horizon-ms", type=POSITIVE, default=250.0)
+        p.add_argument("--duration", type=POSITIVE, default=10.0, help="simulated seconds (throughput)")
         p.add_argument("--curve", action="store_true", help="include the CDF curves (consistency)")
         p.add_argument("--profile", action="store_true", help="profile to stderr (throughput)")
-        p.add_argument("--seed", type=int, default=1)
+        p.add_argument("--seed", type=Number(int, 0), default=1)
         p.add_argument("--transport", choices=("sim", "udp"),
                        help="the simulated medium (default) or agent processes on real UDP sockets "
                             "(default and only choice for latency and message-times)")
         p.add_argument("--network", choices=("auto", "namespaces", "loopback"), default="auto",
                        help="udp: agents in network namespaces behind the TUN impairer (needs root), or "
                             "on loopback behind the UDP relay; auto picks namespaces where possible")
-        p.add_argument("--size", default="10", help="payload bytes, or a comma-separated list (latency)")
+        p.add_argument("--size", type=NumberList(Number(int, 0, 60000)), default="10",
+                       help="payload bytes, 0..60000, or a comma-separated list (latency)")
         p.add_argument("--json", action="store_true", help="print JSON")
         p.set_defaults(**{k: v for k, v in defaults.items() if k != "trials"})
     return parser
 
 
-def _transport(args: argparse.Namespace) -> None:
+def _transport(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
     """Resolve --transport and the real-network trial defaults."""
     udp_only = args.bench in ("latency", "message-times")
     if args.transport is None:
         args.transport = "udp" if udp_only else "sim"
     if udp_only and args.transport == "sim":
-        raise SystemExit(f"{args.bench} measures real sockets; use --transport udp")
+        parser.error(f"--transport: {args.bench} measures real sockets; use --transport udp")
     if args.transport == "udp" and args.bench not in UDP_BENCHES:
-        raise SystemExit(f"{args.bench} runs on the simulated medium only (no --transport udp)")
+        parser.error(f"--transport: {args.bench} runs on the simulated medium only (no --transport udp)")
     if args.trials is None:
         udp_trials = UDP_BENCHES[args.bench][1] if args.transport == "udp" else None
         args.trials = udp_trials if udp_trials is not None else BENCHES[args.bench][1]["trials"]
-
-
-def _sizes(text: str) -> list[int]:
-    try:
-        values = [int(x) for x in text.split(",") if x.strip()]
-    except ValueError:
-        raise SystemExit(f"--size: not a byte count or list of byte counts: {text!r}") from None
-    if not values or any(not 0 <= v <= 60000 for v in values):
-        raise SystemExit(f"--size: every payload must lie in 0..60000 bytes, got {text!r}")
-    return values
-
-
-def _losses(text: str) -> list[float]:
-    try:
-        values = [float(x) for x in text.split(",") if x.strip()]
-    except ValueError:
-        raise SystemExit(f"--loss: not a number or list of numbers: {text!r}") from None
-    if not values or any(not 0.0 <= v < 1.0 for v in values):
-        raise SystemExit(f"--loss: every rate must lie in [0, 1), got {text!r}")
-    return values
-
-
-def _check(args: argparse.Namespace) -> None:
-    problems = []
-    if args.agents < 2:
-        problems.append(f"--agents must be at least 2, got {args.agents}")
-    if args.trials < 1 or args.samples < 1:
-        problems.append("--trials and --samples must be positive")
-    if not 0.0 < args.p_resend < 1.0:
-        problems.append(f"--p-resend must lie strictly between 0 and 1, got {args.p_resend}")
-    if args.delay_ms < 0 or args.diversity_ms < 0 or args.heartbeat_ms <= 0 or args.rate_hz <= 0:
-        problems.append("--delay-ms and --diversity-ms must be >= 0, --heartbeat-ms and --rate-hz > 0")
-    if problems:
-        raise SystemExit("; ".join(problems))
 
 
 def _table(rows: Sequence[dict[str, Any]]) -> str:
@@ -377,13 +354,15 @@ def _table(rows: Sequence[dict[str, Any]]) -> str:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    args = _parser().parse_args(argv)
-    _transport(args)
-    _check(args)
+    parser = _parser()
+    args = parser.parse_args(argv)
+    _transport(parser, args)
     function = BENCHES[args.bench][0] if args.transport == "sim" else UDP_BENCHES[args.bench][0]
-    points: Sequence[Any] = _sizes(args.size) if args.bench == "latency" else _losses(args.loss)
+    points: Sequence[Any] = args.size if args.bench == "latency" else args.loss
     if args.bench == "message-times":
-        args.size = _sizes(args.size)[0]
+        if len(args.size) > 1:
+            parser.error(f"--size: message-times takes one payload size, got {len(args.size)}")
+        args.size = args.size[0]
     if not args.json:
         print(f"{args.bench}: {args.agents} agents, {args.distribution}, delay {args.delay_ms} ms "
               f"(diversity {args.diversity_ms} ms), retries {args.retries}, P(De<=tr) {args.p_resend}"

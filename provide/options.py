@@ -9,10 +9,12 @@ from __future__ import annotations
 
 import argparse
 import asyncio
+import math
 import sys
 from collections.abc import Callable, Coroutine, Sequence
+from dataclasses import dataclass
 from enum import Enum
-from typing import Any, TypeVar
+from typing import Any, NoReturn, TypeVar
 
 from .auth import load_key
 from .config import NodeConfig
@@ -51,6 +53,60 @@ def parse_declaration(text: str) -> tuple[str, Distribution, Acceptance, Decisio
                   if len(parts) > 1 and parts[1] else Acceptance.HAPPENED_AFTER)
     decision = parse_method(Decision, parts[2], "decision") if len(parts) > 2 and parts[2] else Decision.OWN_PROPOSAL
     return name, distribution, acceptance, decision
+
+
+class OneLineParser(argparse.ArgumentParser):
+    """An argument parser whose errors are one line, ``PROG: --option: problem``, exit status 2."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(2, f"{self.prog}: {message.removeprefix('argument ')}\n")
+
+
+@dataclass(frozen=True)
+class Number:
+    """The argparse type of a numeric option with its range: NaN, the infinities, a fraction
+    for an integer and a value out of range are refused with the rule in the message."""
+
+    kind: type
+    low: float
+    high: float | None = None
+    low_open: bool = False
+    high_open: bool = False
+
+    def describe(self) -> str:
+        if self.kind is int:
+            return f"an integer in {self.low}..{self.high}" if self.high is not None else \
+                f"an integer >= {self.low}"
+        if self.high is not None:
+            return (f"a number in {'(' if self.low_open else '['}{self.low:g}, "
+                    f"{self.high:g}{')' if self.high_open else ']'}")
+        return f"a finite number {'>' if self.low_open else '>='} {self.low:g}"
+
+    def __call__(self, text: str) -> Any:
+        try:
+            value = self.kind(text)
+        except ValueError:
+            value = None
+        ok = value is not None and math.isfinite(value)
+        ok = ok and (value > self.low if self.low_open else value >= self.low)
+        ok = ok and (self.high is None or (value < self.high if self.high_open else value <= self.high))
+        if not ok:
+            raise argparse.ArgumentTypeError(f"must be {self.describe()}, got {text!r}")
+        return value
+
+
+@dataclass(frozen=True)
+class NumberList:
+    """A comma-separated list of at least one :class:`Number` (a sweep)."""
+
+    item: Number
+
+    def __call__(self, text: str) -> list[Any]:
+        parts = [part.strip() for part in text.split(",")]
+        if "" in parts:
+            raise argparse.ArgumentTypeError(f"must be one value or a comma-separated list, each "
+                                             f"{self.item.describe()}, got {text!r}")
+        return [self.item(part) for part in parts]
 
 
 def add_network_arguments(parser: argparse.ArgumentParser) -> None:

@@ -39,8 +39,57 @@ def test_consistency_and_throughput_keys(capsys):
     assert out["deliveries_per_s"] > 0
 
 
-def test_bad_arguments_are_named():
-    with pytest.raises(SystemExit, match="--loss"):
-        main(["replication", "--loss", "1.5"])
-    with pytest.raises(SystemExit, match="--agents"):
-        main(["replication", "--agents", "1"])
+def refused(capsys, argv) -> str:
+    with pytest.raises(SystemExit) as exit_:
+        main(argv)
+    captured = capsys.readouterr()
+    assert exit_.value.code == 2 and captured.out == ""
+    (line,) = captured.err.splitlines()  # one line, no usage, no traceback
+    return line
+
+
+@pytest.mark.parametrize(("argv", "line"), [
+    (["replication", "--loss", "1.5"], "replication: --loss: must be a number in [0, 1), got '1.5'"),
+    (["replication", "--loss", "0,,0.1"],
+     "replication: --loss: must be one value or a comma-separated list, each a number in [0, 1), got '0,,0.1'"),
+    (["replication", "--agents", "1"], "replication: --agents: must be an integer in 2..65535, got '1'"),
+    (["replication", "--agents", "70000"], "replication: --agents: must be an integer in 2..65535, got '70000'"),
+    (["replication", "--retries", "-1"], "replication: --retries: must be an integer >= 0, got '-1'"),
+    (["replication", "--interval", "-1"], "replication: --interval: must be a finite number > 0, got '-1'"),
+    (["replication", "--size", "-1"], "replication: --size: must be an integer in 0..60000, got '-1'"),
+    (["latency", "--size", "16,70000"], "latency: --size: must be an integer in 0..60000, got '70000'"),
+    (["replication", "--p-resend", "1"], "replication: --p-resend: must be a number in (0, 1), got '1'"),
+    (["throughput", "--duration", "nan"], "throughput: --duration: must be a finite number > 0, got 'nan'"),
+    (["bandwidth", "--delay-ms", "inf"], "bandwidth: --delay-ms: must be a finite number >= 0, got 'inf'"),
+    (["consistency", "--samples", "0"], "consistency: --samples: must be an integer >= 1, got '0'"),
+    (["replication", "--seed", "-3"], "replication: --seed: must be an integer >= 0, got '-3'"),
+    (["message-times", "--size", "10,20"], "--size: message-times takes one payload size, got 2"),
+    (["consistency", "--transport", "udp"],
+     "--transport: consistency runs on the simulated medium only (no --transport udp)"),
+])
+def test_bad_arguments_are_one_line_naming_the_option(capsys, argv, line):
+    assert refused(capsys, argv).endswith(line)
+
+
+def test_every_numeric_option_has_a_range():
+    import argparse
+
+    from provide.bench import _parser
+    from provide.options import Number, NumberList
+
+    (subs,) = [a for a in _parser()._actions if isinstance(a, argparse._SubParsersAction)]
+    checked = 0
+    for sub in subs.choices.values():
+        for action in sub._actions:
+            assert action.type not in (int, float), action.dest  # -1, nan, inf and any size pass those
+            number = action.type.item if isinstance(action.type, NumberList) else action.type
+            if not isinstance(number, Number):
+                continue
+            checked += 1
+            outside = [number.low] if number.low_open else [number.low - 1]
+            if number.high is not None:
+                outside.append(number.high if number.high_open else number.high + 1)
+            for text in ["nan", "inf", "-inf", "x", *map(str, outside), *(["0.5"] if number.kind is int else [])]:
+                with pytest.raises(argparse.ArgumentTypeError, match=r"^must be .*, got "):
+                    action.type(text)
+    assert checked >= 6 * 13
