@@ -25,8 +25,11 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any, NoReturn
 
 import numpy as np
 
@@ -41,6 +44,70 @@ SOLVERS = ("cnsmt", "cnsmt-noip", "gsolver", "z3", "z3-default")
 OPTIMIZE_BUDGET_S = 0.030
 JUNCTION_BUDGET_S = 0.005
 SLOTS_WORK = 8  # work units per slot query: a probe and climbing rounds
+MAX_SIZES = 1000  # values of --n in one command
+
+
+@dataclass(frozen=True)
+class Size:
+    """What ``--n`` means for a problem and the sizes the bench can run (each instance builds and
+    lowers in a few seconds at the largest; beyond that a command would seem to hang)."""
+
+    what: str
+    low: float
+    high: float
+    integer: bool = True
+    low_open: bool = False
+
+    def problem(self, n: float) -> str | None:
+        shown = f"{int(n)}" if n.is_integer() else f"{n:g}"
+        if self.integer and not n.is_integer():
+            return f"{self.what} must be a whole number, got {shown}"
+        if not (self.low < n if self.low_open else self.low <= n) or n > self.high:
+            bounds = (f"{self.low:g}..{self.high:g}" if self.integer else
+                      f"{'(' if self.low_open else '['}{self.low:g}, {self.high:g}]")
+            return f"{self.what} must be in {bounds}, got {shown}"
+        return None
+
+
+#: ``--n`` per problem; ``trivial`` and ``tick`` ignore it.
+SIZES = {
+    "sat-sine": Size("the clause ratio m/n (n = 25 variables)", 0.0, 40.0, integer=False, low_open=True),
+    "allocation-3": Size("the number of robots", 1, 50),
+    "allocation-4": Size("the number of robots", 1, 50),
+    "allocation-5": Size("the number of robots", 1, 50),
+    "chain": Size("the chain's length", 2, 400),
+    "optimize": Size("the number of robots", 1, 50),
+    "junction": Size("the number of other vehicles", 0, 100),
+    "slots": Size("the number of other vehicles", 0, 100),
+}
+
+
+class _Parser(argparse.ArgumentParser):
+    """Errors are one line, ``PROG: --option: problem``, exit status 2."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(2, f"{self.prog}: {message.removeprefix('argument ')}\n")
+
+
+@dataclass(frozen=True)
+class Number:
+    """The argparse type of a numeric option: finite, of ``kind``, at least ``low`` (more than it
+    with ``low_open``); anything else is refused with the rule in the message."""
+
+    kind: type
+    low: float
+    low_open: bool = False
+
+    def __call__(self, text: str) -> Any:
+        try:
+            value = self.kind(text)
+        except ValueError:
+            value = None
+        if value is None or not math.isfinite(value) or (value <= self.low if self.low_open else value < self.low):
+            what = "an integer" if self.kind is int else "a finite number"
+            raise argparse.ArgumentTypeError(f"must be {what} {'>' if self.low_open else '>='} {self.low:g}, "
+                                             f"got {text!r}")
+        return value
 
 
 def make_solver(name: str, seed: int) -> Solver:
@@ -191,50 +258,68 @@ def _solve(solver: Solver, problem: Problem, budget: float, work: int | None = N
     return solver.solve(problem, time_budget=budget)
 
 
-def parse_ns(values: Sequence[str]) -> list[float]:
-    """``2 3 4``, or ranges ``2:10`` (inclusive) and ``1:10:0.5``."""
+def parse_ns(values: Sequence[str], size: Size | None = None) -> list[float]:
+    """``2 3 4``, or ranges ``2:10`` (inclusive) and ``1:10:0.5``; with ``size``, every value
+    must be one the problem can run. An empty range (``5:1``) is an error, not no work."""
     out: list[float] = []
     for v in values:
         parts = v.split(":")
         try:
             nums = [float(p) for p in parts]
         except ValueError:
-            raise argparse.ArgumentTypeError(f"--n value {v!r} is not a number or a range a:b[:step]") from None
+            nums = []
+        if not 1 <= len(nums) <= 3 or not all(math.isfinite(x) for x in nums):
+            raise argparse.ArgumentTypeError(f"--n: {v!r} is not a number or a range a:b[:step]")
+        for x in nums[:2] if size is not None else ():
+            problem = size.problem(x)
+            if problem is not None:
+                raise argparse.ArgumentTypeError(f"--n: {problem}")
         if len(nums) == 1:
             out.append(nums[0])
-        elif len(nums) in (2, 3):
-            step = nums[2] if len(nums) == 3 else 1.0
-            if step <= 0:
-                raise argparse.ArgumentTypeError(f"--n range {v!r} needs a positive step")
-            out += list(np.arange(nums[0], nums[1] + step / 2, step))
-        else:
-            raise argparse.ArgumentTypeError(f"--n value {v!r} is not a number or a range a:b[:step]")
+            continue
+        start, stop = nums[0], nums[1]
+        step = nums[2] if len(nums) == 3 else 1.0
+        if step <= 0:
+            raise argparse.ArgumentTypeError(f"--n: range {v!r} needs a positive step")
+        if stop < start:
+            raise argparse.ArgumentTypeError(f"--n: range {v!r} is empty (a:b needs a <= b)")
+        if (stop - start) / step + len(out) >= MAX_SIZES:
+            raise argparse.ArgumentTypeError(f"--n: {v!r} names more than {MAX_SIZES} sizes")
+        out += list(np.arange(start, stop + step / 2, step))
+    if size is not None:  # a step can land between whole numbers
+        for x in out:
+            problem = size.problem(float(x))
+            if problem is not None:
+                raise argparse.ArgumentTypeError(f"--n: {problem}")
     return [float(x) for x in out]
 
 
-def main(argv: Sequence[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m cnsmt.bench", description=__doc__.split("\n\n")[0])
+def _parser() -> argparse.ArgumentParser:
+    ap = _Parser(prog="python -m cnsmt.bench", description=__doc__.split("\n\n")[0])
     ap.add_argument("problem", choices=PROBLEMS)
     ap.add_argument("--n", nargs="+", default=["2"], help="sizes (clause ratios for sat-sine); ranges a:b[:step]")
-    ap.add_argument("--instances", type=int, default=5)
+    ap.add_argument("--instances", type=Number(int, 1), default=5)
     ap.add_argument("--solver", default="cnsmt", choices=SOLVERS)
     ap.add_argument("--compare", choices=SOLVERS, help="second solver timed on the same instances")
-    ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--timeout", type=float, default=10.0, help="seconds per instance (not optimize/junction)")
-    ap.add_argument("--budget", type=float, help="seconds per call for optimize/junction (default 0.030/0.005)")
-    ap.add_argument("--work", type=int, help="work budget per call instead of the time budget (deterministic; "
-                                              f"slots always uses one, default {SLOTS_WORK})")
+    ap.add_argument("--seed", type=Number(int, 0), default=0)
+    ap.add_argument("--timeout", type=Number(float, 0.0, low_open=True), default=10.0,
+                    help="seconds per instance (not optimize/junction)")
+    ap.add_argument("--budget", type=Number(float, 0.0, low_open=True),
+                    help="seconds per call for optimize/junction (default 0.030/0.005)")
+    ap.add_argument("--work", type=Number(int, 1), help="work budget per call instead of the time budget "
+                                                         f"(deterministic; slots always uses one, default {SLOTS_WORK})")
     ap.add_argument("--rebuild", action="store_true",
                     help="slots: also solve each query built afresh (no template); ratio = rebuilt / template time")
     ap.add_argument("--json", action="store_true", help="print the report as JSON")
     ap.add_argument("--quiet", action="store_true", help="no per-instance progress on stderr")
+    return ap
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    ap = _parser()
     args = ap.parse_args(argv)
-    if args.instances < 1:
-        ap.error("--instances must be at least 1")
-    if args.work is not None and args.work < 1:
-        ap.error("--work must be at least 1")
     try:
-        ns = parse_ns(args.n)
+        ns = parse_ns(args.n, SIZES.get(args.problem))
     except argparse.ArgumentTypeError as e:
         ap.error(str(e))
     progress = None if args.quiet else (lambda msg: print(msg, file=sys.stderr, flush=True))
