@@ -85,8 +85,6 @@ def test_sizes_the_bench_cannot_run_are_refused_before_any_work(capsys, monkeypa
 
 
 def test_every_numeric_option_has_a_rule(capsys):
-    import argparse
-
     import cnsmt.bench
 
     cases = {
