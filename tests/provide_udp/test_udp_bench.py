@@ -47,8 +47,10 @@ def test_message_times_on_loopback_say_why_tcp_is_missing(capsys):
 @pytest.mark.parametrize("argv, message", [
     (["latency", "--transport", "sim"], "latency measures real sockets; use --transport udp"),
     (["consistency", "--transport", "udp"], "consistency runs on the simulated medium only"),
-    (["latency", "--size", "big"], "--size: not a byte count"),
+    (["latency", "--size", "big"], "--size: must be an integer in 0..60000, got 'big'"),
 ])
-def test_transport_errors_are_explained(argv, message):
-    with pytest.raises(SystemExit, match=message):
+def test_transport_errors_are_explained(capsys, argv, message):
+    with pytest.raises(SystemExit) as exit_:
         main(argv)
+    (line,) = capsys.readouterr().err.splitlines()  # one line
+    assert exit_.value.code == 2 and message in line
