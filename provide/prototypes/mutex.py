@@ -223,14 +223,22 @@ class Mutex:
 
     def release(self, now: float) -> None:
         """Leave the critical section (V), or withdraw a request. Only the agent whose claim is
-        its own proposal proposes the release; otherwise it just stops asking."""
+        its own proposal proposes anything; otherwise it just stops asking.
+
+        A granted claim is released by the next generation's "free", which outranks every claim
+        of its own. A claim never granted is withdrawn within its generation: its agent cannot
+        know that no other claim of that generation was granted (one it never heard of, in a
+        part of the team it cannot reach), and a release of the next generation would end that
+        grant. Copies of the withdrawn claim elsewhere then block the lock until its lease ends,
+        or until the agent claims again, when it takes up its old claim (:meth:`_try_claim`)."""
         self._time(now)
         claim, self._claim = self._claim, None
         self._requested = None
         self._granted = False
         if claim is not None and self.node.own(self.name, now) == claim:
-            generation = LockView.parse(claim).generation  # type: ignore[union-attr]
-            self._propose(LockView(generation + 1, None).value(), self.lease)
+            view = LockView.parse(claim)
+            assert view is not None
+            self._propose(LockView(view.generation + (1 if view.granted else 0), None).value(), self.lease)
 
     def v(self, now: float) -> None:
         """Dijkstra's V: :meth:`release`."""
@@ -374,6 +382,12 @@ class Mutex:
             return                                   # our claim stands; wait for agreement
         best = MUTEX_ORDER.favourite(proposals.values())
         view = None if best is None else LockView.parse(best.value)
+        if view is not None and view.holder == self.node.id and not view.granted:
+            self._claim = best.value                 # an earlier claim of ours stands: take it
+            self._requested = view.requested         # up again, with its place in the order
+            self._granted = False
+            self._propose(self._claim, self._request_lease)
+            return
         if view is not None and view.holder is not None:
             return                                   # someone's claim stands: wait
         generation = self._generation if view is None else view.generation

@@ -338,3 +338,77 @@ def test_strict_mutex_property_exclusion_and_eventual_grant_under_loss_delay_and
         assert not never, f"seed {seed}: agents {never} never granted after loss stopped ({grants})"
         total_grants += sum(grants.values())
     assert total_grants > 15 * SEEDS                    # the scenario really contends for the lock
+
+
+class _OneWay:
+    """A lossless channel that drops the frames of the directed links in ``cut``."""
+
+    def __init__(self) -> None:
+        self.inner = UniformChannel(0.0, 0.005, 0.0005)
+        self.cut: set[tuple[int, int]] = set()
+
+    def transmit(self, net: SimNetwork, sender: int, dest: int | None, size: int) -> list[tuple[int, float]]:
+        return [(r, t) for r, t in self.inner.transmit(net, sender, dest, size) if (sender, r) not in self.cut]
+
+
+def test_withdrawing_a_claim_never_ends_a_grant_it_did_not_know_of():
+    """Agents 1 and 3 do not hear each other, so 1 is granted the lock on 2's support alone;
+    3, which has just stopped hearing 2 as well, claims it too, knowing of no claim, and waits
+    for 2. 3's withdrawal must free only its own claim: a release that outranked every claim of
+    its generation would make 2 drop its support and end 1's holding while 1 still needs it (a
+    vehicle lost an area mid-junction on ``cross2`` at 50 % loss this way)."""
+    channel = _OneWay()
+    net = SimNetwork(seed=9, channel=channel)
+    nodes = {a: Node(a, CONFIG) for a in (1, 2, 3)}
+    for node in nodes.values():
+        net.add(node)
+    mx = {a: Mutex(node, NAME, lease=2.0, now=0.0) for a, node in nodes.items()}
+    net.run_until(1.0)
+    channel.cut = {(1, 3), (3, 1)}
+    net.run_until(4.9)                                   # 1 and 3 lose each other, past memory
+    assert 3 not in nodes[1].team(net.local_time(1)) and 1 not in nodes[3].team(net.local_time(3))
+    channel.cut.add((2, 3))                              # 3 stops hearing 2, but remembers it
+    mx[1].request(net.local_time(1))
+    net.at(4.95, lambda: mx[3].request(net.local_time(3)))   # 3 sees the lock free and claims it
+    net.run_until(5.5)
+    assert mx[1].held(net.local_time(1))
+    assert mx[3].state(net.local_time(3)) is MutexState.WAITING and not mx[3].held(net.local_time(3))
+    granted = nodes[1].own(NAME, net.local_time(1))
+    mx[3].release(net.local_time(3))
+    for _ in range(100):
+        net.run_until(net.now + 0.01)
+        assert mx[1].held(net.local_time(1)), "a withdrawal ended another agent's grant"
+        # not even for an instant: the holding is the grant of 5.0 s, never taken anew
+        assert nodes[1].own(NAME, net.local_time(1)) == granted and mx[1].grants == 1
+    channel.cut = set()
+    mx[1].release(net.local_time(1))
+    mx[3].request(net.local_time(3))
+    net.run_until(net.now + 4.0)                         # 3's stale claim expires with its lease at worst
+    assert [a for a in mx if mx[a].held(net.local_time(a))] == [3]
+
+
+def test_asking_again_takes_up_a_withdrawn_claim_that_still_stands():
+    """3's claim waits for 2, which hears nobody; 3 withdraws, but 1 still holds a copy of
+    the claim, and a claim outranks the free state of its generation. Asking again takes the old
+    claim up with its place in the order, instead of waiting a lease for the copies to expire,
+    and it is granted once 2 hears it."""
+    channel = _OneWay()
+    net = SimNetwork(seed=10, channel=channel)
+    nodes = {a: Node(a, CONFIG) for a in (1, 2, 3)}
+    for node in nodes.values():
+        net.add(node)
+    mx = {a: Mutex(node, NAME, lease=5.0, now=0.0) for a, node in nodes.items()}
+    net.run_until(1.0)
+    channel.cut = {(3, 2), (1, 2)}
+    mx[3].request(net.local_time(3))
+    net.run_until(1.5)
+    first = LockView.parse(nodes[1].own(NAME, net.local_time(1)))
+    assert first is not None and first.holder == 3 and not mx[3].held(net.local_time(3))
+    mx[3].release(net.local_time(3))
+    net.run_until(1.8)
+    mx[3].request(net.local_time(3))
+    channel.cut = set()
+    net.run_until(2.5)                                   # well within the 5 s lease
+    assert mx[3].held(net.local_time(3))
+    again = LockView.parse(nodes[3].own(NAME, net.local_time(3)))
+    assert again is not None and again.requested == first.requested
