@@ -414,8 +414,12 @@ class Mutex:
         if isinstance(event, AgentLeft):
             if event.reason in (LeaveReason.TIMEOUT, LeaveReason.RETRIES):
                 self._heard[event.agent] = self.node.sync_time(self._now)
-            else:                                    # said goodbye, or the application knows
+            else:
+                # It said goodbye (or the application knows it left): it takes nothing over, so
+                # the holding no longer rests on its copy, not even once that copy's validity
+                # has passed.
                 self._heard.pop(event.agent, None)
+                self._supporters -= {event.agent}
             self._check_grant()                      # a smaller team may complete agreement
             self._wake_waiters()
 

@@ -412,3 +412,29 @@ def test_asking_again_takes_up_a_withdrawn_claim_that_still_stands():
     assert mx[3].held(net.local_time(3))
     again = LockView.parse(nodes[3].own(NAME, net.local_time(3)))
     assert again is not None and again.requested == first.requested
+
+
+def test_a_supporter_gone_with_a_goodbye_no_longer_counts_when_its_copy_would_have_expired():
+    """Regression (provide-mutex, cross2, 50 % loss, seed 1): three supporters of a holder left
+    with withdrawing goodbyes; their voided copies kept the validity of the claim they had
+    copied, and when it passed the hold ended, mid-junction, although the holder had renewed
+    its claim with everyone still there. Departed supporters take nothing over, ever: the hold
+    stands as long as the holder renews it, and secure_until says so too."""
+    team = Team(4, config=CONFIG, seed=11)
+    mx = mutexes(team, lease=1.0)
+    team.run(1.0)
+    mx[1].request(team.now(1))
+    team.run(1.3)
+    assert holders(team, mx) == [1]
+    team[3].leave(team.now(3), withdraw=True)
+    team[4].leave(team.now(4), withdraw=True)
+    team.run(team.net.now)
+    team.net.remove(3)
+    team.net.remove(4)
+    for step in range(300):                            # 3 s, three leases, renewing every 0.4 s
+        if step % 40 == 0:
+            mx[1].renew(team.now(1))
+        team.run(team.net.now + 0.01)
+        assert mx[1].held(team.now(1)), f"hold ended {team.net.now - 1.3:.2f} s after the grant"
+        assert mx[1].secure_until(team.now(1)) > team[1].sync_time(team.now(1))
+    assert mx[1].grants == 1
