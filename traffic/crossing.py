@@ -20,7 +20,7 @@ runtime condition, as an ALICA query (3.4) answered by CNSMT.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
@@ -109,15 +109,18 @@ class VehicleBeliefs:
         self.view = view
         self.heard = heard
 
-    def objection(self, link: Link, clear: Mapping[str, float]) -> str | None:
+    def objection(self, link: Link, clear: Callable[[], Mapping[str, float]]) -> str | None:
         """The vehicle outside the negotiation that forbids a right on ``link`` with the occupancy
-        ``clear`` (:func:`traffic.perception.objection`), or None; without a view of its own,
-        the vehicle's sensors object."""
+        ``clear()`` (:func:`traffic.perception.objection`; asked for only when the vehicle sees
+        someone the negotiation does not cover), or None; without a view of its own, the
+        vehicle's sensors object."""
         if self.view is None:
             return BLIND
         exempt = self.heard | self.covered
-        other = objection(link, self.view.rank, clear, [s for s in self.view.seen if s.vehicle not in exempt],
-                          self.geometry, self.step)
+        unheard = [s for s in self.view.seen if s.vehicle not in exempt]
+        if not unheard:
+            return None
+        other = objection(link, self.view.rank, clear(), unheard, self.geometry, self.step)
         return None if other is None else other.vehicle
 
     def take_right(self) -> None:

@@ -115,7 +115,7 @@ class MutexStrategy:
         else:
             if not self._secure(b, claims):
                 return
-            if b.objection(self.context.geometry.links[claims.link], self._clearance(b, claims)) is not None:
+            if b.objection(self.context.geometry.links[claims.link], lambda: self._clearance(b, claims)) is not None:
                 self.context.recorder.yielded_to_unheard(b.vehicle, b.junction)
                 return
             b.take_right()

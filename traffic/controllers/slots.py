@@ -193,7 +193,7 @@ class SlotStrategy:
         b.speed_wish = self._speed(b, slot)
         if b.approach.distance <= self.params.commit_m and \
                 Slot.parse(b.node.decide(self._variable(b), b.local_now)) == slot:
-            if b.objection(b.approach.link, self._clearance(b, slot)) is not None:
+            if b.objection(b.approach.link, lambda: self._clearance(b, slot)) is not None:
                 self.context.recorder.yielded_to_unheard(b.vehicle, b.junction)
                 return
             if not slot.committed:
