@@ -98,6 +98,9 @@ class VehicleBeliefs:
     """The vehicles in its PROViDE team: the ones the negotiation reaches."""
     covered: frozenset[str] = frozenset()
     """The vehicles in its team when it took its current right: they agreed to it."""
+    agreed: bool = True
+    """Whether its current right was agreed by the negotiation; one taken without (its radio
+    failing) rests on its sensors alone, which must then clear every vehicle it sees."""
 
     def observe(self, sim_now: float, local_now: float, approach: Approach, leader: Approach | None,
                 view: View | None, heard: frozenset[str]) -> None:
@@ -109,24 +112,26 @@ class VehicleBeliefs:
         self.view = view
         self.heard = heard
 
-    def objection(self, link: Link, clear: Callable[[], Mapping[str, float]]) -> str | None:
-        """The vehicle outside the negotiation that forbids a right on ``link`` with the occupancy
-        ``clear()`` (:func:`traffic.perception.objection`; asked for only when the vehicle sees
-        someone the negotiation does not cover), or None; without a view of its own, the
-        vehicle's sensors object."""
+    def objection(self, link: Link, clear: Callable[[], Mapping[str, float]], everyone: bool = False) -> str | None:
+        """The vehicle outside the negotiation (with ``everyone``, any vehicle: for a right the
+        negotiation did not agree to) that forbids a right on ``link`` with the occupancy
+        ``clear()`` (:func:`traffic.perception.objection`; asked for only when there is such a
+        vehicle), or None; without a view of its own, the vehicle's sensors object."""
         if self.view is None:
             return BLIND
-        exempt = self.heard | self.covered
+        exempt = frozenset() if everyone else self.heard | self.covered
         unheard = [s for s in self.view.seen if s.vehicle not in exempt]
         if not unheard:
             return None
         other = objection(link, self.view.rank, clear(), unheard, self.geometry, self.step)
         return None if other is None else other.vehicle
 
-    def take_right(self) -> None:
-        """The right is decided: the vehicles heard now are the ones that agreed to it."""
+    def take_right(self, agreed: bool = True) -> None:
+        """The right is decided: the vehicles heard now are the ones that agreed to it (none, for
+        a right taken without the negotiation's agreement)."""
         self.has_right = True
-        self.covered = self.heard
+        self.agreed = agreed
+        self.covered = self.heard if agreed else frozenset()
 
     @property
     def sync_now(self) -> float:

@@ -69,6 +69,9 @@ class ControlRecorder:
     yielded: set[tuple[str, str]] = field(default_factory=set)
     """(vehicle, junction) pairs where the vehicle withheld or gave up a right because it saw a
     vehicle it could not hear that could contest it (:mod:`traffic.perception`)."""
+    fallbacks: set[tuple[str, str]] = field(default_factory=set)
+    """(vehicle, junction) pairs where the vehicle took its right without the negotiation's
+    agreement, its radio failing, on what its sensors saw."""
 
     def message(self, sender: str, nbytes: int) -> None:
         """One message put on the medium by ``sender`` (a vehicle id, or infrastructure)."""
@@ -87,6 +90,9 @@ class ControlRecorder:
 
     def yielded_to_unheard(self, vehicle: str, junction: str) -> None:
         self.yielded.add((vehicle, junction))
+
+    def fell_back(self, vehicle: str, junction: str) -> None:
+        self.fallbacks.add((vehicle, junction))
 
 
 @dataclass(frozen=True, slots=True)
@@ -331,6 +337,7 @@ def summarise(run: RunRecord) -> tuple[dict[str, Any], dict[str, Any]]:
         "decisions": len(latencies),
         "entered_without_right": sorted(map(list, run.recorder.unauthorised)),
         "yielded_to_unheard": len(run.recorder.yielded),
+        "fell_back": len(run.recorder.fallbacks),
         "messages": messages,
         "bytes": nbytes,
         "finished": len(finished),

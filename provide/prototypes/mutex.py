@@ -206,6 +206,24 @@ class Mutex:
             self._check_grant()
         return self._granted
 
+    def seize(self, now: float) -> bool:
+        """Take the lock without the team's agreement, when the own claim stands: no claim this
+        agent knows of outranks it. For an agent whose radio fails it when the agreement cannot
+        form; the mutex alone then no longer excludes others, so the caller must have its own
+        guarantee against the agents it cannot reach (a vehicle: what its sensors see).
+
+        Against the agents it can reach the seized lock still excludes: the claim is marked
+        granted, so no later claim outranks it and none of them is granted while this agent's
+        copy backs its own claim instead of theirs; and one granted before would have needed
+        that copy's support, which an agent whose own claim stands never gave. The holding
+        rests on the own claim alone (its lease; renew it). Returns :meth:`held`."""
+        self._time(now)
+        if self._claim is None:
+            self._try_claim()
+        if self._claim is not None and not self._granted and self.node.own(self.name, now) == self._claim:
+            self._latch(frozenset())     # the own proposal is the claim: by the acceptance
+        return self.held(now)            # rule, nothing this agent knows of outranks it
+
     def secure_until(self, now: float) -> float:
         """Until when (synchronised time) the current holding stands on the copies known now:
         the earliest validity, less the guard, of the own claim and of every supporter's copy
@@ -352,15 +370,19 @@ class Mutex:
         if self.variant is MutexVariant.STRICT and not all(
                 self._supports(p, sync) or self._gone(p, sync) for p in map(proposals.get, self._recent(sync))):
             return                                   # someone heard lately has not agreed yet
-        self._supporters = frozenset(a for a, p in proposals.items() if a != self.node.id and self._supports(p, sync))
+        self._latch(frozenset(a for a, p in proposals.items() if a != self.node.id and self._supports(p, sync)))
+
+    def _latch(self, supporters: frozenset[int]) -> None:
+        """Hold the lock on ``supporters``' copies, and mark the own claim granted so that no
+        later request can outrank it."""
+        self._supporters = supporters
         self._granted = True
         self._grants += 1
         view = LockView.parse(self._claim)
         assert view is not None
         if not view.granted:
-            marked = LockView(view.generation, view.holder, view.requested, True).value()
-            self._claim = marked
-            self._propose(marked, self._request_lease)
+            self._claim = LockView(view.generation, view.holder, view.requested, True).value()
+            self._propose(self._claim, self._request_lease)
 
     def _recent(self, sync: float) -> list[int]:
         """The agents in range and those that dropped out of range (missed heartbeats, the

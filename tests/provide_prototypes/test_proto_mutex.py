@@ -438,3 +438,34 @@ def test_a_supporter_gone_with_a_goodbye_no_longer_counts_when_its_copy_would_ha
         assert mx[1].held(team.now(1)), f"hold ended {team.net.now - 1.3:.2f} s after the grant"
         assert mx[1].secure_until(team.now(1)) > team[1].sync_time(team.now(1))
     assert mx[1].grants == 1
+
+
+def test_a_seized_lock_still_excludes_every_agent_that_hears_its_holder():
+    """Agent 1's radio receives nothing, so its claim cannot gather support; it seizes the lock
+    (its own claim stands in its view). Agents 2 and 3 hear it: neither is granted while 1
+    holds, since 1's copy backs its own claim, and one of them is once 1 releases. Seizing is
+    refused while another agent's claim stands."""
+    channel = _OneWay()
+    net = SimNetwork(seed=12, channel=channel)
+    nodes = {a: Node(a, CONFIG) for a in (1, 2, 3)}
+    for node in nodes.values():
+        net.add(node)
+    mx = {a: Mutex(node, NAME, lease=2.0, now=0.0) for a, node in nodes.items()}
+    net.run_until(1.0)
+    channel.cut = {(2, 1), (3, 1)}
+    mx[1].request(net.local_time(1))
+    net.run_until(1.5)
+    assert not mx[1].held(net.local_time(1))              # no support reaches it
+    assert mx[1].seize(net.local_time(1))
+    mx[2].request(net.local_time(2))
+    mx[3].request(net.local_time(3))
+    for step in range(150):
+        if step % 50 == 0:
+            mx[1].renew(net.local_time(1))
+        net.run_until(net.now + 0.01)
+        assert [a for a in mx if mx[a].held(net.local_time(a))] == [1]
+        assert not mx[2].seize(net.local_time(2))          # 1's granted claim stands in its view
+    mx[1].release(net.local_time(1))
+    channel.cut = set()
+    net.run_until(net.now + 1.0)
+    assert [a for a in mx if mx[a].held(net.local_time(a))] in ([2], [3])

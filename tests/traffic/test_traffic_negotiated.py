@@ -89,6 +89,20 @@ def test_mutexes_are_safe_on_every_network(tmp_path: Path, name: str) -> None:
     assert_safe_and_complete(summary, details, min_vehicles=10)
 
 
+@pytest.mark.parametrize("controller", ["provide-slots", "provide-mutex"])
+def test_a_radio_that_hears_a_tenth_is_slow_never_unsafe(tmp_path: Path, controller: str) -> None:
+    """At loss 0.9 vehicles hear each other now and then, too seldom to agree: slots are
+    committed among the few heard, and vehicles whose mutexes cannot gather agreement seize
+    them, crossing on what their sensors see; every vehicle gets through."""
+    summary, details = run(tmp_path, controller, seed=1, loss=0.9, duration=30.0)
+    assert summary["collisions"] == 0
+    assert details["sumo_collisions"] == [] and details["area_overlaps"] == []
+    assert details["entered_without_right"] == []
+    assert summary["vehicles"] >= 15 and summary["unfinished"] == 0
+    if controller == "provide-mutex":
+        assert details["fell_back"] > 0                  # unanimity at 90 % loss does not form
+
+
 @pytest.mark.parametrize("name", NETWORKS)
 @pytest.mark.parametrize("controller", ["provide-slots", "provide-mutex"])
 def test_a_radio_that_hears_nothing_is_slow_never_unsafe(tmp_path: Path, name: str, controller: str) -> None:

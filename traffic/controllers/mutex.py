@@ -27,7 +27,7 @@ from traffic.controllers.negotiated import NegotiatedController
 from traffic.crossing import VehicleBeliefs
 from traffic.geometry import ConflictSpan
 from traffic.occupancy import EntryPlan, commanded_speed
-from traffic.scenario import non_negative_problems, positive_problems
+from traffic.scenario import non_negative_problems, positive_problems, probability_problems
 
 __all__ = ["ProvideMutex"]
 
@@ -47,6 +47,8 @@ class _Claims:
     mutexes: list[Mutex]
     released: set[str] = field(default_factory=set)
     renewed: dict[str, float] = field(default_factory=dict)
+    seized: set[str] = field(default_factory=set)
+    """Areas whose mutex the vehicle seized, its radio failing (:meth:`provide.prototypes.Mutex.seize`)."""
 
 
 class MutexStrategy:
@@ -102,23 +104,53 @@ class MutexStrategy:
             return
         now = b.local_now
         if not self._leader_gone(b):                   # someone pulled in ahead: back off
-            for span, mutex in zip(claims.spans, claims.mutexes):
-                if span.area not in claims.released:
-                    mutex.release(now)
+            self._back_off(claims, now)
             return
+        failing = self._radio_failing(b)
+        link = self.context.geometry.links[claims.link]
+        everyone = failing or bool(claims.seized)     # a seized mutex rests on the sensors alone
+        if b.objection(link, lambda: self._clearance(b, claims), everyone=everyone) is not None:
+            self._back_off(claims, now)                # hold nothing while it must wait anyway:
+            self.context.recorder.yielded_to_unheard(b.vehicle, b.junction)
+            return                                     # the vehicle it waits for may need it
         for span, mutex in zip(claims.spans, claims.mutexes):
             if span.area in claims.released:
                 continue
-            if not mutex.request(now, self.params.lease_s):
+            held = mutex.request(now, self.params.lease_s)
+            if not held and failing and mutex.seize(now):
+                held = True
+                claims.seized.add(span.area)
+            if not held:
                 break                                  # canonical order: one at a time
             self._renew(claims, span.area, mutex, now)
         else:
             if not self._secure(b, claims):
                 return
-            if b.objection(self.context.geometry.links[claims.link], lambda: self._clearance(b, claims)) is not None:
-                self.context.recorder.yielded_to_unheard(b.vehicle, b.junction)
-                return
-            b.take_right()
+            agreed = not claims.seized
+            b.take_right(agreed)
+            if not agreed:
+                self.context.recorder.fell_back(b.vehicle, b.junction)
+
+    @staticmethod
+    def _back_off(claims: _Claims, now: float) -> None:
+        """Give back every mutex not yet released (held or asked for): ask again later."""
+        for span, mutex in zip(claims.spans, claims.mutexes):
+            if span.area not in claims.released:
+                mutex.release(now)
+        claims.seized.clear()
+
+    def _radio_failing(self, b: VehicleBeliefs) -> bool:
+        """Whether the vehicle may seize its mutexes: it has asked for ``fallback_s`` and its
+        PROViDE loss estimate (eq. 7.24) to the vehicles it hears averages ``fallback_loss`` or
+        more, so agreement among them is not to be expected. Its sensors then stand in for the
+        agreement of every vehicle it sees, heard or not (:mod:`traffic.perception`)."""
+        now = b.local_now
+        if now - b.memory.setdefault("asked", now) < self.params.fallback_s:
+            return False
+        peers = b.node.team(now) - {b.node.id}
+        if not peers:
+            return False                               # alone, it is granted without seizing
+        return sum(b.node.link(p).loss for p in peers) / len(peers) >= self.params.fallback_loss
 
     def cross(self, b: VehicleBeliefs, ctx: Context) -> None:
         claims: _Claims = b.memory["claims"]
@@ -264,6 +296,12 @@ class ProvideMutex(NegotiatedController):
         an area; held claims are renewed every half lease, each renewal a monotonic-accepts
         round, so a longer lease costs fewer messages."""
         stop_margin_m: float = 1.0
+        fallback_s: float = 3.0
+        """How long a vehicle asks before it may seize its mutexes when its radio fails."""
+        fallback_loss: float = 0.8
+        """The mean estimated loss to the vehicles it hears from which its radio counts as failing:
+        a monotonic-accepts round to n vehicles then succeeds with probability below
+        ``0.2 ** (2 n)`` per try."""
         team_per_lane: int = 1
         """Only the vehicle at the head of a lane requests (its leader must have passed the
         line), so followers in the team would only acknowledge: they join as their leader
@@ -271,7 +309,7 @@ class ProvideMutex(NegotiatedController):
 
         def problems(self) -> dict[str, str]:
             out = super().problems() | positive_problems(self, "request_m", "lease_s") | non_negative_problems(
-                self, "listen_s", "stop_margin_m")
+                self, "listen_s", "stop_margin_m", "fallback_s") | probability_problems(self, "fallback_loss")
             if self.variant not in ("strict", "weak"):
                 out["variant"] = f"must be 'strict' or 'weak', got {self.variant!r}"
             return out

@@ -318,7 +318,7 @@ class NegotiatedController(Controller):
         if not b.has_right or a.inside or a.link is None:
             return
         on_link = self.strategy.right_link(b) == a.link.id
-        if on_link and b.objection(a.link, lambda: self.strategy.clearance(b)) is None:
+        if on_link and b.objection(a.link, lambda: self.strategy.clearance(b), everyone=not b.agreed) is None:
             return
         if can_stop(a, b.kinematics, self.context.step_length):
             self.strategy.give_up(b)
