@@ -1,4 +1,4 @@
-"""Replicated proposals (7.2.1) and the empty proposal."""
+"""Replicated proposals (7.2.1), the empty proposal, and the shape of proposal values."""
 
 from __future__ import annotations
 
@@ -71,3 +71,41 @@ def normalise(value: Any) -> Any:
     except (TypeError, ValueError, OverflowError) as error:
         raise TypeError(f"proposal value is not msgpack-serialisable: {error}") from None
     return msgpack.unpackb(packed, raw=False, strict_map_key=False)
+
+
+_SCALARS = frozenset({int, float, str, bytes, bool, type(None), msgpack.ExtType, msgpack.Timestamp})
+
+
+@dataclass(frozen=True, slots=True)
+class Shape:
+    """How a value is built: ``depth`` levels of lists and maps (0 for a scalar), ``containers``
+    lists and maps, ``elements`` items in them (a map entry counts as two)."""
+
+    depth: int
+    containers: int
+    elements: int
+
+
+def shape(value: Any, max_depth: int) -> Shape | None:
+    """The shape of a msgpack value, or None when it nests deeper than ``max_depth``.
+
+    Breadth-first and without recursion; a list whose items are all scalars costs one C-level
+    pass over their types, so flat values (the common case) are cheap.
+    """
+    if type(value) is not list and type(value) is not dict:
+        return Shape(0, 0, 0)
+    depth = containers = elements = 0
+    level: list[Any] = [value]
+    while level:
+        depth += 1
+        if depth > max_depth:
+            return None
+        containers += len(level)
+        below: list[Any] = []
+        for container in level:
+            items = container if type(container) is list else container.values()
+            elements += len(container) if type(container) is list else 2 * len(container)
+            if not _SCALARS.issuperset(set(map(type, items))):
+                below.extend(x for x in items if type(x) is list or type(x) is dict)
+        level = below
+    return Shape(depth, containers, elements)

@@ -158,7 +158,9 @@ class SimNetwork:
         self._seq = 0
         self._wake_at: dict[int, float] = {}
         self._dirty: dict[int, None] = {}
-        self._decoded: dict[tuple[int, int, int], dict[bytes, object]] = {}
+        self._decoded: dict[tuple[int, int, int, int], dict[bytes, object]] = {}
+        self._caches: dict[int, dict[bytes, object]] = {}
+        self._in_flight: dict[bytes, int] = {}
 
     @property
     def agents(self) -> list[int]:
@@ -178,8 +180,9 @@ class SimNetwork:
         if position is not None:
             self.positions[node.id] = position
         codec = node.codec
-        layout = (codec.id_bits, codec.max_packet, codec.max_list)
-        node.codec.share_decoded(self._decoded.setdefault(layout, {}))
+        layout = (codec.id_bits, codec.max_packet, codec.max_list, codec.max_depth)
+        cache = self._caches[node.id] = self._decoded.setdefault(layout, {})
+        codec.share_decoded(cache)  # type: ignore[arg-type]
         node.set_driver(self._mark)
         self._mark(node)
         self._flush()
@@ -238,13 +241,14 @@ class SimNetwork:
             self.now = when
             if kind == _DELIVER:
                 node = nodes.get(agent)
+                data, message_type = payload  # type: ignore[misc]
                 if node is not None:
-                    data, message_type = payload  # type: ignore[misc]
                     counters = self.counters[agent]
                     counters.delivered[message_type] += 1
                     counters.delivered_bytes[message_type] += len(data)
                     self.deliveries += 1
                     node.receive(data, self.clocks[agent].local(when))
+                self._arrived(data)
             elif kind == _WAKE:
                 if self._wake_at.get(agent) == when:
                     del self._wake_at[agent]
@@ -296,3 +300,18 @@ class SimNetwork:
         payload = (out.data, out.kind)
         for receiver, when in arrivals:
             self._push(when, _DELIVER, receiver, payload)
+            cache = self._caches.get(receiver)
+            if cache is not None:
+                cache.setdefault(out.data, None)
+        if arrivals:
+            self._in_flight[out.data] = self._in_flight.get(out.data, 0) + len(arrivals)
+
+    def _arrived(self, data: bytes) -> None:
+        """One copy of ``data`` arrived; after the last, its shared decoding is let go."""
+        left = self._in_flight[data] - 1
+        if left:
+            self._in_flight[data] = left
+            return
+        del self._in_flight[data]
+        for cache in self._decoded.values():
+            cache.pop(data, None)

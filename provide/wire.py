@@ -3,13 +3,19 @@
 A packet is ``[version, type, sender, ...fields]``. Decoding never raises into the protocol: a
 packet that is oversized, not msgpack, truncated, of another version, of an unknown type, or has
 any field of the wrong type or range yields a :class:`Dropped` with the reason, which the node
-counts. Message identifiers follow 8.3: ``lamport << id_bits | sender``, unique per transmission.
+counts. Message identifiers follow 8.3: ``lamport << id_bits | sender``, unique per transmission;
+they fit the wire's integers (at most ``MAX_INT``), so a logical time is at most
+:attr:`Codec.max_lamport`. Values (of proposals and write requests) nest at most ``max_depth``
+lists and maps deep and encode in at most :attr:`Codec.max_value` bytes, so that any message a
+node builds from what it received fits a packet again; error details never ``repr`` a whole
+value (see docs/provide.md, "Limits").
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+import reprlib
+from dataclasses import dataclass, replace
 from enum import Enum, IntEnum
 from typing import Any
 
@@ -17,10 +23,13 @@ import msgpack
 
 from .methods import Acceptance, Distribution
 from .names import check_name
-from .proposal import EMPTY, Proposal
+from .proposal import EMPTY, Proposal, shape
 
 VERSION = 1
 MAX_INT = 2**63 - 1
+#: Bytes of a packet that are not the value, at most: header, identifiers, a name of 255
+#: four-byte characters, the proposal's other fields (an agent list that does not fit is left out).
+VALUE_OVERHEAD = 1200
 _INT = {int}
 _FLOAT = {float}
 
@@ -47,6 +56,18 @@ class DropReason(Enum):
     VERSION = "version"
     UNKNOWN_TYPE = "unknown-type"
     INVALID_FIELD = "invalid-field"
+    TOO_DEEP = "too-deep"                 # a value nests deeper than max_depth
+    # dropped by the node's limits (docs/provide.md, "Limits"), not by the codec
+    LAMPORT_JUMP = "lamport-jump"         # a logical time too far ahead, not confirmed
+    LAMPORT_RANGE = "lamport-range"       # a logical time past half the identifier range
+    CLOCK_JUMP = "clock-jump"             # a heartbeat's clock too far off, not confirmed
+    PERIOD = "period"                     # a heartbeat period above max_peer_period
+    PEERS = "peers"                       # a new sender while max_peers others are known
+    SENDER_VARIABLES = "sender-variables"  # the sender has max_sender_variables proposals here
+    SENDER_BYTES = "sender-bytes"         # the sender's proposals would exceed max_sender_bytes
+    VARIABLES = "variables"               # the store has max_variables variables
+    HELD_BYTES = "held-bytes"             # all remote proposals would exceed max_held_bytes
+    TASKS = "tasks"                       # a level-3 command while max_tasks tasks run
 
 
 @dataclass(frozen=True, slots=True)
@@ -160,10 +181,25 @@ class Dropped:
 class _Invalid(Exception):
     """A field failed validation; caught inside :meth:`Codec.decode` only."""
 
+    def __init__(self, detail: str, reason: DropReason = DropReason.INVALID_FIELD) -> None:
+        super().__init__(detail)
+        self.reason = reason
+
+
+_BRIEF = reprlib.Repr()
+_BRIEF.maxlevel = 2
+_BRIEF.maxlist = _BRIEF.maxdict = 4
+_BRIEF.maxstring = _BRIEF.maxother = _BRIEF.maxlong = 30
+
+
+def _brief(value: Any) -> str:
+    """A short repr for error details: bounded in depth and length, whatever the value."""
+    return _BRIEF.repr(value)
+
 
 def _int(value: Any, lo: int = 0, hi: int = MAX_INT) -> int:
     if type(value) is not int or not lo <= value <= hi:
-        raise _Invalid(f"expected an integer in [{lo}, {hi}], got {value!r:.40}")
+        raise _Invalid(f"expected an integer in [{lo}, {hi}], got {_brief(value)}")
     return value
 
 
@@ -174,7 +210,7 @@ def _time(value: Any) -> float:
         return value
     if type(value) is int:
         return float(value)
-    raise _Invalid(f"expected a time, got {value!r:.40}")
+    raise _Invalid(f"expected a time, got {_brief(value)}")
 
 
 def _nonnegative(value: Any) -> float:
@@ -190,7 +226,7 @@ def _optional_time(value: Any) -> float | None:
 
 def _list(value: Any, length: int | None = None) -> list[Any]:
     if type(value) is not list or (length is not None and len(value) != length):
-        raise _Invalid(f"expected a list{'' if length is None else f' of {length}'}, got {value!r:.40}")
+        raise _Invalid(f"expected a list{'' if length is None else f' of {length}'}, got {_brief(value)}")
     return value
 
 
@@ -203,22 +239,27 @@ def _name(value: Any) -> str:
 
 def _bool(value: Any) -> bool:
     if type(value) is not bool:
-        raise _Invalid(f"expected a boolean, got {value!r:.40}")
+        raise _Invalid(f"expected a boolean, got {_brief(value)}")
     return value
 
 
 class Codec:
     """Encodes and validates messages for one team's identifier layout and packet size limit."""
 
-    def __init__(self, id_bits: int = 16, max_packet: int = 65507, max_list: int = 1024) -> None:
+    def __init__(self, id_bits: int = 16, max_packet: int = 65507, max_list: int = 1024,
+                 max_depth: int = 32) -> None:
         self.id_bits = id_bits
         self.max_id = (1 << id_bits) - 1
+        #: The largest logical time a message identifier can carry.
+        self.max_lamport = MAX_INT >> id_bits
         self.max_packet = max_packet
+        #: The largest encoded value: any message carrying it fits ``max_packet``.
+        self.max_value = max_packet - VALUE_OVERHEAD
         self.max_list = max_list
+        self.max_depth = max_depth
         self.max_names = 4096
         self._names: set[str] = set()
-        self._cache: dict[bytes, Message | Dropped] | None = None
-        self._cache_size = 0
+        self._cache: dict[bytes, Message | Dropped | None] | None = None
 
     def message_id(self, lamport: int, sender: int) -> int:
         return (lamport << self.id_bits) | sender
@@ -268,6 +309,10 @@ class Codec:
         else:
             raise TypeError(f"not a PROViDE message: {m!r}")
         data = msgpack.packb([VERSION, int(kind), m.sender, *body], use_bin_type=True)
+        if len(data) > self.max_packet and isinstance(m, Command | Ack) and m.awaiting:
+            # a list of the agents awaited that does not fit is left out: an empty list asks
+            # every receiver to answer, which costs answers but guarantees the same
+            return self.encode(replace(m, awaiting=()))
         if len(data) > self.max_packet:
             raise ValueError(f"{kind.name.lower()} for sender {m.sender} is {len(data)} bytes, "
                              f"over the packet limit of {self.max_packet}")
@@ -275,26 +320,25 @@ class Codec:
 
     # -- decoding ---------------------------------------------------------------------------
 
-    def share_decoded(self, cache: dict[bytes, Message | Dropped], size: int = 4096) -> None:
+    def share_decoded(self, cache: dict[bytes, Message | Dropped | None]) -> None:
         """Share decoding results with other codecs of the same layout.
 
         A simulated broadcast hands the same datagram to every receiver; decoding and validating
-        it once is exact, because decoding is a pure function of the bytes. Decoded values are
-        then shared between receivers, so applications must treat proposal values as immutable
-        (they are replicas).
+        it once is exact, because decoding is a pure function of the bytes. The medium enters
+        each packet it sends (as None) and removes it when its last copy has arrived, so the
+        cache holds decodings of the packets in flight and of nothing else; packets it does not
+        hold are decoded alone. Decoded values are shared between receivers, so applications
+        must treat proposal values as immutable (they are replicas).
         """
         self._cache = cache
-        self._cache_size = size
 
     def decode(self, data: bytes) -> Message | Dropped:
         """Decode and validate one packet; never raises."""
         cache = self._cache
-        if cache is None:
+        if cache is None or data not in cache:
             return self._decode_packet(data)
-        result = cache.get(data)
+        result = cache[data]
         if result is None:
-            if len(cache) >= self._cache_size:
-                cache.clear()
             result = cache[data] = self._decode_packet(data)
         return result
 
@@ -313,17 +357,17 @@ class Codec:
         if type(raw) is not list or len(raw) < 3:
             return Dropped(DropReason.MALFORMED, "not a message array")
         if raw[0] != VERSION or type(raw[0]) is not int:
-            return Dropped(DropReason.VERSION, f"version {raw[0]!r:.20}")
+            return Dropped(DropReason.VERSION, f"version {_brief(raw[0])}")
         try:
             kind = MsgType(raw[1]) if type(raw[1]) is int else None
         except ValueError:
             kind = None
         if kind is None:
-            return Dropped(DropReason.UNKNOWN_TYPE, f"type {raw[1]!r:.20}")
+            return Dropped(DropReason.UNKNOWN_TYPE, f"type {_brief(raw[1])}")
         try:
-            return self._decode(kind, raw)
+            return self._decode(kind, raw, len(data) > self.max_value)
         except _Invalid as error:
-            return Dropped(DropReason.INVALID_FIELD, f"{kind.name.lower()}: {error}")
+            return Dropped(error.reason, f"{kind.name.lower()}: {error}")
 
     def _sender(self, value: Any) -> int:
         return _int(value, 1, self.max_id)
@@ -341,7 +385,7 @@ class Codec:
             return ()
         if (len(items) > self.max_list or set(map(type, items)) != _INT
                 or min(items) < 1 or max(items) > self.max_id):
-            raise _Invalid(f"bad agent list {items!r:.60}")
+            raise _Invalid(f"bad agent list {_brief(items)}")
         return tuple(items)
 
     def _times(self, value: Any, length: int, nonnegative: bool) -> tuple[float, ...]:
@@ -349,20 +393,28 @@ class Codec:
         if not items:
             return ()
         if set(map(type, items)) != _FLOAT or not all(map(math.isfinite, items)):
-            raise _Invalid(f"bad time list {items!r:.60}")
+            raise _Invalid(f"bad time list {_brief(items)}")
         if nonnegative and min(items) < 0.0:
-            raise _Invalid(f"negative duration in {items!r:.60}")
+            raise _Invalid(f"negative duration in {_brief(items)}")
         return tuple(items)
 
-    def _decode_proposal(self, value: Any, agent: int) -> Proposal | None:
+    def _value(self, value: Any, big: bool) -> Any:
+        """A value bounded in nesting and (for packets that could hold more) in encoded size."""
+        if shape(value, self.max_depth) is None:
+            raise _Invalid(f"value nested deeper than {self.max_depth}", DropReason.TOO_DEEP)
+        if big and len(msgpack.packb(value, use_bin_type=True)) > self.max_value:
+            raise _Invalid(f"value over {self.max_value} bytes", DropReason.OVERSIZED)
+        return value
+
+    def _decode_proposal(self, value: Any, agent: int, big: bool) -> Proposal | None:
         if value is None:
             return None
         f = _list(value, 7)
-        lamport = _int(f[0])
+        lamport = _int(f[0], 0, self.max_lamport)
         empty = _bool(f[1])
         distribution = _DISTRIBUTIONS[_int(f[5], 0, len(_DISTRIBUTIONS) - 1)]
         acceptance = _ACCEPTANCES[_int(f[6], 0, len(_ACCEPTANCES) - 1)]
-        return Proposal(agent, EMPTY if empty else f[2], lamport, _time(f[3]),
+        return Proposal(agent, EMPTY if empty else self._value(f[2], big), lamport, _time(f[3]),
                         _optional_time(f[4]), distribution, acceptance)
 
     def _name(self, value: Any) -> str:
@@ -374,7 +426,7 @@ class Codec:
             self._names.add(name)
         return name
 
-    def _decode(self, kind: MsgType, raw: list[Any]) -> Message:
+    def _decode(self, kind: MsgType, raw: list[Any], big: bool) -> Message:
         sender = self._sender(raw[2])
         f = raw[3:]
         if kind is MsgType.HEARTBEAT:
@@ -387,7 +439,7 @@ class Codec:
                              self._times(f[5], len(peers), False), self._times(f[6], len(peers), True))
         if kind is MsgType.COMMAND:
             _list(f, 5)
-            proposal = self._decode_proposal(f[2], sender)
+            proposal = self._decode_proposal(f[2], sender, big)
             if proposal is None:
                 raise _Invalid("command without a proposal")
             return Command(sender, self._msg_id(f[0], sender), self._name(f[1]), proposal,
@@ -396,7 +448,7 @@ class Codec:
             _list(f, 7)
             origin = self._sender(f[2])
             return Ack(sender, self._msg_id(f[0], sender), self._name(f[1]), origin,
-                       self._msg_id(f[3], origin), self._decode_proposal(f[4], sender),
+                       self._msg_id(f[3], origin), self._decode_proposal(f[4], sender, big),
                        self._agents(f[5]), _bool(f[6]))
         if kind is MsgType.SHORT_ACK:
             _list(f, 2)
@@ -409,10 +461,10 @@ class Codec:
             _list(f, 6)
             empty = _bool(f[3])
             return Write(sender, self._msg_id(f[0], sender), _int(f[1]), self._name(f[2]),
-                         EMPTY if empty else f[4], _optional_time(f[5]))
+                         EMPTY if empty else self._value(f[4], big), _optional_time(f[5]))
         if kind is MsgType.RESPONSE:
             _list(f, 4)
             return Response(sender, self._msg_id(f[0], sender), _int(f[1]), self._name(f[2]),
-                            self._decode_proposal(f[3], sender))
+                            self._decode_proposal(f[3], sender, big))
         _list(f, 1)
         return Bye(sender, _bool(f[0]))
