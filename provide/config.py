@@ -23,6 +23,20 @@ class NodeConfig:
     ``p_resend`` is the a-priori P(D_e <= t_r) of eq. 7.22 (0.75 in the experiments of 11.2);
     ``retries`` the retry limit c_r (10 there); ``processing`` the offset c_p of eq. 7.16.
     Before a link has delay samples, ``prior_delay``/``prior_diversity`` stand in for them.
+
+    The ``max_*`` fields bound what packets may do to the node (docs/provide.md, "Limits"); a
+    packet that would exceed one is dropped and counted in ``NodeStats.dropped`` by reason:
+    ``max_lamport_step`` (logical time) and ``max_clock_step`` (seconds of synchronised time)
+    are the largest steps one packet may move those clocks by unless the sender's previous
+    packet asked for such a step too; ``max_peer_period`` the longest heartbeat period a peer
+    may announce; ``max_depth`` the deepest nesting of lists and maps in a value;
+    ``max_peers`` how many other agents the node keeps state for; ``max_sender_variables`` and
+    ``max_sender_bytes`` how many proposals, and how large a footprint (encoded bytes plus 64 per
+    list or map, 16 per element and 256 per proposal), one sender may have held here;
+    ``max_variables`` and ``max_held_bytes`` the same for the whole store and all senders;
+    ``max_tasks`` how many distribution and acknowledgement tasks may run before packets may
+    start no more (engagement updates for newly heard agents, level-3 acknowledgements; the
+    application's own proposals always start theirs).
     """
 
     id_bits: int = 16
@@ -52,6 +66,16 @@ class NodeConfig:
     default_acceptance: Acceptance = Acceptance.HAPPENED_AFTER
     default_decision: Decision = Decision.OWN_PROPOSAL
     max_notifications: int = 1000
+    max_lamport_step: int = 2**24
+    max_clock_step: float = 1.0
+    max_peer_period: float = 60.0
+    max_depth: int = 32
+    max_peers: int = 1024
+    max_sender_variables: int = 1024
+    max_sender_bytes: int = 2 * 2**20
+    max_variables: int = 4096
+    max_held_bytes: int = 16 * 2**20
+    max_tasks: int = 4096
     seed: int = 0
 
     def __post_init__(self) -> None:
@@ -76,8 +100,20 @@ class NodeConfig:
             problems.append(f"clock_gain={self.clock_gain} (0 < g <= 1)")
         if self.cycle <= 0.0:
             problems.append(f"cycle={self.cycle} (> 0)")
-        if self.max_packet < 512:
-            problems.append(f"max_packet={self.max_packet} (>= 512)")
+        if self.max_packet < 2048:
+            problems.append(f"max_packet={self.max_packet} (>= 2048)")
+        if self.max_lamport_step < 1:
+            problems.append(f"max_lamport_step={self.max_lamport_step} (>= 1)")
+        if self.max_clock_step <= 0.0:
+            problems.append(f"max_clock_step={self.max_clock_step} (> 0)")
+        if self.max_peer_period < self.heartbeat_period:
+            problems.append(f"max_peer_period={self.max_peer_period} (>= heartbeat_period)")
+        if not 1 <= self.max_depth <= 64:
+            problems.append(f"max_depth={self.max_depth} (1..64)")
+        for name in ("max_peers", "max_sender_variables", "max_sender_bytes", "max_variables",
+                     "max_held_bytes", "max_tasks"):
+            if getattr(self, name) < 1:
+                problems.append(f"{name}={getattr(self, name)} (>= 1)")
         for scope in self.scopes:
             try:
                 check_scope(scope)

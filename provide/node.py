@@ -26,18 +26,21 @@ from .config import Mode, NodeConfig
 from .decision import DecisionMethod, DecisionView, decide
 from .events import (AgentJoined, AgentLeft, Change, ChangeCause, Distributed, Event,
                      LeaveReason, RequestDone)
+from .limits import PROPOSAL_COST, Holding, Ledger, StepFilter, footprint
 from .link import Link
 from .methods import Acceptance, Decision, Distribution
 from .names import check_name, check_scope, scope_of, within
-from .proposal import EMPTY, Proposal, normalise
+from .proposal import EMPTY, Proposal, normalise, shape
 from .store import Arrival, Subscriber, Variable, VariableSpec
 from .tasks import AckTask, CommandTask, RequestTask, Transmission
 from .team import Team
-from .wire import (Ack, Bye, Codec, Command, Dropped, Heartbeat, Message, MsgType, Read,
-                   Response, ShortAck, Write)
+from .wire import (Ack, Bye, Codec, Command, DropReason, Dropped, Heartbeat, Message, MsgType,
+                   Read, Response, ShortAck, Write)
 
 #: Timers due within this margin of the wake-up time fire in it (float round trips of drivers).
 _EPSILON = 1e-9
+#: Own heartbeat send times remembered to check the echoes peers send back.
+_ECHOED_BEATS = 16
 
 _TYPES: dict[type, MsgType] = {Heartbeat: MsgType.HEARTBEAT, Command: MsgType.COMMAND,
                                Ack: MsgType.ACK, ShortAck: MsgType.SHORT_ACK, Read: MsgType.READ,
@@ -86,7 +89,7 @@ class Node:
 
     def __init__(self, agent_id: int, config: NodeConfig | None = None, now: float = 0.0) -> None:
         self.config = config or NodeConfig()
-        self.codec = Codec(self.config.id_bits, self.config.max_packet)
+        self.codec = Codec(self.config.id_bits, self.config.max_packet, max_depth=self.config.max_depth)
         if not 1 <= agent_id <= self.codec.max_id:
             raise ValueError(f"agent id {agent_id} outside 1..{self.codec.max_id} "
                              f"(id_bits={self.config.id_bits})")
@@ -105,13 +108,26 @@ class Node:
         self._clock_diffs: dict[int, float] = {}
         self._hb_seq = 0
         self._commands: dict[tuple[str, int | None], CommandTask] = {}
+        self._command_dests: dict[str, set[int | None]] = {}
         self._command_ids: dict[int, tuple[str, int | None]] = {}
         self._acks: dict[tuple[str, int], AckTask] = {}
         self._ack_ids: dict[int, tuple[str, int]] = {}
         self._requests: dict[int, RequestTask] = {}
-        self._served: dict[int, tuple[int, Proposal | None, str]] = {}
+        self._served: dict[int, int] = {}
         self._timers: list[tuple[float, int, _Timer, Any]] = []
         self._timer_seq = 0
+        self._timers_compact = 256
+        self._beats: deque[float] = deque(maxlen=_ECHOED_BEATS)
+        self._lamport_steps = StepFilter(self.config.max_lamport_step)
+        self._clock_steps = StepFilter(self.config.max_clock_step)
+        #: The logical clock takes no received time in the last quarter of the identifier range
+        #: (left for its own ticks), and no jump beyond ``max_lamport_step`` past the first
+        #: quarter (so a team pushed there keeps half the range for ordinary steps).
+        quarter = self.codec.max_lamport >> 2
+        self._lamport_ceiling = self.codec.max_lamport - quarter
+        self._jump_ceiling = quarter
+        self._ledger = Ledger()
+        self._incoming: tuple[Proposal, int] | None = None
         self._team_check: float | None = None
         self._slot_at: float | None = None
         self._outgoing: list[Outgoing] = []
@@ -161,13 +177,7 @@ class Node:
         now = self._advance(now)
         self._require_open()
         var = self._declared(name)
-        value = normalise(value)
-        if value is not EMPTY:
-            size = len(msgpack.packb(value, use_bin_type=True))
-            if size > self.config.max_packet - 512:
-                raise ValueError(f"proposal for {name} is {size} bytes, too large for the packet "
-                                 f"limit of {self.config.max_packet}")
-        self._set_own(var, value, now, validity, ChangeCause.APPLICATION)
+        self._set_own(var, self._sendable(name, value), now, validity, ChangeCause.APPLICATION)
 
     def decide(self, name: str, now: float) -> Any:
         """The decided value of ``name``, or EMPTY when no value qualifies yet."""
@@ -253,6 +263,12 @@ class Node:
                   for t in self._requests.values()]
         return lines
 
+    def holding(self) -> Holding:
+        """What the node holds against its limits (docs/provide.md, "Limits")."""
+        ledger = self._ledger
+        return Holding(len(self._vars), len(self._links), len(ledger.costs), ledger.total,
+                       max(ledger.held.values(), default=0), len(self._timers))
+
     @property
     def scopes(self) -> tuple[str, ...]:
         return tuple(self._scopes)
@@ -275,7 +291,8 @@ class Node:
 
     def write(self, agent: int, name: str, value: Any, now: float, validity: float | None = None) -> int:
         """Ask ``agent`` to set its own proposal for ``name`` to ``value`` (7.3.5)."""
-        return self._request(agent, name, now, write=True, value=normalise(value), validity=validity)
+        return self._request(agent, name, now, write=True, value=self._sendable(name, value),
+                             validity=validity)
 
     def forget(self, agent: int, now: float) -> None:
         """The application observed that ``agent`` left (7.5.3): take it out of the team."""
@@ -336,7 +353,8 @@ class Node:
                 self._fire(entry, now)
 
     def receive(self, data: bytes, now: float) -> None:
-        """Process one datagram; invalid packets are counted and dropped, never raised."""
+        """Process one datagram; invalid packets, and packets beyond the node's limits, are
+        counted and dropped, never raised."""
         now = self._advance(now)
         if self.closed:
             self.stats.filtered["closed"] += 1
@@ -348,9 +366,19 @@ class Node:
         if message.sender == self.id:
             self.stats.filtered["own"] += 1
             return
+        refused = self._admit(message, now)
+        if refused is not None:
+            self.stats.dropped[refused] += 1
+            return
+        try:
+            self._process(message, len(data), now)
+        finally:
+            self._incoming = None
+
+    def _process(self, message: Message, size: int, now: float) -> None:
         kind = _TYPES[type(message)]
         self.stats.received[kind] += 1
-        self.stats.received_bytes[kind] += len(data)
+        self.stats.received_bytes[kind] += size
         sender = message.sender
         if isinstance(message, Bye):
             if message.withdraw:
@@ -362,6 +390,96 @@ class Node:
         self._handlers[type(message)](message, now)
         if joined:
             self._joined(sender, now)
+
+    # ------------------------------------------------------------------ limits
+
+    def _admit(self, m: Message, now: float) -> DropReason | None:
+        """The limits on what one packet may do (docs/provide.md, "Limits"), checked before it
+        changes anything. An admitted packet's logical times are taken into the Lamport clock
+        here (Lamport's rule, 7.2.1), so the handlers see them."""
+        c = self.config
+        sender = m.sender
+        if isinstance(m, Bye):
+            return None                  # creates nothing; only ends what is there
+        if sender not in self._links and len(self._links) >= c.max_peers and not self._forget_a_peer():
+            return DropReason.PEERS
+        if isinstance(m, Heartbeat):
+            if m.period > c.max_peer_period:
+                return DropReason.PERIOD
+            link = self._links.get(sender)
+            delay = c.prior_delay if link is None else link.mean_delay
+            diff = m.sync_time + delay - self._clock.target(now)
+            return None if self._clock_steps.admit(sender, diff) else DropReason.CLOCK_JUMP
+        if isinstance(m, ShortAck):
+            return None
+        if (isinstance(m, Command) and m.proposal.distribution is Distribution.MONOTONIC_ACCEPTS
+                and (m.name, sender) not in self._acks and self._tasks_full()):
+            return DropReason.TASKS
+        lamport = self.codec.lamport_of(m.msg_id)
+        proposal = m.proposal if isinstance(m, Command | Ack | Response) else None
+        if proposal is not None and proposal.lamport > lamport:
+            lamport = proposal.lamport
+        step = max(lamport - self.lamport, 0)
+        if lamport > self._lamport_ceiling or (step > c.max_lamport_step and lamport > self._jump_ceiling):
+            return DropReason.LAMPORT_RANGE
+        if not self._lamport_steps.admit(sender, step):
+            return DropReason.LAMPORT_JUMP
+        if proposal is not None:
+            refused = self._quota(m.name, proposal)  # type: ignore[union-attr]
+            if refused is not None:
+                return refused
+        if lamport > self.lamport:
+            self.lamport = lamport
+        return None
+
+    def _quota(self, name: str, proposal: Proposal) -> DropReason | None:
+        """Whether storing a remote proposal keeps the sender, and all senders, within the
+        limits on variables and held bytes; remembers its footprint for :meth:`_put`."""
+        c = self.config
+        var = self._vars.get(name)
+        if var is None:
+            if len(self._vars) >= c.max_variables:
+                return DropReason.VARIABLES
+        elif not var.is_new(proposal):
+            return None                  # a copy of what is held: it will not be stored
+        ledger = self._ledger
+        agent = proposal.agent
+        old = ledger.cost(name, agent)
+        if old is None:
+            if ledger.count[agent] >= c.max_sender_variables:
+                return DropReason.SENDER_VARIABLES
+            old = 0
+        cost = self._footprint(proposal)
+        if ledger.held[agent] - old + cost > c.max_sender_bytes:
+            return DropReason.SENDER_BYTES
+        if ledger.total - old + cost > c.max_held_bytes:
+            return DropReason.HELD_BYTES
+        self._incoming = (proposal, cost)
+        return None
+
+    def _footprint(self, proposal: Proposal) -> int:
+        if proposal.empty:
+            return PROPOSAL_COST
+        value_shape = shape(proposal.value, self.config.max_depth)
+        assert value_shape is not None, "decoding bounds the nesting of values"
+        return footprint(len(msgpack.packb(proposal.value, use_bin_type=True)), value_shape)
+
+    def _tasks_full(self) -> bool:
+        return len(self._commands) + len(self._acks) >= self.config.max_tasks
+
+    def _forget_a_peer(self) -> bool:
+        """Make room for a new peer: drop what is kept about the earliest-met agent that is no
+        longer in the team (its link estimate, its last served request, its clock spikes)."""
+        if len(self._links) <= len(self._team.members):
+            return False                 # every known agent is in the team (members have links)
+        for agent in self._links:
+            if agent not in self._team:
+                del self._links[agent]
+                self._served.pop(agent, None)
+                self._lamport_steps.forget(agent)
+                self._clock_steps.forget(agent)
+                return True
+        return False
 
     # ------------------------------------------------------------------ store and acceptance
 
@@ -403,6 +521,10 @@ class Node:
         if proposal.agent == self.id:
             var.acknowledged.clear()
             self._supersede(var.name, proposal.lamport, now)
+        else:
+            incoming = self._incoming
+            cost = incoming[1] if incoming is not None and incoming[0] is proposal else self._footprint(proposal)
+            self._ledger.hold(var.name, proposal.agent, cost)
         if proposal.validity is not None:
             local = self._clock.local_at(proposal.validity)
             self._schedule(max(local, self._now), _Timer.EXPIRY, (var.name, proposal.agent, proposal.lamport))
@@ -463,8 +585,9 @@ class Node:
     def _supersede(self, name: str, lamport: int, now: float) -> None:
         """A newer own proposal ends the tasks still distributing older ones: their copies would
         only be filtered as outpaced and count as silence."""
-        for key, task in list(self._commands.items()):
-            if key[0] == name and task.proposal.lamport < lamport:
+        for dest in list(self._command_dests.get(name, ())):
+            task = self._commands[(name, dest)]
+            if task.proposal.lamport < lamport:
                 self._finish_command(task, now, superseded=True)
 
     def _distribute(self, var: Variable, proposal: Proposal, now: float) -> None:
@@ -479,6 +602,7 @@ class Node:
 
     def _start_command(self, task: CommandTask, now: float) -> None:
         self._commands[(task.name, task.dest)] = task
+        self._command_dests.setdefault(task.name, set()).add(task.dest)
         self._transmit_command(task, now, awaiting=())
         if not task.tx.pending:
             self._finish_command(task, now)
@@ -497,6 +621,10 @@ class Node:
         if self._commands.get(key) is not task:
             return
         del self._commands[key]
+        dests = self._command_dests[task.name]
+        dests.discard(task.dest)
+        if not dests:
+            del self._command_dests[task.name]
         for msg_id in task.tx.ids:
             self._command_ids.pop(msg_id, None)
         failed = task.tx.lost | (task.tx.pending if not superseded else set())
@@ -561,7 +689,7 @@ class Node:
         link = self._link(m.sender)
         link.heartbeat(now, m.seq)
         echo = m.echo_for(self.id)
-        if echo is not None:
+        if echo is not None and echo[0] in self._beats:      # it echoes a heartbeat of ours
             rtt = now - echo[0] - echo[1]
             if rtt >= 0.0:
                 link.round_trip(now, rtt)
@@ -570,7 +698,6 @@ class Node:
 
     def _on_command(self, m: Command, now: float) -> None:
         p = m.proposal
-        self._see(self.codec.lamport_of(m.msg_id), p.lamport)
         var = self._variable_for(m.name, p)
         arrival = var.arrival(p, m.msg_id)
         if arrival is Arrival.OUTPACED or arrival is Arrival.DUPLICATE:
@@ -584,7 +711,6 @@ class Node:
 
     def _on_ack(self, m: Ack, now: float) -> None:
         p = m.proposal
-        self._see(self.codec.lamport_of(m.msg_id), 0 if p is None else p.lamport)
         var = self._variable_for(m.name, p)
         if p is not None:
             arrival = var.arrival(p, m.msg_id)
@@ -613,22 +739,25 @@ class Node:
             self._drop_ack_task(task)
 
     def _on_request(self, m: Read | Write, now: float) -> None:
-        self._see(self.codec.lamport_of(m.msg_id))
+        """Serve a remote read or write (7.3.5) of a variable the application has declared; a
+        request for another name is answered without a proposal and creates nothing. A repeated
+        request (its response was lost) is answered again with the proposal as it is now."""
         served = self._served.get(m.sender)
-        if served is not None and m.request < served[0]:
+        if served is not None and m.request < served:
             self.stats.filtered["outpaced"] += 1
             return
-        if served is None or m.request > served[0]:
-            var = self._declared(m.name)
-            if isinstance(m, Write):
+        var = self._vars.get(m.name)
+        if var is None or not var.declared:
+            self.stats.filtered["undeclared"] += 1
+            answer = None
+        else:
+            if isinstance(m, Write) and (served is None or m.request > served):
                 self._set_own(var, m.value, now, m.validity, ChangeCause.WRITTEN)
             answer = self._valid(var, now).get(self.id)
-            served = (m.request, answer, m.name)
-            self._served[m.sender] = served
-        self._emit(m.sender, Response(self.id, self._new_id(), served[0], served[2], served[1]))
+        self._served[m.sender] = m.request
+        self._emit(m.sender, Response(self.id, self._new_id(), m.request, m.name, answer))
 
     def _on_response(self, m: Response, now: float) -> None:
-        self._see(self.codec.lamport_of(m.msg_id), 0 if m.proposal is None else m.proposal.lamport)
         task = self._requests.get(m.request)
         if task is None or task.target != m.sender or task.name != m.name:
             self.stats.filtered["duplicate"] += 1
@@ -679,9 +808,14 @@ class Node:
 
     def _engage(self, agent: int, now: float) -> None:
         """Restore consistency with a newly seen agent (7.5.4): unicast updates for every own
-        proposal meeting the inconsistency conditions 7.37-7.40."""
+        proposal meeting the inconsistency conditions 7.37-7.40. Beyond ``max_tasks`` running
+        tasks the engagement stops there (counted as ``task-limit``); the updates left out go
+        with the next change of those proposals."""
         sync = self.sync_time(now)
         for var in list(self._vars.values()):
+            if self._tasks_full():
+                self.stats.filtered["task-limit"] += 1
+                return
             own = var.proposals.get(self.id)
             if own is None or not own.valid_at(sync) or not own.distribution.acknowledged:
                 continue
@@ -736,8 +870,18 @@ class Node:
         self._timer_seq += 1
         first = not self._timers or when < self._timers[0][0]
         heapq.heappush(self._timers, (when, self._timer_seq, kind, key))
+        if len(self._timers) > self._timers_compact:
+            self._compact_timers()
         if first and self._driver is not None:
             self._driver(self)
+
+    def _compact_timers(self) -> None:
+        """Drop timers that will not fire. Superseded timers stay in the heap until they come
+        due (lazy deletion), and a stream of proposals with far validity times would make them
+        pile up; compacting when the heap has doubled keeps it within twice the live timers."""
+        self._timers = [entry for entry in self._timers if self._live(entry)]
+        heapq.heapify(self._timers)
+        self._timers_compact = max(2 * len(self._timers), 256)
 
     def _live(self, entry: tuple[float, int, _Timer, Any]) -> bool:
         when, _, kind, key = entry
@@ -757,6 +901,10 @@ class Node:
         if kind is _Timer.ADOPTION:
             var = self._vars.get(key)
             return var is not None and var.undistributed is not None
+        if kind is _Timer.EXPIRY:
+            var = self._vars.get(key[0])
+            proposal = var.proposals.get(key[1]) if var is not None else None
+            return proposal is not None and proposal.lamport == key[2] and proposal.validity is not None
         return True
 
     def _fire(self, entry: tuple[float, int, _Timer, Any], now: float) -> None:
@@ -799,6 +947,7 @@ class Node:
         for peer in peers:
             del self._echoes[peer]
         self._hb_seq += 1
+        self._beats.append(now)
         self._emit(None, Heartbeat(self.id, self._hb_seq, self.config.heartbeat_period, now,
                                    self._clock.target(now), tuple(peers), sent, hold))
         self._schedule(now + self.config.heartbeat_period, _Timer.HEARTBEAT, None)
@@ -897,19 +1046,35 @@ class Node:
             self._now = now
         return self._now
 
+    def _sendable(self, name: str, value: Any) -> Any:
+        """``value`` as it arrives elsewhere (:func:`normalise`); ``ValueError`` if it nests
+        deeper than ``max_depth`` or is too large for a packet (the limits every receiver
+        applies, docs/provide.md "Limits")."""
+        value = normalise(value)
+        if value is EMPTY:
+            return value
+        if shape(value, self.config.max_depth) is None:
+            raise ValueError(f"value for {name} nests lists and maps deeper than "
+                             f"max_depth={self.config.max_depth}")
+        size = len(msgpack.packb(value, use_bin_type=True))
+        if size > self.codec.max_value:
+            raise ValueError(f"value for {name} is {size} bytes, too large for the packet limit of "
+                             f"{self.config.max_packet} ({self.codec.max_value} for the value)")
+        return value
+
     def _require_open(self) -> None:
         if self.closed:
             raise RuntimeError(f"node {self.id} has left the team")
 
     def _tick(self) -> int:
+        """The next logical time. Received times are taken only up to three quarters of the
+        identifier range (:meth:`_admit`), so this fails only after a quarter of the range in
+        own ticks (2**45 with 16-bit ids), never by what packets say."""
+        if self.lamport >= self.codec.max_lamport:
+            raise RuntimeError(f"node {self.id}: logical clock exhausted at {self.lamport} "
+                               f"(id_bits={self.config.id_bits})")
         self.lamport += 1
         return self.lamport
-
-    def _see(self, *lamports: int) -> None:
-        """Lamport's rule: a higher received logical time overwrites the local one (7.2.1)."""
-        for lamport in lamports:
-            if lamport > self.lamport:
-                self.lamport = lamport
 
     def _new_id(self) -> int:
         return self.codec.message_id(self._tick(), self.id)

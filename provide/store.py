@@ -14,6 +14,12 @@ from .proposal import Proposal
 
 Subscriber = Callable[[Change], None]
 
+#: Message ids remembered per proposal to tell duplicates from retransmissions. A sender sends
+#: one proposal in many messages (its resends, and an acknowledgement to every command it
+#: answers while the proposal stands); forgetting an old id only makes a late duplicate of it
+#: count as a retransmission, which is answered once more.
+SEEN_IDS = 32
+
 
 @dataclass(frozen=True)
 class VariableSpec:
@@ -36,7 +42,7 @@ class Arrival(Enum):
 @dataclass(slots=True)
 class _Seen:
     lamport: int
-    ids: set[int]
+    ids: dict[int, None]          # insertion-ordered: the oldest is forgotten first
 
 
 @dataclass
@@ -87,17 +93,24 @@ class Variable:
         self.spec = spec
         self._favourite = None
 
+    def is_new(self, proposal: Proposal) -> bool:
+        """Whether :meth:`arrival` would classify ``proposal`` as new (without recording it)."""
+        seen = self._seen.get(proposal.agent)
+        return seen is None or proposal.lamport > seen.lamport
+
     def arrival(self, proposal: Proposal, msg_id: int | None) -> Arrival:
         """Classify a proposal from a message (``msg_id`` None for messages without one)."""
         seen = self._seen.get(proposal.agent)
         if seen is None or proposal.lamport > seen.lamport:
-            self._seen[proposal.agent] = _Seen(proposal.lamport, set() if msg_id is None else {msg_id})
+            self._seen[proposal.agent] = _Seen(proposal.lamport, {} if msg_id is None else {msg_id: None})
             return Arrival.NEW
         if proposal.lamport < seen.lamport:
             return Arrival.OUTPACED
         if msg_id is None or msg_id in seen.ids:
             return Arrival.DUPLICATE
-        seen.ids.add(msg_id)
+        seen.ids[msg_id] = None
+        if len(seen.ids) > SEEN_IDS:
+            del seen.ids[next(iter(seen.ids))]
         return Arrival.RETRANSMISSION
 
     def lamport_of(self, agent: int) -> int:

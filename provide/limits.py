@@ -1,0 +1,107 @@
+"""Limits on what a packet may do to a node: clock steps, value shapes, held state.
+
+A packet is one sender's word, and a wrong or forged one must not poison the node that reads it.
+Three guards, configured in :class:`~provide.config.NodeConfig` and described in docs/provide.md
+("Limits"):
+
+- :class:`StepFilter`: a clock (the Lamport clock of 7.2.1, the synchronised clock of 7.3.6)
+  is moved by a large step only when two successive packets of the same sender ask for it. A
+  single corrupted or forged packet is a spike and is dropped; an honest peer far ahead (a node
+  joining a team that has run for a long time, two groups meeting) repeats its claim in its next
+  packet. This is the spike suppression of NTP's clock filter, applied per sender.
+- a depth limit on values (:func:`provide.proposal.shape`), enforced on decode and on propose,
+  so that no value nested deeper than it ever reaches code that recurses (``repr``, ``==``,
+  msgpack);
+- :class:`Ledger`: the proposals held for remote senders, with their footprint, so that one
+  sender, and all senders together, can make a node hold only a bounded number of variables and
+  bytes.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass, field
+
+from .proposal import Shape
+from .wire import DropReason
+
+#: Charged per list or map and per element on top of a value's encoded size, so that a
+#: footprint bounds the memory a value takes in CPython (an empty list is 56 bytes plus the
+#: 8-byte reference to it, an encoded empty list one byte), not only its bytes on the wire.
+CONTAINER_COST = 64
+ELEMENT_COST = 16
+#: Charged per held proposal: the Proposal object, its store entry and its duplicate record.
+PROPOSAL_COST = 256
+
+def footprint(encoded_size: int, value_shape: Shape) -> int:
+    """The bytes a held proposal is charged: its encoded size, its containers and elements, and
+    the per-proposal overhead (see the constants above)."""
+    return (encoded_size + CONTAINER_COST * value_shape.containers
+            + ELEMENT_COST * value_shape.elements + PROPOSAL_COST)
+
+
+class StepFilter:
+    """Admits a clock step beyond ``limit`` only when the same sender's previous packet asked
+    for a step beyond it in the same direction (see the module docstring).
+
+    One entry per sender whose last packet was a spike; :meth:`forget` removes a sender.
+    """
+
+    def __init__(self, limit: float) -> None:
+        self.limit = limit
+        self._spikes: dict[int, bool] = {}
+
+    def admit(self, sender: int, step: float) -> bool:
+        if -self.limit <= step <= self.limit:
+            self._spikes.pop(sender, None)
+            return True
+        ahead = step > 0
+        if self._spikes.get(sender) is ahead:
+            del self._spikes[sender]
+            return True
+        self._spikes[sender] = ahead
+        return False
+
+    def forget(self, sender: int) -> None:
+        self._spikes.pop(sender, None)
+
+    def __len__(self) -> int:
+        return len(self._spikes)
+
+
+@dataclass(frozen=True, slots=True)
+class Holding:
+    """What a node holds, against its limits: ``variables`` in its store, ``peers`` it keeps
+    state for, ``remote_proposals`` and their footprint ``remote_bytes`` (every sender's),
+    ``largest_sender`` the footprint of the sender holding most, ``timers`` in its heap."""
+
+    variables: int
+    peers: int
+    remote_proposals: int
+    remote_bytes: int
+    largest_sender: int
+    timers: int
+
+
+@dataclass
+class Ledger:
+    """Footprints of the proposals held for remote senders, per sender and in total."""
+
+    costs: dict[tuple[str, int], int] = field(default_factory=dict)
+    count: Counter[int] = field(default_factory=Counter)
+    held: Counter[int] = field(default_factory=Counter)
+    total: int = 0
+
+    def cost(self, name: str, agent: int) -> int | None:
+        """The footprint charged for ``agent``'s proposal of ``name``, None if none is held."""
+        return self.costs.get((name, agent))
+
+    def hold(self, name: str, agent: int, cost: int) -> None:
+        """Charge ``agent``'s proposal of ``name`` at ``cost``, replacing its previous one."""
+        old = self.costs.get((name, agent))
+        if old is None:
+            self.count[agent] += 1
+            old = 0
+        self.costs[(name, agent)] = cost
+        self.held[agent] += cost - old
+        self.total += cost - old
