@@ -21,10 +21,14 @@ from ..methods import Decision, Distribution
 from ..node import Node
 from ..proposal import Proposal
 
+#: The highest round a ballot may name: rounds count up by one, so an honest team never gets
+#: near it, and a forged ballot cannot make the next round overflow the wire's integers.
+MAX_ROUND = 2**48 - 1
+
 
 def _ballot(value: Any) -> tuple[int, int] | None:
     if (isinstance(value, list) and len(value) == 2 and all(type(v) is int for v in value)
-            and value[0] >= 1 and value[1] >= 1):
+            and 1 <= value[0] <= MAX_ROUND and value[1] >= 1):
         return value[0], value[1]
     return None
 
@@ -57,8 +61,8 @@ class Election:
         return round_
 
     def restart(self, now: float) -> int:
-        """Open a new round and stand in it."""
-        round_ = self.round(now) + 1
+        """Open a new round and stand in it (in the last one, once :data:`MAX_ROUND` is reached)."""
+        round_ = min(self.round(now) + 1, MAX_ROUND)
         self._stand(round_, now)
         return round_
 

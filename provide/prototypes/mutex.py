@@ -64,6 +64,10 @@ from ..node import Node
 from ..proposal import Proposal
 
 FREE = -1
+#: The highest generation (and holder id) a lock state may carry: releases count generations up
+#: by one, so an honest team never gets near it, and a forged state cannot make the next
+#: release overflow the wire's integers (a forged state at the limit leaves that lock unusable).
+MAX_GENERATION = 2**48 - 1
 
 
 class MutexVariant(Enum):
@@ -93,7 +97,8 @@ class LockView:
         if not isinstance(value, list) or len(value) != 4:
             return None
         generation, holder, requested, granted = value
-        if type(generation) is not int or type(holder) is not int or generation < 0:
+        if (type(generation) is not int or type(holder) is not int
+                or not 0 <= generation <= MAX_GENERATION or holder > MAX_GENERATION):
             return None
         if type(requested) not in (int, float) or not math.isfinite(requested) or granted not in (0, 1):
             return None

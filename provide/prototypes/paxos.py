@@ -20,7 +20,10 @@ the others' replicated states:
   higher ballot after a randomised back-off;
 - learner: a value is chosen once a majority of acceptors show the same accepted ballot and value.
 
-Ballots are unique: the counter in the high bits, the agent id in the low 16 bits (12.5).
+Ballots are unique: the counter in the high bits, the agent id in the low 16 bits (12.5). They
+are at most :data:`MAX_BALLOT`; a state claiming a higher ballot is not a Paxos state and is
+ignored, and a proposer that would have to exceed it (only a forged state can push it there; an
+honest team needs 2**32 prepares) does not prepare.
 
 Differences from the printed listings 12.1/12.2, which are sketches: the acceptance method is
 collection, not the ordering of eq. 12.5, because adopting another agent's tuple as one's own
@@ -44,6 +47,9 @@ from ..methods import Acceptance, Decision, Distribution
 from ..node import Node
 
 _ID_BITS = 16
+#: The largest ballot (and promise) a state may carry: far inside the wire's integers, so that
+#: ballots and the arithmetic on them never overflow.
+MAX_BALLOT = 2**48 - 1
 
 
 @dataclass(frozen=True, slots=True)
@@ -65,7 +71,8 @@ class PaxosState:
         if not isinstance(value, list) or len(value) != 6:
             return None
         promised, accepted_ballot, accepted_value, ballot, phase, proposed = value
-        if not all(type(v) is int and v >= 0 for v in (promised, accepted_ballot, ballot)) or phase not in (0, 1, 2):
+        if (not all(type(v) is int and 0 <= v <= MAX_BALLOT for v in (promised, accepted_ballot, ballot))
+                or phase not in (0, 1, 2)):
             return None
         return PaxosState(promised, accepted_ballot, accepted_value, ballot, phase, proposed)
 
@@ -138,6 +145,8 @@ class Paxos:
         highest = max((max(s.promised, s.ballot) for s in self._states().values()), default=0)
         ballot = ((highest >> _ID_BITS) + 1) << _ID_BITS | self.node.id
         self._next_retry = self._now + self.retry * self._rng.uniform(0.5, 1.5)
+        if ballot > MAX_BALLOT:
+            return
         self._step(replace(self.state, ballot=ballot, phase=1, value=None))
 
     def _on_change(self, change: Change) -> None:
