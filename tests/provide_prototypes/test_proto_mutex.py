@@ -10,6 +10,7 @@ import pytest
 
 from provide import AgentLeft, LinkModel, LocalClock, MsgType, Node, NodeConfig, SimNetwork, UniformChannel
 from provide.prototypes import LockView, Mutex, MutexState, MutexVariant
+from provide.prototypes.mutex import MAX_GENERATION
 from tests.provide.conftest import Team
 
 NAME = "/junction/J1/area3"
@@ -239,11 +240,36 @@ def test_weak_variant_asks_only_agents_in_range_and_costs_less():
     assert holders(team, mx) == [1]
 
 
+def test_a_release_after_a_lock_state_at_the_generation_limit_does_not_overflow():
+    team = Team(2, config=CONFIG, seed=9)
+    mx = mutexes(team)
+    team.run(1.0)
+    team.propose(2, NAME, [2**64 - 1, -1, 0.0, 0])         # beyond the limit: not a lock state
+    team.run(1.2)
+    mx[1].request(team.now(1))
+    team.run(2.0)
+    assert mx[1].held(team.now(1)) and LockView.parse(team[1].own(NAME, team.now(1))).generation == 0
+    mx[1].release(team.now(1))
+    team.run(2.2)
+    team.propose(2, NAME, [MAX_GENERATION, -1, 0.0, 0])    # the last generation, free
+    team.run(2.4)
+    mx[1].request(team.now(1))                             # claims in that generation
+    team.run(3.5)
+    assert mx[1].held(team.now(1)) and LockView.parse(team[1].own(NAME, team.now(1))).generation == MAX_GENERATION
+    mx[1].release(team.now(1))                             # the next generation is past the limit:
+    team.run(4.0)                                          # not a lock state, and no overflow
+    assert not mx[1].held(team.now(1))
+    assert all(LockView.parse(p.value).generation == MAX_GENERATION
+               for p in team[2].proposals(NAME, team.now(2)).values())
+
+
 def test_lock_values_parse_strictly_and_bad_arguments_are_refused():
     assert LockView.parse([2, -1, 0.0, 0]) == LockView(2, None)
     assert LockView.parse([2, 5, 1.5, 1]) == LockView(2, 5, 1.5, True)
-    for bad in ([2, 5, 1.5], "free", [-1, 5, 0.0, 0], [1, 0, 0.0, 0], [1, 2, float("nan"), 0], [1, 2, 0.0, 3]):
+    for bad in ([2, 5, 1.5], "free", [-1, 5, 0.0, 0], [1, 0, 0.0, 0], [1, 2, float("nan"), 0], [1, 2, 0.0, 3],
+                [MAX_GENERATION + 1, -1, 0.0, 0], [2**64 - 1, 5, 1.5, 1], [1, 2**63, 1.5, 1]):
         assert LockView.parse(bad) is None
+    assert LockView.parse([MAX_GENERATION, -1, 0.0, 0]) == LockView(MAX_GENERATION, None)
     node = Node(1, CONFIG)
     with pytest.raises(ValueError, match="lease"):
         Mutex(node, NAME, lease=0.01, guard=0.02)

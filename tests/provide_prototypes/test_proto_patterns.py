@@ -5,9 +5,12 @@ from __future__ import annotations
 
 import pytest
 
-from provide import EMPTY, NodeConfig, SimNetwork, UniformChannel, Node
+from provide import (EMPTY, Acceptance, Distribution, Node, NodeConfig, Proposal, SimNetwork,
+                     UniformChannel)
 from provide.prototypes import (Election, TaskList, Whiteboard, causally_after, decision_lamport,
                                 dependent_decision)
+from provide.prototypes.election import MAX_ROUND
+from provide.wire import Codec, Command
 from tests.provide.conftest import Team
 
 CONFIG = NodeConfig(heartbeat_period=0.2)
@@ -30,6 +33,22 @@ def test_fire_and_forget_whiteboard_streams_the_newest_pass_point_at_30_hz():
     assert all(v[0] >= 85.0 for v in values)               # the newest (or nearly) has arrived
     with pytest.raises(PermissionError, match="agent 1 only"):
         boards[2].post([0.0, 0.0], team.now(2))
+
+
+@pytest.mark.parametrize("reliable", [False, True])
+def test_a_single_writer_whiteboard_reads_only_the_writer_even_when_another_agent_proposes(reliable):
+    team = Team(3, seed=7, config=CONFIG)
+    boards = {a: Whiteboard(team[a], "/pass/destination", reliable=reliable, writer=1) for a in team.nodes}
+    team.run(1.0)
+    team.propose(2, "/pass/destination", "forged")        # around post()'s check
+    team.run(1.5)
+    assert [boards[a].read(team.now(a)) for a in team.nodes] == [EMPTY] * 3
+    boards[1].post("posted", team.now(1))
+    team.run(2.0)
+    team.propose(2, "/pass/destination", "forged again")  # newer than the post
+    team.run(2.5)
+    assert [boards[a].read(team.now(a)) for a in team.nodes] == ["posted"] * 3
+    assert team.values(3, "/pass/destination") == {1: "posted", 2: "forged again"}
 
 
 def test_reliable_whiteboard_delivers_a_single_post_to_everyone_under_heavy_loss():
@@ -76,6 +95,21 @@ def test_a_new_round_replaces_a_winner_that_left():
     team.run(3.2)                                          # proposal persists until its lease
     winners = {elections[a].winner(team.now(a)) for a in remaining}
     assert len(winners) == 1 and winners <= set(remaining)
+
+
+def test_forged_ballots_at_any_size_neither_win_nor_overflow_the_next_round():
+    team = Team(2, seed=8, config=CONFIG)
+    elections = {a: Election(team[a], "/task/leader") for a in team.nodes}
+    team.run(1.0)
+    codec = Codec()
+    for lamport, ballot in ((10, [2**64 - 1, 9]), (11, [MAX_ROUND, 9])):
+        forged = Proposal(9, ballot, lamport, 0.0, None, Distribution.MONOTONIC_ACCEPTS, Acceptance.CUSTOM)
+        team[1].receive(codec.encode(Command(9, codec.message_id(lamport, 9), "/task/leader", forged, (), False)),
+                        team.now(1))
+        if lamport == 10:
+            assert elections[1].round(team.now(1)) == 0          # not a ballot: ignored
+    assert elections[1].round(team.now(1)) == MAX_ROUND
+    assert elections[1].restart(team.now(1)) == MAX_ROUND       # cannot open another, does not overflow
 
 
 # ---------------------------------------------------------------------------------- task list

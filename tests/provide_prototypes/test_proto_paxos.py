@@ -9,6 +9,7 @@ import pytest
 
 from provide import LinkModel, Node, NodeConfig, SimNetwork, UniformChannel
 from provide.prototypes import Paxos, PaxosState
+from provide.prototypes.paxos import MAX_BALLOT
 from tests.provide.conftest import Team
 
 NAME = "/team/plan"
@@ -63,6 +64,22 @@ def test_a_promise_travels_in_the_acknowledgement_of_the_prepare():
     assert state is not None and state.accepted_value == 7 and state.accepted_ballot == paxos[1].state.ballot
     with pytest.raises(ValueError, match="not among the acceptors"):
         Paxos(Node(9, NodeConfig()), NAME, acceptors=[1, 2, 3])
+
+
+def test_states_with_ballots_beyond_the_limit_are_ignored_and_a_proposer_at_it_stands_still():
+    assert PaxosState.decode([MAX_BALLOT + 1, 0, None, 0, 0, None]) is None
+    assert PaxosState.decode([0, 2**64 - 1, "v", 0, 0, None]) is None
+    at_limit = PaxosState.decode([MAX_BALLOT, 0, None, 0, 0, None])
+    assert at_limit is not None
+    team = Team(3, seed=3, config=NodeConfig(heartbeat_period=0.2))
+    paxos = {a: Paxos(team[a], NAME, acceptors=team.nodes) for a in team.nodes}
+    team.run(1.0)
+    team.propose(3, NAME, at_limit.encode())             # acceptor 3 claims the highest promise
+    team.run(1.5)
+    paxos[1].propose("v", team.now(1))                   # no ballot exceeds it: no prepare
+    paxos[1].poll(team.now(1) + 1.0)
+    team.run(2.5)
+    assert paxos[1].state.ballot == 0 and not paxos[1].chosen
 
 
 SEEDS = 3 * int(os.environ.get("PROVIDE_PROPERTY_SEEDS", "20"))

@@ -1,0 +1,382 @@
+"""Packets that poison a team: every limit of docs/provide.md "Limits", and the attacks that
+motivated them (the Lamport jump, deep nesting, floods of names and of large values)."""
+
+from __future__ import annotations
+
+import msgpack
+import pytest
+
+from provide import (EMPTY, Acceptance, Decision, Distribution, DropReason, LocalClock, Node,
+                     NodeConfig, Proposal, SimNetwork, UniformChannel)
+from provide.attackbench import flood, poison_rounds
+from provide.limits import PROPOSAL_COST
+from provide.wire import MAX_INT, Codec, Command, Dropped, Heartbeat, Read, Response, Write
+
+CODEC = Codec()
+CONFIG = NodeConfig(heartbeat_period=0.2)
+
+
+def command(sender: int, name: str, value, lamport: int, validity: float | None = None,
+            distribution: Distribution = Distribution.MONOTONIC_UPDATES) -> bytes:
+    proposal = Proposal(sender, value, lamport, 0.0, validity, distribution, Acceptance.HAPPENED_AFTER)
+    return CODEC.encode(Command(sender, CODEC.message_id(lamport, sender), name, proposal, (), False))
+
+
+def nested(depth: int) -> bytes:
+    """The msgpack bytes of ``[[...[0]...]]``, ``depth`` lists deep (msgpack itself refuses to
+    pack values that deep)."""
+    return b"\x91" * depth + b"\x00"
+
+
+def with_value(packet: list, value_bytes: bytes) -> bytes:
+    """``packet`` packed, its "@value@" field replaced by raw ``value_bytes``."""
+    marker = msgpack.packb("@value@")
+    data = msgpack.packb(packet, use_bin_type=True)
+    assert data.count(marker) == 1
+    return data.replace(marker, value_bytes)
+
+
+def heartbeat(sender: int, sync_time: float, period: float = 0.2, echo: tuple[int, float] | None = None) -> bytes:
+    peers, sent, hold = ((echo[0],), (echo[1],), (0.0,)) if echo else ((), (), ())
+    return CODEC.encode(Heartbeat(sender, 1, period, sync_time, sync_time, peers, sent, hold))
+
+
+def drive(node: Node, packets, start: float = 0.0, step: float = 1e-3) -> float:
+    now = start
+    for data in packets:
+        now += step
+        node.receive(data, now)
+        node.wake(now)
+        node.take_outgoing()
+    return now
+
+
+# ---------------------------------------------------------------------------------- Lamport
+
+
+def test_without_poison_the_experiment_agrees_on_every_round():
+    assert poison_rounds(None)["agreed"] == 17
+
+
+@pytest.mark.parametrize("lamport, reason", [
+    (2**47 - 5, DropReason.LAMPORT_RANGE),      # past half the id range: ids of the rounds would not fit
+    (2**63 - 1, DropReason.INVALID_FIELD),      # past the range an id can carry at all
+    (2**40, DropReason.LAMPORT_JUMP),           # a step far beyond max_lamport_step
+])
+def test_one_packet_with_an_absurd_lamport_time_leaves_every_round_agreed(lamport, reason):
+    result = poison_rounds(lamport)
+    assert result["error"] is None
+    assert result["agreed"] == result["rounds"] == 17
+    assert all(dropped == {reason.value: 1} for dropped in result["dropped"].values())
+    assert result["lamport_after"] < 1000                 # no clock moved
+
+
+def test_a_time_its_sender_repeats_is_taken_and_identifiers_still_fit():
+    """A sender that insists (an honest peer far ahead) is believed up to a quarter of the id
+    range; the team then still forms valid ids and agrees on every round."""
+    ceiling = Codec().max_lamport >> 2
+    result = poison_rounds(ceiling, copies=2)
+    # the packet is taken, so its sender joins the team and blocks unanimity until it times
+    # out; the same packet with an ordinary time costs the same round, the time itself nothing
+    ordinary = poison_rounds(5, copies=2)
+    assert result["error"] is None and result["agreed"] == ordinary["agreed"] == 16
+    assert result["lamport_after"] > ceiling
+    assert all(dropped == {"lamport-jump": 1} for dropped in result["dropped"].values())
+    beyond = poison_rounds(ceiling + 1, copies=2)
+    assert beyond["agreed"] == 17 and beyond["lamport_after"] < 1000
+    assert all(dropped == {"lamport-range": 2} for dropped in beyond["dropped"].values())
+
+
+def test_no_received_time_is_taken_in_the_last_quarter_of_the_id_range():
+    node = Node(1, NodeConfig(max_lamport_step=2**62))        # every step is a small one here
+    top = node.codec.max_lamport - (node.codec.max_lamport >> 2)
+    node.receive(command(9, "/x", 1, top), 0.1)                 # taken (then adopted and acked)
+    after = node.lamport
+    node.receive(command(9, "/x", 2, after + 1), 0.2)
+    assert top <= after < top + 5 and node.stats.dropped == {DropReason.LAMPORT_RANGE: 1}
+    node.propose("/x", 3, 0.3)                                  # own ticks go on past it
+    assert node.lamport > after and node.own("/x", 0.3) == 3
+
+
+def test_a_newcomer_far_behind_the_team_clock_catches_up():
+    config = NodeConfig(heartbeat_period=0.2, max_lamport_step=16)
+    net = SimNetwork(seed=3, channel=UniformChannel(0.1, 0.010, 0.001))
+    nodes = {i: Node(i, config) for i in (1, 2)}
+    for node in nodes.values():
+        net.add(node)
+        node.declare("/x", Distribution.MONOTONIC_UPDATES, Acceptance.HAPPENED_AFTER, Decision.UNANIMOUS)
+    net.run_until(1.0)
+    for k in range(40):
+        net.at(1.0 + 0.05 * k, lambda k=k: nodes[1 + k % 2].propose("/x", k, net.local_time(1 + k % 2)))
+    net.run_until(4.0)
+    assert min(n.lamport for n in nodes.values()) > 5 * config.max_lamport_step
+    late = Node(3, config, now=net.now)
+    late.declare("/x", Distribution.MONOTONIC_UPDATES, Acceptance.HAPPENED_AFTER, Decision.UNANIMOUS)
+    net.add(late)
+    net.run_until(6.0)
+    assert late.stats.dropped[DropReason.LAMPORT_JUMP] >= 1       # its first far packets
+    assert late.lamport >= min(n.lamport for n in nodes.values()) - config.max_lamport_step
+    assert [n.decide("/x", net.local_time(i)) for i, n in {**nodes, 3: late}.items()] == [39] * 3
+
+
+def test_logical_clock_exhaustion_is_a_clear_error_not_an_invalid_identifier():
+    node = Node(1, NodeConfig(id_bits=32))
+    node.lamport = node.codec.max_lamport
+    with pytest.raises(RuntimeError, match="logical clock exhausted"):
+        node.propose("/x", 1, 0.0)
+    assert node.codec.message_id(node.codec.max_lamport, node.codec.max_id) == MAX_INT
+
+
+# ---------------------------------------------------------------------------------- clocks
+
+
+def test_an_absurd_clock_in_one_heartbeat_is_dropped_and_a_repeated_one_taken(team_of):
+    team = team_of(3, config=CONFIG)
+    team.run(3.0)
+    node = team[1]
+    before = node.sync_time(team.now(1))
+    node.receive(heartbeat(9, before + 1e6), team.now(1))
+    assert node.stats.dropped[DropReason.CLOCK_JUMP] == 1 and 9 not in node.team(team.now(1))
+    team.run(5.0)
+    spread = [team[a].sync_time(team.now(a)) for a in team.nodes]
+    assert max(spread) - min(spread) < 0.01
+    node.receive(heartbeat(9, node.sync_time(team.now(1)) + 1e3), team.now(1))
+    node.receive(heartbeat(9, node.sync_time(team.now(1)) + 1e3), team.now(1))
+    assert node.stats.dropped[DropReason.CLOCK_JUMP] == 2 and 9 in node.team(team.now(1))
+
+
+def test_a_team_whose_clocks_start_a_minute_apart_still_synchronises(team_of):
+    """Every first heartbeat is a clock step beyond the limit; the next one confirms it."""
+    clocks = [LocalClock(0.0), LocalClock(30.0), LocalClock(60.0)]
+    team = team_of(3, clocks=clocks, config=CONFIG)
+    team.run(80.0)                       # slewing a clock 30 s back at half speed takes 60 s
+    readings = [team[a].sync_time(team.now(a)) for a in team.nodes]
+    assert max(readings) - min(readings) < 0.01
+    assert all(team[a].stats.dropped[DropReason.CLOCK_JUMP] >= 2 for a in team.nodes)
+    assert all(len(team[a].team(team.now(a))) == 3 for a in team.nodes)
+
+
+def test_an_echo_of_a_heartbeat_never_sent_gives_no_round_trip_sample():
+    node = Node(1, CONFIG)
+    node.wake(0.5)                                    # its first heartbeat goes out
+    node.receive(heartbeat(9, 0.5, echo=(1, -1000.0)), 0.6)
+    assert node.link(9).delay.samples == 0
+    sent = node.take_outgoing()[0]
+    beat = CODEC.decode(sent.data)
+    node.receive(heartbeat(9, 0.6, echo=(1, beat.local_time)), 0.7)
+    assert node.link(9).delay.samples == 1
+
+
+def test_a_heartbeat_period_above_the_limit_is_dropped():
+    node = Node(1, CONFIG)
+    node.receive(heartbeat(9, 0.0, period=1e300), 0.1)
+    node.receive(heartbeat(8, 0.0, period=CONFIG.max_peer_period), 0.1)
+    assert node.stats.dropped[DropReason.PERIOD] == 1
+    assert node.team(0.1) == {1, 8}
+
+
+# ---------------------------------------------------------------------------------- nesting and size
+
+
+@pytest.mark.parametrize("depth, reason", [(33, DropReason.TOO_DEEP), (1000, DropReason.TOO_DEEP),
+                                           (100_000, DropReason.OVERSIZED)])
+def test_values_nested_too_deep_are_dropped_never_raised(depth, reason):
+    packet = with_value([1, 2, 7, CODEC.message_id(3, 7), "/x", [3, False, "@value@", 0.0, None, 2, 0],
+                         [], False], nested(depth))
+    result = CODEC.decode(packet)
+    assert isinstance(result, Dropped) and result.reason is reason
+    ok = with_value([1, 2, 7, CODEC.message_id(3, 7), "/x", [3, False, "@value@", 0.0, None, 2, 0],
+                     [], False], nested(31))
+    assert isinstance(CODEC.decode(ok), Command)           # 31 lists around an integer: depth 31
+
+
+@pytest.mark.parametrize("packet", [
+    [1, 2, 7, CODEC.message_id(3, 7), "/x", ["@value@", False, 1, 0.0, None, 2, 0], [], False],  # lamport
+    [1, 2, 7, CODEC.message_id(3, 7), "@value@", [3, False, 1, 0.0, None, 2, 0], [], False],  # name
+    ["@value@", 2, 7], [1, "@value@", 7], [1, 1, 7, "@value@", 0.5, 1.0, 1.0, [], [], []],
+])
+def test_deep_structures_in_any_field_are_dropped_with_a_short_detail(packet):
+    result = CODEC.decode(with_value(packet, nested(1000)))
+    assert isinstance(result, Dropped) and len(result.detail) < 200
+
+
+@pytest.mark.parametrize("depth", [64, 1023])
+def test_a_remote_write_nested_deep_is_dropped_and_writes_within_the_limit_are_answered(depth):
+    node = Node(2, CONFIG)
+    node.declare("/goal", Distribution.LOCAL)
+    deep = with_value([1, 6, 1, CODEC.message_id(5, 1), 1, "/goal", False, "@value@", None], nested(depth))
+    node.receive(deep, 0.1)
+    assert node.stats.dropped[DropReason.TOO_DEEP] == 1 and node.own("/goal", 0.1) is EMPTY
+    fits = with_value([1, 6, 1, CODEC.message_id(6, 1), 2, "/goal", False, "@value@", None], nested(31))
+    node.receive(fits, 0.2)
+    responses = [CODEC.decode(o.data) for o in node.take_outgoing() if o.dest == 1]
+    assert len(responses) == 1 and isinstance(responses[0], Response)
+    assert shape_depth(responses[0].proposal.value) == 31
+
+
+def shape_depth(value) -> int:
+    depth = 0
+    while isinstance(value, list):
+        value, depth = value[0], depth + 1
+    return depth
+
+
+def test_values_nested_deeper_than_the_limit_are_refused_on_propose_and_write():
+    node = Node(1, CONFIG)
+    value: list = []
+    for _ in range(CONFIG.max_depth):
+        value = [value]                                   # max_depth + 1 lists
+    with pytest.raises(ValueError, match="max_depth=32"):
+        node.propose("/x", value, 0.0)
+    with pytest.raises(ValueError, match="max_depth=32"):
+        node.write(2, "/x", value, 0.0)
+    node.propose("/x", value[0], 0.0)                     # exactly max_depth lists
+    assert node.own("/x", 0.0) == value[0]
+
+
+def test_the_largest_value_a_packet_may_bring_can_be_sent_on_in_any_message():
+    """A value of ``max_value`` bytes under the longest name, adopted at level 3 by a node with
+    a large team: its acknowledgements and resends (which list the agents awaited) still fit."""
+    node = Node(1, NodeConfig(heartbeat_period=0.2, resend_min=0.01, resend_max=0.01))
+    for peer in range(200, 1200):
+        node.receive(heartbeat(peer, 0.0), 0.01)
+    name = "/" + "\U0001F600" * 254                     # 255 characters, 1017 bytes of UTF-8
+    size = CODEC.max_value
+    value = "v" * (size - 3)                              # a str of 256..65535 bytes has a 3-byte header
+    assert len(msgpack.packb(value)) == size
+    node.receive(command(7, name, value, 5, distribution=Distribution.MONOTONIC_ACCEPTS), 0.02)
+    node.receive(command(8, name, value + "!", 6, distribution=Distribution.MONOTONIC_ACCEPTS), 0.03)
+    assert node.stats.dropped == {DropReason.OVERSIZED: 1}
+    sent = []
+    for k in range(1, 12):                                # the ack task resends to those silent
+        node.wake(0.02 + 0.011 * k)
+        sent += node.take_outgoing()
+    assert len(sent) > 10 and all(len(o.data) <= node.config.max_packet for o in sent)
+    assert node.own(name, 0.2) == value
+
+
+def test_an_awaiting_list_that_does_not_fit_is_left_out():
+    value = "v" * (CODEC.max_value - 3)
+    proposal = Proposal(7, value, 3, 0.0, None, Distribution.MONOTONIC_UPDATES, Acceptance.HAPPENED_AFTER)
+    data = CODEC.encode(Command(7, CODEC.message_id(3, 7), "/x", proposal, tuple(range(1, 1001)), False))
+    assert len(data) <= CODEC.max_packet and CODEC.decode(data).awaiting == ()
+    small = CODEC.encode(Command(7, CODEC.message_id(3, 7), "/x", proposal.__class__(
+        7, 1, 3, 0.0, None, Distribution.MONOTONIC_UPDATES, Acceptance.HAPPENED_AFTER), (2, 3), False))
+    assert CODEC.decode(small).awaiting == (2, 3)
+
+
+# ---------------------------------------------------------------------------------- held state
+
+
+def test_one_sender_holds_at_most_max_sender_variables():
+    node = Node(1, NodeConfig(max_sender_variables=5))
+    drive(node, [command(9, f"/v/{i}", i, 1 + i) for i in range(8)])
+    assert len(node.variables()) == 5 and node.stats.dropped == {DropReason.SENDER_VARIABLES: 3}
+    drive(node, [command(9, "/v/0", "newer", 20), command(8, "/v/7", 7, 21)], start=1.0)
+    assert node.proposals("/v/0", 2.0)[9].value == "newer"            # replacing is not adding
+    assert node.proposals("/v/7", 2.0)[8].value == 7                 # another sender has room
+    assert node.holding().remote_proposals == 6
+
+
+def test_one_sender_holds_at_most_max_sender_bytes_and_withdrawing_frees_them():
+    value = "x" * 20_000
+    cost = len(msgpack.packb(value)) + PROPOSAL_COST
+    node = Node(1, NodeConfig(max_sender_bytes=2 * cost + PROPOSAL_COST + 100))
+    drive(node, [command(9, f"/v/{i}", value, 1 + i) for i in range(3)])
+    assert node.stats.dropped == {DropReason.SENDER_BYTES: 1} and node.holding().largest_sender == 2 * cost
+    drive(node, [command(9, "/v/0", EMPTY, 10), command(9, "/v/2", value, 11)], start=1.0)
+    assert node.proposals("/v/2", 2.0)[9].value == value and node.stats.dropped[DropReason.SENDER_BYTES] == 1
+
+
+def test_the_store_holds_at_most_max_variables():
+    node = Node(1, NodeConfig(max_variables=4))
+    node.declare("/own")
+    drive(node, [command(10 + i, f"/v/{i}", i, 1 + i) for i in range(4)])
+    assert len(node.variables()) == 4 and node.stats.dropped == {DropReason.VARIABLES: 1}
+    node.declare("/more")                                   # the application always may
+    assert len(node.variables()) == 5
+
+
+def test_all_senders_together_hold_at_most_max_held_bytes():
+    cost = len(msgpack.packb("y" * 150)) + PROPOSAL_COST
+    node = Node(1, NodeConfig(max_held_bytes=2 * cost))
+    drive(node, [command(20 + i, "/own", "y" * 150, 10 + i) for i in range(3)])
+    assert node.stats.dropped == {DropReason.HELD_BYTES: 1}
+    assert node.holding().remote_bytes == 2 * cost
+
+
+def test_a_node_keeps_state_for_at_most_max_peers_and_makes_room_as_agents_leave():
+    node = Node(1, NodeConfig(heartbeat_period=0.2, max_peers=3))
+    drive(node, [heartbeat(10 + i, 0.0) for i in range(5)])
+    assert node.stats.dropped == {DropReason.PEERS: 2} and node.team(0.01) == {1, 10, 11, 12}
+    node.wake(5.0)                                        # they time out of the team
+    node.receive(heartbeat(20, 5.0), 5.01)
+    assert node.team(5.01) == {1, 20} and node.holding().peers == 3
+
+
+def test_packets_start_at_most_max_tasks_tasks():
+    node = Node(1, NodeConfig(max_tasks=3))
+    node.receive(heartbeat(2, 0.0), 0.0)                  # agent 2 is in range and never answers
+    for i in range(5):
+        node.declare(f"/own/{i}", Distribution.MONOTONIC_UPDATES)
+        node.propose(f"/own/{i}", i, 0.0)                 # the application always may
+    assert len(node.tasks()) == 5
+    drive(node, [heartbeat(9, 0.0)])                      # engaging 9 would start 5 more
+    assert node.stats.filtered["task-limit"] == 1 and len(node.tasks()) == 5
+    drive(node, [command(9, "/l3", 1, 2, distribution=Distribution.MONOTONIC_ACCEPTS)], start=0.1)
+    assert node.stats.dropped == {DropReason.TASKS: 1}
+
+
+def test_remote_reads_and_writes_of_undeclared_variables_create_nothing():
+    node = Node(2, CONFIG)
+    read = CODEC.encode(Read(1, CODEC.message_id(3, 1), 1, "/x"))
+    write = CODEC.encode(Write(1, CODEC.message_id(4, 1), 2, "/y", 5, None))
+    drive(node, [read, write])
+    answers = [CODEC.decode(o.data) for o in node.take_outgoing() if o.dest == 1] or None
+    assert node.variables() == [] and node.stats.filtered["undeclared"] == 2
+    node.declare("/x", Distribution.MONOTONIC_ACCEPTS)     # a remote read decided nothing for it
+    assert answers is None or all(a.proposal is None for a in answers)
+
+
+def test_responses_to_undeclared_requests_carry_no_proposal():
+    node = Node(2, CONFIG)
+    node.receive(CODEC.encode(Read(1, CODEC.message_id(3, 1), 1, "/x")), 0.1)
+    responses = [CODEC.decode(o.data) for o in node.take_outgoing() if o.dest == 1]
+    assert len(responses) == 1 and responses[0].proposal is None and responses[0].request == 1
+
+
+# ---------------------------------------------------------------------------------- memory
+
+
+MB = 2**20
+
+
+@pytest.mark.parametrize("attack, senders, variables, reason, bound_mb", [
+    # one sender: at most max_sender_variables names, or max_sender_bytes of values
+    ("names", 1, 1024, "sender-variables", 4.0),
+    ("values", 1, 34, "sender-bytes", 2.0 + 1.0),
+    # one packet from each of as many senders: at most max_peers senders and max_held_bytes
+    ("names", 20_000, 1024, "peers", 16.0),
+    ("values", 2_000, 278, "held-bytes", 16.0 + 8.0),
+])
+def test_memory_under_the_issues_floods_is_bounded(attack, senders, variables, reason, bound_mb):
+    """The issue measured 42 MB after 20,000 names and 124 MB after 2,000 60 kB packets; the
+    bounds here follow from the limits (footprint limits plus at most max_tasks engagement
+    updates, about 1.5 kB each)."""
+    result = flood(attack, senders)
+    assert result["variables"] == variables
+    assert set(result["dropped"]) == {reason}
+    assert result["held_mb"] < bound_mb
+
+
+@pytest.mark.parametrize("attack", ["retransmissions", "expiries"])
+def test_repeated_and_far_expiring_proposals_hold_constant_state(attack):
+    small, large = flood(attack, 1, packets=500), flood(attack, 1, packets=4000)
+    assert small["dropped"] == large["dropped"] == {}
+    assert large["held_mb"] - small["held_mb"] < 0.01 and large["held_mb"] < 0.1
+
+
+def test_expiry_timers_of_replaced_proposals_do_not_pile_up():
+    node = Node(1, CONFIG)
+    drive(node, [command(9, "/x", k, 1 + k, validity=1e9) for k in range(5000)])
+    assert node.holding().timers < 300
