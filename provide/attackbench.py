@@ -6,8 +6,8 @@ docs/benchmarks.md):
 - ``lamport``: three agents negotiate 17 values one after another (monotonic updates, unanimous
   agreement); first, a packet from an unknown agent, carrying a proposal with Lamport time
   ``2**47 - 5`` (or ``2**63 - 1``), reaches every agent. Reports the rounds on which all three
-  decided the new value, the packets dropped, and the error if one escaped. (With ``copies=2``
-  the packet is sent twice, as a sender that insists would.)
+  decided the new value, the packets dropped, and the error if one escaped. (With ``copies``
+  the packet is sent that many times, ``spacing`` seconds apart, as a sender that insists would.)
 - ``names``: 20,000 commands, each for a new variable name, with a 16-byte value;
 - ``values``: 2,000 commands, each for a new name, with a 60,000-byte value;
 - ``retransmissions``: 20,000 copies of one proposal under distinct message identifiers;
@@ -58,7 +58,8 @@ def poison_packet(lamport: int, sender: int = 9) -> bytes:
 
 
 def poison_rounds(lamport: int | None, rounds: int = 17, seed: int = 1,
-                  config: NodeConfig | None = None, copies: int = 1) -> dict[str, Any]:
+                  config: NodeConfig | None = None, copies: int = 1,
+                  spacing: float = 0.6) -> dict[str, Any]:
     """The ``lamport`` experiment: rounds that reach agreement after the poison packet."""
     config = config or NodeConfig(heartbeat_period=0.2)
     net = SimNetwork(seed=seed, channel=UniformChannel(0.0, 0.010, 0.001))
@@ -72,8 +73,8 @@ def poison_rounds(lamport: int | None, rounds: int = 17, seed: int = 1,
         data = poison_packet(lamport)
         for node in nodes:
             for copy in range(copies):
-                net.at(1.05 + 0.001 * copy, lambda node=node: node.receive(data, net.local_time(node.id)))
-    agreed = 0
+                net.at(1.05 + spacing * copy, lambda node=node: node.receive(data, net.local_time(node.id)))
+    outcomes: list[bool] = []
     error = None
     try:
         for r in range(rounds):
@@ -82,10 +83,11 @@ def poison_rounds(lamport: int | None, rounds: int = 17, seed: int = 1,
             proposer = nodes[r % len(nodes)]
             proposer.propose(ROUNDS_NAME, r, net.local_time(proposer.id))
             net.run_until(start + 0.5)
-            agreed += all(n.decide(ROUNDS_NAME, net.local_time(n.id)) == r for n in nodes)
+            outcomes.append(all(n.decide(ROUNDS_NAME, net.local_time(n.id)) == r for n in nodes))
     except Exception as escaped:  # noqa: BLE001 - the figure is what escaped, if anything
         error = f"{type(escaped).__name__}: {escaped}"
-    return {"attack": "lamport", "lamport": lamport, "rounds": rounds, "agreed": agreed,
+    return {"attack": "lamport", "lamport": lamport, "rounds": rounds, "agreed": sum(outcomes),
+            "outcomes": outcomes,
             "lamport_after": max(n.lamport for n in nodes),
             "dropped": {str(n.id): _reasons(n) for n in nodes}, "error": error}
 

@@ -27,8 +27,12 @@ class NodeConfig:
     The ``max_*`` fields bound what packets may do to the node (docs/provide.md, "Limits"); a
     packet that would exceed one is dropped and counted in ``NodeStats.dropped`` by reason:
     ``max_lamport_step`` (logical time) and ``max_clock_step`` (seconds of synchronised time)
-    are the largest steps one packet may move those clocks by unless the sender's previous
-    packet asked for such a step too; ``max_peer_period`` the longest heartbeat period a peer
+    are the largest steps a packet may move those clocks by, unless its sender has asked for
+    such a step in every packet, without pause, for ``step_persistence`` seconds (by default
+    four heartbeat periods; it must exceed the peers' heartbeat periods): a packet with a
+    logical time further ahead is dropped, a heartbeat's clock reading ignored (counted in
+    ``NodeStats.filtered`` as ``clock-jump``); ``max_peer_period`` the longest heartbeat
+    period a peer
     may announce; ``max_depth`` the deepest nesting of lists and maps in a value;
     ``max_peers`` how many other agents the node keeps state for; ``max_sender_variables`` and
     ``max_sender_bytes`` how many proposals, and how large a footprint (encoded bytes plus 64 per
@@ -67,7 +71,8 @@ class NodeConfig:
     default_decision: Decision = Decision.OWN_PROPOSAL
     max_notifications: int = 1000
     max_lamport_step: int = 2**24
-    max_clock_step: float = 1.0
+    max_clock_step: float = 10.0
+    step_persistence: float | None = None
     max_peer_period: float = 60.0
     max_depth: int = 32
     max_peers: int = 1024
@@ -106,6 +111,8 @@ class NodeConfig:
             problems.append(f"max_lamport_step={self.max_lamport_step} (>= 1)")
         if self.max_clock_step <= 0.0:
             problems.append(f"max_clock_step={self.max_clock_step} (> 0)")
+        if self.step_persistence is not None and self.step_persistence < self.heartbeat_period:
+            problems.append(f"step_persistence={self.step_persistence} (>= heartbeat_period)")
         if self.max_peer_period < self.heartbeat_period:
             problems.append(f"max_peer_period={self.max_peer_period} (>= heartbeat_period)")
         if not 1 <= self.max_depth <= 64:
@@ -121,3 +128,8 @@ class NodeConfig:
                 problems.append(f"scopes: {error}")
         if problems:
             raise ValueError("invalid NodeConfig: " + "; ".join(problems))
+
+    @property
+    def persistence(self) -> float:
+        """``step_persistence``, or four heartbeat periods when not set."""
+        return 4.0 * self.heartbeat_period if self.step_persistence is None else self.step_persistence

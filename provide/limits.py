@@ -5,10 +5,12 @@ Three guards, configured in :class:`~provide.config.NodeConfig` and described in
 ("Limits"):
 
 - :class:`StepFilter`: a clock (the Lamport clock of 7.2.1, the synchronised clock of 7.3.6)
-  is moved by a large step only when two successive packets of the same sender ask for it. A
-  single corrupted or forged packet is a spike and is dropped; an honest peer far ahead (a node
-  joining a team that has run for a long time, two groups meeting) repeats its claim in its next
-  packet. This is the spike suppression of NTP's clock filter, applied per sender.
+  is moved by a large step only once the same sender has asked for such a step, in the same
+  direction, in every packet and without pause for a persistence time. A corrupted or forged
+  packet is a spike and is dropped, and the sender's own next packet within the limit ends the
+  spike; an honest peer far ahead (a node joining a team that has run for a long time, two
+  groups meeting, clocks started hours apart) keeps asking and is believed after that time.
+  This is the spike suppression and step-out interval of NTP's clock discipline, per sender.
 - a depth limit on values (:func:`provide.proposal.shape`), enforced on decode and on propose,
   so that no value nested deeper than it ever reaches code that recurses (``repr``, ``==``,
   msgpack);
@@ -41,26 +43,31 @@ def footprint(encoded_size: int, value_shape: Shape) -> int:
 
 
 class StepFilter:
-    """Admits a clock step beyond ``limit`` only when the same sender's previous packet asked
-    for a step beyond it in the same direction (see the module docstring).
+    """Admits a clock step beyond ``limit`` only once the same sender has asked for steps
+    beyond it, in the same direction, for ``persistence`` seconds, in every packet and with no
+    pause longer than that (see the module docstring). From then on its steps in that
+    direction are admitted until one of its packets is within the limit again, points the other
+    way, or comes after a pause.
 
     One entry per sender whose last packet was a spike; :meth:`forget` removes a sender.
     """
 
-    def __init__(self, limit: float) -> None:
+    def __init__(self, limit: float, persistence: float) -> None:
         self.limit = limit
-        self._spikes: dict[int, bool] = {}
+        self.persistence = persistence
+        self._spikes: dict[int, tuple[bool, float, float]] = {}   # ahead, since, last
 
-    def admit(self, sender: int, step: float) -> bool:
+    def admit(self, sender: int, step: float, now: float) -> bool:
         if -self.limit <= step <= self.limit:
             self._spikes.pop(sender, None)
             return True
         ahead = step > 0
-        if self._spikes.get(sender) is ahead:
-            del self._spikes[sender]
-            return True
-        self._spikes[sender] = ahead
-        return False
+        spike = self._spikes.get(sender)
+        if spike is None or spike[0] is not ahead or now - spike[2] > self.persistence:
+            self._spikes[sender] = (ahead, now, now)
+            return False
+        self._spikes[sender] = (ahead, spike[1], now)
+        return now - spike[1] >= self.persistence
 
     def forget(self, sender: int) -> None:
         self._spikes.pop(sender, None)

@@ -118,8 +118,8 @@ class Node:
         self._timer_seq = 0
         self._timers_compact = 256
         self._beats: deque[float] = deque(maxlen=_ECHOED_BEATS)
-        self._lamport_steps = StepFilter(self.config.max_lamport_step)
-        self._clock_steps = StepFilter(self.config.max_clock_step)
+        self._lamport_steps = StepFilter(self.config.max_lamport_step, self.config.persistence)
+        self._clock_steps = StepFilter(self.config.max_clock_step, self.config.persistence)
         #: The logical clock takes no received time in the last quarter of the identifier range
         #: (left for its own ticks), and no jump beyond ``max_lamport_step`` past the first
         #: quarter (so a team pushed there keeps half the range for ordinary steps).
@@ -404,12 +404,7 @@ class Node:
         if sender not in self._links and len(self._links) >= c.max_peers and not self._forget_a_peer():
             return DropReason.PEERS
         if isinstance(m, Heartbeat):
-            if m.period > c.max_peer_period:
-                return DropReason.PERIOD
-            link = self._links.get(sender)
-            delay = c.prior_delay if link is None else link.mean_delay
-            diff = m.sync_time + delay - self._clock.target(now)
-            return None if self._clock_steps.admit(sender, diff) else DropReason.CLOCK_JUMP
+            return DropReason.PERIOD if m.period > c.max_peer_period else None
         if isinstance(m, ShortAck):
             return None
         if (isinstance(m, Command) and m.proposal.distribution is Distribution.MONOTONIC_ACCEPTS
@@ -422,7 +417,7 @@ class Node:
         step = max(lamport - self.lamport, 0)
         if lamport > self._lamport_ceiling or (step > c.max_lamport_step and lamport > self._jump_ceiling):
             return DropReason.LAMPORT_RANGE
-        if not self._lamport_steps.admit(sender, step):
+        if not self._lamport_steps.admit(sender, step, now):
             return DropReason.LAMPORT_JUMP
         if proposal is not None:
             refused = self._quota(m.name, proposal)  # type: ignore[union-attr]
@@ -694,7 +689,13 @@ class Node:
             if rtt >= 0.0:
                 link.round_trip(now, rtt)
         self._echoes[m.sender] = (m.local_time, now)
-        self._clock_diffs[m.sender] = m.sync_time + link.mean_delay - self._clock.target(now)
+        diff = m.sync_time + link.mean_delay - self._clock.target(now)
+        if self._clock_steps.admit(m.sender, diff, now):
+            self._clock_diffs[m.sender] = diff
+        else:
+            # its presence counts, its clock does not (a spike, docs/provide.md "Limits"):
+            # hiding an agent from the team would be worse than a clock reading it ignores
+            self.stats.filtered["clock-jump"] += 1
 
     def _on_command(self, m: Command, now: float) -> None:
         p = m.proposal

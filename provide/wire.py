@@ -60,7 +60,6 @@ class DropReason(Enum):
     # dropped by the node's limits (docs/provide.md, "Limits"), not by the codec
     LAMPORT_JUMP = "lamport-jump"         # a logical time too far ahead, not confirmed
     LAMPORT_RANGE = "lamport-range"       # a logical time past half the identifier range
-    CLOCK_JUMP = "clock-jump"             # a heartbeat's clock too far off, not confirmed
     PERIOD = "period"                     # a heartbeat period above max_peer_period
     PEERS = "peers"                       # a new sender while max_peers others are known
     SENDER_VARIABLES = "sender-variables"  # the sender has max_sender_variables proposals here

@@ -75,16 +75,15 @@ def test_a_time_its_sender_repeats_is_taken_and_identifiers_still_fit():
     """A sender that insists (an honest peer far ahead) is believed up to a quarter of the id
     range; the team then still forms valid ids and agrees on every round."""
     ceiling = Codec().max_lamport >> 2
-    result = poison_rounds(ceiling, copies=2)
-    # the packet is taken, so its sender joins the team and blocks unanimity until it times
-    # out; the same packet with an ordinary time costs the same round, the time itself nothing
-    ordinary = poison_rounds(5, copies=2)
-    assert result["error"] is None and result["agreed"] == ordinary["agreed"] == 16
-    assert result["lamport_after"] > ceiling
-    assert all(dropped == {"lamport-jump": 1} for dropped in result["dropped"].values())
-    beyond = poison_rounds(ceiling + 1, copies=2)
+    result = poison_rounds(ceiling, copies=3)             # 0.6 s apart: the third, at 2.25 s, is taken
+    assert result["error"] is None and result["lamport_after"] > ceiling
+    # its sender then joins the team and may block unanimity for a round until it is dropped
+    # again (it never answers); every round after that agrees at the new logical times
+    assert all(result["outcomes"][4:]) and result["agreed"] >= 16
+    assert all(dropped == {"lamport-jump": 2} for dropped in result["dropped"].values())
+    beyond = poison_rounds(ceiling + 1, copies=3)
     assert beyond["agreed"] == 17 and beyond["lamport_after"] < 1000
-    assert all(dropped == {"lamport-range": 2} for dropped in beyond["dropped"].values())
+    assert all(dropped == {"lamport-range": 3} for dropped in beyond["dropped"].values())
 
 
 def test_no_received_time_is_taken_in_the_last_quarter_of_the_id_range():
@@ -130,19 +129,28 @@ def test_logical_clock_exhaustion_is_a_clear_error_not_an_invalid_identifier():
 # ---------------------------------------------------------------------------------- clocks
 
 
-def test_an_absurd_clock_in_one_heartbeat_is_dropped_and_a_repeated_one_taken(team_of):
+def test_an_absurd_clock_is_ignored_until_its_sender_has_insisted_for_the_persistence_time(team_of):
     team = team_of(3, config=CONFIG)
     team.run(3.0)
     node = team[1]
-    before = node.sync_time(team.now(1))
-    node.receive(heartbeat(9, before + 1e6), team.now(1))
-    assert node.stats.dropped[DropReason.CLOCK_JUMP] == 1 and 9 not in node.team(team.now(1))
-    team.run(5.0)
+    for forged in (2, 3, 9):                              # members' ids and a stranger's
+        node.receive(heartbeat(forged, node.sync_time(team.now(1)) + 1e6), team.now(1))
+    assert node.stats.filtered["clock-jump"] == 3 and 9 in node.team(team.now(1))   # heard, not believed
+    team.run(5.0)                                         # 2 and 3's own heartbeats end their spikes
     spread = [team[a].sync_time(team.now(a)) for a in team.nodes]
-    assert max(spread) - min(spread) < 0.01
-    node.receive(heartbeat(9, node.sync_time(team.now(1)) + 1e3), team.now(1))
-    node.receive(heartbeat(9, node.sync_time(team.now(1)) + 1e3), team.now(1))
-    assert node.stats.dropped[DropReason.CLOCK_JUMP] == 2 and 9 in node.team(team.now(1))
+    assert max(spread) - min(spread) < 0.01 and spread[0] - team.net.now < 1.0
+    node.receive(heartbeat(2, node.sync_time(team.now(1)) + 1e6), team.now(1))
+    team.run(6.5)                                         # 2 did not insist: dropped again
+    assert node.stats.filtered["clock-jump"] == 4
+    assert CONFIG.persistence == 0.8                      # four heartbeat periods
+    for k in range(6):                                    # 9 insists, every 0.25 s, for 1.25 s
+        team.net.at(6.5 + 0.25 * k, lambda: node.receive(heartbeat(9, node.sync_time(team.now(1)) + 1e3),
+                                                         team.now(1)))
+    team.run(7.4)                                         # its first spike at 3.0 s is long over
+    assert node.stats.filtered["clock-jump"] == 4 + 4
+    assert node.sync_time(team.now(1)) - team.net.now < 1.0
+    team.run(7.8)                                         # believed, as a peer far ahead would be
+    assert node.sync_time(team.now(1)) - team.net.now > 100.0    # (forged alike: authenticate)
 
 
 def test_a_team_whose_clocks_start_a_minute_apart_still_synchronises(team_of):
@@ -152,7 +160,7 @@ def test_a_team_whose_clocks_start_a_minute_apart_still_synchronises(team_of):
     team.run(80.0)                       # slewing a clock 30 s back at half speed takes 60 s
     readings = [team[a].sync_time(team.now(a)) for a in team.nodes]
     assert max(readings) - min(readings) < 0.01
-    assert all(team[a].stats.dropped[DropReason.CLOCK_JUMP] >= 2 for a in team.nodes)
+    assert all(team[a].stats.filtered["clock-jump"] >= 2 for a in team.nodes)
     assert all(len(team[a].team(team.now(a))) == 3 for a in team.nodes)
 
 
