@@ -14,8 +14,8 @@ docs/benchmarks.md):
 - ``expiries``: 20,000 successive proposals for one variable, each valid for ten years;
 
 from one sender, or from as many senders as packets. Each flood reports the memory the node
-holds afterwards (tracemalloc, after a garbage collection, less the idle node), its variables and
-the packets dropped by reason. Only the public interface is used, so the same module measures
+holds afterwards (tracemalloc, after a garbage collection, less the idle node), its variables, the
+packets dropped and the proposals not kept (``filtered``), by reason. Only the public interface is used, so the same module measures
 any version of the node.
 """
 
@@ -134,7 +134,8 @@ def flood(attack: str, senders: int = 1, packets: int | None = None, size: int |
         tracemalloc.stop()
     return {"attack": attack, "senders": senders, "packets": packets, "value_bytes": size,
             "held_mb": round(held / 2**20, 2), "variables": len(node.variables()),
-            "dropped": _reasons(node), "seconds": round(seconds, 2)}
+            "dropped": _reasons(node), "filtered": dict(sorted(node.stats.filtered.items())),
+            "seconds": round(seconds, 2)}
 
 
 def run_all() -> list[dict[str, Any]]:
@@ -152,7 +153,7 @@ def _line(row: dict[str, Any]) -> str:
                 + (f", escaped {row['error']}" if row["error"] else ""))
     return (f"{row['attack']} ({row['packets']} packets of {row['value_bytes']} bytes from "
             f"{row['senders']} sender(s)): {row['held_mb']} MB held, {row['variables']} variables, "
-            f"dropped {row['dropped']}, {row['seconds']} s")
+            f"dropped {row['dropped']}, filtered {row['filtered']}, {row['seconds']} s")
 
 
 def main(argv: Sequence[str] | None = None) -> int:

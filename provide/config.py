@@ -34,10 +34,13 @@ class NodeConfig:
     ``NodeStats.filtered`` as ``clock-jump``); ``max_peer_period`` the longest heartbeat
     period a peer
     may announce; ``max_depth`` the deepest nesting of lists and maps in a value;
-    ``max_peers`` how many other agents the node keeps state for; ``max_sender_variables`` and
-    ``max_sender_bytes`` how many proposals, and how large a footprint (encoded bytes plus 64 per
-    list or map, 16 per element and 256 per proposal), one sender may have held here;
-    ``max_variables`` and ``max_held_bytes`` the same for the whole store and all senders;
+    ``max_peers`` how many other agents the node keeps state for; ``max_sender_variables`` how
+    many variables the application has not declared one sender may have a proposal in here,
+    ``max_sender_bytes`` how large a footprint (encoded bytes plus 64 per list or map, 16 per
+    element and 256 per proposal) all of one sender's proposals may have; ``max_variables`` and
+    ``max_held_bytes`` the same for the whole store and all senders. Proposals for declared
+    variables are never refused for want of room while proposals in undeclared ones can be
+    released for them;
     ``max_tasks`` how many distribution and acknowledgement tasks may run before packets may
     start no more (engagement updates for newly heard agents, level-3 acknowledgements; the
     application's own proposals always start theirs).

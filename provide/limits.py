@@ -16,7 +16,10 @@ Three guards, configured in :class:`~provide.config.NodeConfig` and described in
   msgpack);
 - :class:`Ledger`: the proposals held for remote senders, with their footprint, so that one
   sender, and all senders together, can make a node hold only a bounded number of variables and
-  bytes.
+  bytes. Variables the application declared are its own choice and always take proposals: when
+  one needs room, proposals in variables that packets created are released first. So forged
+  packets in a member's name can fill the member's share with junk, but never keep out the
+  member's proposals for what the application uses.
 """
 
 from __future__ import annotations
@@ -92,23 +95,48 @@ class Holding:
 
 @dataclass
 class Ledger:
-    """Footprints of the proposals held for remote senders, per sender and in total."""
+    """Footprints of the proposals held for remote senders, per sender and in total, and how
+    many of each sender's are in variables the application has not declared (``undeclared``)."""
 
     costs: dict[tuple[str, int], int] = field(default_factory=dict)
-    count: Counter[int] = field(default_factory=Counter)
+    undeclared: Counter[int] = field(default_factory=Counter)
     held: Counter[int] = field(default_factory=Counter)
     total: int = 0
+    _loose: dict[tuple[str, int], None] = field(default_factory=dict)   # undeclared, oldest first
 
     def cost(self, name: str, agent: int) -> int | None:
         """The footprint charged for ``agent``'s proposal of ``name``, None if none is held."""
         return self.costs.get((name, agent))
 
-    def hold(self, name: str, agent: int, cost: int) -> None:
+    def hold(self, name: str, agent: int, cost: int, declared: bool) -> None:
         """Charge ``agent``'s proposal of ``name`` at ``cost``, replacing its previous one."""
-        old = self.costs.get((name, agent))
+        key = (name, agent)
+        old = self.costs.get(key)
         if old is None:
-            self.count[agent] += 1
             old = 0
-        self.costs[(name, agent)] = cost
+            if not declared:
+                self.undeclared[agent] += 1
+                self._loose[key] = None
+        self.costs[key] = cost
         self.held[agent] += cost - old
         self.total += cost - old
+
+    def release(self, name: str, agent: int) -> int:
+        """Stop charging ``agent``'s proposal of ``name``; returns its footprint."""
+        key = (name, agent)
+        cost = self.costs.pop(key)
+        if self._loose.pop(key, 0) is None:
+            self.undeclared[agent] -= 1
+        self.held[agent] -= cost
+        self.total -= cost
+        return cost
+
+    def declare(self, name: str, agents: list[int]) -> None:
+        """``name`` has been declared: its proposals are no longer the packets' doing."""
+        for agent in agents:
+            if self._loose.pop((name, agent), 0) is None:
+                self.undeclared[agent] -= 1
+
+    def loose(self, agent: int | None) -> list[tuple[str, int]]:
+        """Held proposals in undeclared variables, of ``agent`` (or of anyone), oldest first."""
+        return [key for key in self._loose if agent is None or key[1] == agent]

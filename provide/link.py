@@ -36,6 +36,11 @@ class Link:
             self._resend_time = min(max(t_r, c.resend_min), c.resend_max)
         return self._resend_time
 
+    @property
+    def last_seq(self) -> int | None:
+        """The sequence number of the newest heartbeat counted, None before the first."""
+        return self._last_seq
+
     def heartbeat(self, now: float, seq: int) -> None:
         """Count a heartbeat and the ones its sequence number shows were lost (eq. 7.24)."""
         if self._last_seq is None:

@@ -120,6 +120,7 @@ class Node:
         self._beats: deque[float] = deque(maxlen=_ECHOED_BEATS)
         self._lamport_steps = StepFilter(self.config.max_lamport_step, self.config.persistence)
         self._clock_steps = StepFilter(self.config.max_clock_step, self.config.persistence)
+        self._seq_steps = StepFilter(self.config.max_missed, self.config.persistence)
         #: The logical clock takes no received time in the last quarter of the identifier range
         #: (left for its own ticks), and no jump beyond ``max_lamport_step`` past the first
         #: quarter (so a team pushed there keeps half the range for ordinary steps).
@@ -128,6 +129,7 @@ class Node:
         self._jump_ceiling = quarter
         self._ledger = Ledger()
         self._incoming: tuple[Proposal, int] | None = None
+        self._refused: Proposal | None = None
         self._team_check: float | None = None
         self._slot_at: float | None = None
         self._outgoing: list[Outgoing] = []
@@ -166,6 +168,8 @@ class Node:
         elif var.declared and var.spec != spec:
             raise ValueError(f"variable {name} is already declared with {var.spec}")
         else:
+            if not var.declared:
+                self._ledger.declare(name, [a for a in var.proposals if a != self.id])
             var.respecify(spec)
             var.declared = True
 
@@ -373,7 +377,7 @@ class Node:
         try:
             self._process(message, len(data), now)
         finally:
-            self._incoming = None
+            self._incoming = self._refused = None
 
     def _process(self, message: Message, size: int, now: float) -> None:
         kind = _TYPES[type(message)]
@@ -407,9 +411,6 @@ class Node:
             return DropReason.PERIOD if m.period > c.max_peer_period else None
         if isinstance(m, ShortAck):
             return None
-        if (isinstance(m, Command) and m.proposal.distribution is Distribution.MONOTONIC_ACCEPTS
-                and (m.name, sender) not in self._acks and self._tasks_full()):
-            return DropReason.TASKS
         lamport = self.codec.lamport_of(m.msg_id)
         proposal = m.proposal if isinstance(m, Command | Ack | Response) else None
         if proposal is not None and proposal.lamport > lamport:
@@ -422,35 +423,58 @@ class Node:
         if proposal is not None:
             refused = self._quota(m.name, proposal)  # type: ignore[union-attr]
             if refused is not None:
-                return refused
+                # not kept, but the message is answered as usual: refusing the answer would
+                # make the sender resend and then count this node as silent (team flapping)
+                self.stats.filtered[refused] += 1
+                self._refused = proposal
         if lamport > self.lamport:
             self.lamport = lamport
         return None
 
-    def _quota(self, name: str, proposal: Proposal) -> DropReason | None:
-        """Whether storing a remote proposal keeps the sender, and all senders, within the
-        limits on variables and held bytes; remembers its footprint for :meth:`_put`."""
+    def _quota(self, name: str, proposal: Proposal) -> str | None:
+        """Why storing a remote proposal would exceed the limits on variables and held bytes
+        of its sender or of all senders, None if it would not; remembers its footprint for
+        :meth:`_put`. A proposal for a declared variable makes room by releasing proposals in
+        undeclared ones (the sender's own first, see provide/limits.py)."""
         c = self.config
         var = self._vars.get(name)
         if var is None:
             if len(self._vars) >= c.max_variables:
-                return DropReason.VARIABLES
+                return "variables"
         elif not var.is_new(proposal):
             return None                  # a copy of what is held: it will not be stored
+        declared = var is not None and var.declared
         ledger = self._ledger
         agent = proposal.agent
         old = ledger.cost(name, agent)
         if old is None:
-            if ledger.count[agent] >= c.max_sender_variables:
-                return DropReason.SENDER_VARIABLES
+            if not declared and ledger.undeclared[agent] >= c.max_sender_variables:
+                return "sender-variables"
             old = 0
         cost = self._footprint(proposal)
         if ledger.held[agent] - old + cost > c.max_sender_bytes:
-            return DropReason.SENDER_BYTES
+            if declared:
+                self._release(agent, ledger.held[agent] - old + cost - c.max_sender_bytes)
+            if ledger.held[agent] - old + cost > c.max_sender_bytes:
+                return "sender-bytes"
         if ledger.total - old + cost > c.max_held_bytes:
-            return DropReason.HELD_BYTES
+            if declared:
+                self._release(None, ledger.total - old + cost - c.max_held_bytes)
+            if ledger.total - old + cost > c.max_held_bytes:
+                return "held-bytes"
         self._incoming = (proposal, cost)
         return None
+
+    def _release(self, agent: int | None, need: int) -> None:
+        """Forget proposals in undeclared variables (``agent``'s, or anyone's), oldest first,
+        until ``need`` bytes are free; counted in ``filtered`` as ``released``."""
+        freed = 0
+        for name, holder in self._ledger.loose(agent):
+            if freed >= need:
+                break
+            self._vars[name].forget(holder)
+            freed += self._ledger.release(name, holder)
+            self.stats.filtered["released"] += 1
 
     def _footprint(self, proposal: Proposal) -> int:
         if proposal.empty:
@@ -471,8 +495,8 @@ class Node:
             if agent not in self._team:
                 del self._links[agent]
                 self._served.pop(agent, None)
-                self._lamport_steps.forget(agent)
-                self._clock_steps.forget(agent)
+                for steps in (self._lamport_steps, self._clock_steps, self._seq_steps):
+                    steps.forget(agent)
                 return True
         return False
 
@@ -519,7 +543,7 @@ class Node:
         else:
             incoming = self._incoming
             cost = incoming[1] if incoming is not None and incoming[0] is proposal else self._footprint(proposal)
-            self._ledger.hold(var.name, proposal.agent, cost)
+            self._ledger.hold(var.name, proposal.agent, cost, var.declared)
         if proposal.validity is not None:
             local = self._clock.local_at(proposal.validity)
             self._schedule(max(local, self._now), _Timer.EXPIRY, (var.name, proposal.agent, proposal.lamport))
@@ -533,7 +557,8 @@ class Node:
         """The acceptance rule: after every store change, adopt the favourite if it outranks
         the own proposal (7.2.3). ``sending`` says the caller is about to send the own proposal
         (in an acknowledgement or a command); otherwise level 3 distributes an adopted proposal,
-        because monotonic accepts keeps accepted proposals consistent too (7.2.2)."""
+        because monotonic accepts keeps accepted proposals consistent too (7.2.2), in variables
+        the application declared (elsewhere the adopted copy travels in acknowledgements only)."""
         if var.spec.distribution is Distribution.LOCAL:
             return                       # local management: no acceptance (7.2.5)
         sync = self.sync_time(now)
@@ -546,7 +571,7 @@ class Node:
         adopted = Proposal(self.id, best.value, self._tick(), best.decision_time, best.validity,
                            spec.distribution, spec.ordering.code)
         self._put(var, adopted, ChangeCause.ACCEPTED, now)
-        if spec.distribution is Distribution.MONOTONIC_ACCEPTS and not sending:
+        if spec.distribution is Distribution.MONOTONIC_ACCEPTS and not sending and var.declared:
             # Usually the command that carried the favourite is still on its way here and the
             # acknowledgement of it will carry the adopted proposal; distribute only if that
             # has not happened within a resend time (7.2.2 still holds, at far less cost).
@@ -643,6 +668,10 @@ class Node:
         else:
             if task is not None:
                 self._drop_ack_task(task)
+            if self._tasks_full():                   # beyond max_tasks: answered once, no task
+                self.stats.filtered["task-limit"] += 1
+                self._send_ack(var, origin, acked_id, dest, (), confirm=False, now=now)
+                return
             pending = {origin} if update else self._team.alive(now)
             task = AckTask(var.name, origin, lamport, acked_id, dest, Transmission(now, pending))
             self._acks[key] = task
@@ -681,7 +710,16 @@ class Node:
     # ------------------------------------------------------------------ message handlers
 
     def _on_heartbeat(self, m: Heartbeat, now: float) -> None:
+        """Presence (counted in :meth:`receive`), loss, round trips and clock data (7.5.1,
+        7.3.6). Only the newest heartbeat of a peer carries current clock data: one that is not
+        (replayed, duplicated, overtaken) counts as presence alone, and so does one whose
+        sequence number leaps more than ``max_missed`` ahead until the peer's next heartbeats
+        continue from there for the persistence time (docs/provide.md "Limits")."""
         link = self._link(m.sender)
+        last = link.last_seq
+        if last is not None and (m.seq <= last or not self._seq_steps.admit(m.sender, m.seq - last, now)):
+            self.stats.filtered["stale-heartbeat"] += 1
+            return
         link.heartbeat(now, m.seq)
         echo = m.echo_for(self.id)
         if echo is not None and echo[0] in self._beats:      # it echoes a heartbeat of ours
@@ -699,12 +737,25 @@ class Node:
 
     def _on_command(self, m: Command, now: float) -> None:
         p = m.proposal
+        must_answer = p.distribution.acknowledged and (m.update or not m.awaiting or self.id in m.awaiting)
+        if p is self._refused:                       # beyond the limits: answered, not kept
+            var = self._vars.get(m.name)
+            if must_answer and var is None:
+                self._emit(m.sender if m.update else None,
+                           Ack(self.id, self._new_id(), m.name, m.sender, m.msg_id, None, (), False))
+            elif must_answer:
+                self._acknowledge(var, m.sender, m.msg_id, p.lamport, p.distribution, m.update, now)
+            return
         var = self._variable_for(m.name, p)
         arrival = var.arrival(p, m.msg_id)
         if arrival is Arrival.OUTPACED or arrival is Arrival.DUPLICATE:
             self.stats.filtered[arrival.value] += 1
+            if arrival is Arrival.OUTPACED and must_answer:
+                # answered once all the same: normally its sender's task has moved on, but a
+                # replica newer than the sender's own proposal (forged in its name, 8.3) would
+                # otherwise make it resend, count this node as silent and engage it again, forever
+                self._send_ack(var, m.sender, m.msg_id, m.sender if m.update else None, (), False, now)
             return
-        must_answer = p.distribution.acknowledged and (m.update or not m.awaiting or self.id in m.awaiting)
         if arrival is Arrival.NEW:
             self._store_remote(var, p, now, sending=must_answer)
         if must_answer:
@@ -712,8 +763,8 @@ class Node:
 
     def _on_ack(self, m: Ack, now: float) -> None:
         p = m.proposal
-        var = self._variable_for(m.name, p)
-        if p is not None:
+        if p is not None and p is not self._refused:  # (one beyond the limits is not kept)
+            var = self._variable_for(m.name, p)
             arrival = var.arrival(p, m.msg_id)
             if arrival is Arrival.NEW:
                 self._store_remote(var, p, now, sending=False)
@@ -722,7 +773,8 @@ class Node:
         if m.origin == self.id:
             key = self._command_ids.get(m.acked_id)
             task = self._commands.get(key) if key is not None else None
-            if task is not None and (task.dest is None or task.dest == m.sender):
+            if task is not None and task.name == m.name and (task.dest is None or task.dest == m.sender):
+                var = self._vars[task.name]
                 own = var.proposals.get(self.id)
                 if own is not None and own.lamport == task.proposal.lamport:
                     var.acknowledged.add(m.sender)
@@ -764,7 +816,7 @@ class Node:
             self.stats.filtered["duplicate"] += 1
             return
         del self._requests[m.request]
-        if m.proposal is not None:
+        if m.proposal is not None and m.proposal is not self._refused:
             var = self._variable_for(m.name, m.proposal)
             if var.arrival(m.proposal, m.msg_id) is Arrival.NEW:
                 self._store_remote(var, m.proposal, now, sending=False)
@@ -809,7 +861,9 @@ class Node:
 
     def _engage(self, agent: int, now: float) -> None:
         """Restore consistency with a newly seen agent (7.5.4): unicast updates for every own
-        proposal meeting the inconsistency conditions 7.37-7.40. Beyond ``max_tasks`` running
+        proposal meeting the inconsistency conditions 7.37-7.40, in variables the application
+        declared (an own proposal elsewhere is only a copy adopted from packets; spreading it in
+        this agent's name would spread whatever packets brought). Beyond ``max_tasks`` running
         tasks the engagement stops there (counted as ``task-limit``); the updates left out go
         with the next change of those proposals."""
         sync = self.sync_time(now)
@@ -818,7 +872,7 @@ class Node:
                 self.stats.filtered["task-limit"] += 1
                 return
             own = var.proposals.get(self.id)
-            if own is None or not own.valid_at(sync) or not own.distribution.acknowledged:
+            if own is None or not var.declared or not own.valid_at(sync) or not own.distribution.acknowledged:
                 continue
             if not any(within(scope_of(var.name), s) for s in self._scopes):
                 continue

@@ -113,6 +113,11 @@ class Variable:
             del seen.ids[next(iter(seen.ids))]
         return Arrival.RETRANSMISSION
 
+    def forget(self, agent: int) -> None:
+        """Drop ``agent``'s proposal (its duplicate record stays, so copies of it stay filtered)."""
+        if self.proposals.pop(agent, None) is not None:
+            self._favourite = None
+
     def lamport_of(self, agent: int) -> int:
         proposal = self.proposals.get(agent)
         return 0 if proposal is None else proposal.lamport

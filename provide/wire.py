@@ -62,11 +62,6 @@ class DropReason(Enum):
     LAMPORT_RANGE = "lamport-range"       # a logical time past half the identifier range
     PERIOD = "period"                     # a heartbeat period above max_peer_period
     PEERS = "peers"                       # a new sender while max_peers others are known
-    SENDER_VARIABLES = "sender-variables"  # the sender has max_sender_variables proposals here
-    SENDER_BYTES = "sender-bytes"         # the sender's proposals would exceed max_sender_bytes
-    VARIABLES = "variables"               # the store has max_variables variables
-    HELD_BYTES = "held-bytes"             # all remote proposals would exceed max_held_bytes
-    TASKS = "tasks"                       # a level-3 command while max_tasks tasks run
 
 
 @dataclass(frozen=True, slots=True)

@@ -3,6 +3,8 @@ motivated them (the Lamport jump, deep nesting, floods of names and of large val
 
 from __future__ import annotations
 
+import itertools
+
 import msgpack
 import pytest
 
@@ -36,9 +38,15 @@ def with_value(packet: list, value_bytes: bytes) -> bytes:
     return data.replace(marker, value_bytes)
 
 
-def heartbeat(sender: int, sync_time: float, period: float = 0.2, echo: tuple[int, float] | None = None) -> bytes:
+_SEQ = itertools.count(1)
+
+
+def heartbeat(sender: int, sync_time: float, period: float = 0.2, echo: tuple[int, float] | None = None,
+              seq: int | None = None) -> bytes:
+    """A heartbeat of ``sender``, newer than every one built before (unless ``seq`` is given)."""
     peers, sent, hold = ((echo[0],), (echo[1],), (0.0,)) if echo else ((), (), ())
-    return CODEC.encode(Heartbeat(sender, 1, period, sync_time, sync_time, peers, sent, hold))
+    return CODEC.encode(Heartbeat(sender, next(_SEQ) if seq is None else seq, period, sync_time, sync_time,
+                                  peers, sent, hold))
 
 
 def drive(node: Node, packets, start: float = 0.0, step: float = 1e-3) -> float:
@@ -133,19 +141,23 @@ def test_an_absurd_clock_is_ignored_until_its_sender_has_insisted_for_the_persis
     team = team_of(3, config=CONFIG)
     team.run(3.0)
     node = team[1]
+    def next_seq(agent: int) -> int:                      # a forged heartbeat that is the newest
+        last = node.link(agent).last_seq
+        return 1 if last is None else last + 1
+
     for forged in (2, 3, 9):                              # members' ids and a stranger's
-        node.receive(heartbeat(forged, node.sync_time(team.now(1)) + 1e6), team.now(1))
+        node.receive(heartbeat(forged, node.sync_time(team.now(1)) + 1e6, seq=next_seq(forged)), team.now(1))
     assert node.stats.filtered["clock-jump"] == 3 and 9 in node.team(team.now(1))   # heard, not believed
     team.run(5.0)                                         # 2 and 3's own heartbeats end their spikes
     spread = [team[a].sync_time(team.now(a)) for a in team.nodes]
     assert max(spread) - min(spread) < 0.01 and spread[0] - team.net.now < 1.0
-    node.receive(heartbeat(2, node.sync_time(team.now(1)) + 1e6), team.now(1))
+    node.receive(heartbeat(2, node.sync_time(team.now(1)) + 1e6, seq=next_seq(2)), team.now(1))
     team.run(6.5)                                         # 2 did not insist: dropped again
     assert node.stats.filtered["clock-jump"] == 4
     assert CONFIG.persistence == 0.8                      # four heartbeat periods
     for k in range(6):                                    # 9 insists, every 0.25 s, for 1.25 s
-        team.net.at(6.5 + 0.25 * k, lambda: node.receive(heartbeat(9, node.sync_time(team.now(1)) + 1e3),
-                                                         team.now(1)))
+        team.net.at(6.5 + 0.25 * k, lambda: node.receive(
+            heartbeat(9, node.sync_time(team.now(1)) + 1e3, seq=next_seq(9)), team.now(1)))
     team.run(7.4)                                         # its first spike at 3.0 s is long over
     assert node.stats.filtered["clock-jump"] == 4 + 4
     assert node.sync_time(team.now(1)) - team.net.now < 1.0
@@ -173,6 +185,28 @@ def test_an_echo_of_a_heartbeat_never_sent_gives_no_round_trip_sample():
     beat = CODEC.decode(sent.data)
     node.receive(heartbeat(9, 0.6, echo=(1, beat.local_time)), 0.7)
     assert node.link(9).delay.samples == 1
+
+
+def test_a_replayed_heartbeat_counts_as_presence_and_its_old_clock_is_ignored(team_of):
+    team = team_of(3, config=CONFIG)
+    team.run(3.0)
+    old = CODEC.encode(Heartbeat(2, 3, 0.2, 0.6, 0.6))    # agent 2's third heartbeat, again
+    for k in range(10):
+        team.net.at(3.0 + 0.1 * k, lambda: team[1].receive(old, team.now(1)))
+    team.run(6.0)
+    assert team[1].stats.filtered["stale-heartbeat"] >= 10
+    clocks = [team[a].sync_time(team.now(a)) for a in team.nodes]
+    assert max(abs(c - team.net.now) for c in clocks) < 0.01     # not pulled 2.4 s back
+
+
+def test_a_sequence_number_leaping_ahead_does_not_stall_a_peers_heartbeats(team_of):
+    team = team_of(2, config=CONFIG)
+    team.run(2.0)
+    team[1].receive(CODEC.encode(Heartbeat(2, 2**62, 0.2, 2.0, 2.0)), team.now(1))
+    seq = team[1].link(2).last_seq
+    team.run(4.0)
+    assert team[1].stats.filtered["stale-heartbeat"] == 1
+    assert seq < team[1].link(2).last_seq < 100                 # the real ones still count
 
 
 def test_a_heartbeat_period_above_the_limit_is_dropped():
@@ -279,7 +313,7 @@ def test_an_awaiting_list_that_does_not_fit_is_left_out():
 def test_one_sender_holds_at_most_max_sender_variables():
     node = Node(1, NodeConfig(max_sender_variables=5))
     drive(node, [command(9, f"/v/{i}", i, 1 + i) for i in range(8)])
-    assert len(node.variables()) == 5 and node.stats.dropped == {DropReason.SENDER_VARIABLES: 3}
+    assert len(node.variables()) == 5 and node.stats.filtered["sender-variables"] == 3
     drive(node, [command(9, "/v/0", "newer", 20), command(8, "/v/7", 7, 21)], start=1.0)
     assert node.proposals("/v/0", 2.0)[9].value == "newer"            # replacing is not adding
     assert node.proposals("/v/7", 2.0)[8].value == 7                 # another sender has room
@@ -291,16 +325,34 @@ def test_one_sender_holds_at_most_max_sender_bytes_and_withdrawing_frees_them():
     cost = len(msgpack.packb(value)) + PROPOSAL_COST
     node = Node(1, NodeConfig(max_sender_bytes=2 * cost + PROPOSAL_COST + 100))
     drive(node, [command(9, f"/v/{i}", value, 1 + i) for i in range(3)])
-    assert node.stats.dropped == {DropReason.SENDER_BYTES: 1} and node.holding().largest_sender == 2 * cost
+    assert node.stats.filtered["sender-bytes"] == 1 and node.holding().largest_sender == 2 * cost
     drive(node, [command(9, "/v/0", EMPTY, 10), command(9, "/v/2", value, 11)], start=1.0)
-    assert node.proposals("/v/2", 2.0)[9].value == value and node.stats.dropped[DropReason.SENDER_BYTES] == 1
+    assert node.proposals("/v/2", 2.0)[9].value == value and node.stats.filtered["sender-bytes"] == 1
+
+
+def test_declared_variables_take_a_senders_proposals_before_undeclared_ones():
+    """Forged packets in agent 9's name fill its share with undeclared junk; its proposals for
+    what the application declared still get in, releasing the junk."""
+    value = "x" * 2_000
+    cost = len(msgpack.packb(value)) + PROPOSAL_COST
+    node = Node(1, NodeConfig(max_sender_variables=4, max_sender_bytes=4 * cost))
+    node.declare("/app/a")
+    node.declare("/app/b")
+    drive(node, [command(9, f"/junk/{i}", value, 1 + i) for i in range(6)])
+    assert node.stats.filtered["sender-variables"] == 2
+    drive(node, [command(9, "/app/a", value, 10), command(9, "/app/b", value[:-1] + "y", 11)], start=1.0)
+    assert node.proposals("/app/a", 2.0)[9].value == value and 9 in node.proposals("/app/b", 2.0)
+    assert node.stats.filtered["released"] == 2 and node.holding().largest_sender <= 4 * cost
+    assert sum(1 for i in range(6) if 9 in node.proposals(f"/junk/{i}", 2.0)) == 2
+    drive(node, [command(9, f"/junk/{i}", value, 20 + i) for i in range(6, 8)], start=2.0)
+    assert node.stats.filtered["sender-bytes"] == 2         # junk does not push them out
 
 
 def test_the_store_holds_at_most_max_variables():
     node = Node(1, NodeConfig(max_variables=4))
     node.declare("/own")
     drive(node, [command(10 + i, f"/v/{i}", i, 1 + i) for i in range(4)])
-    assert len(node.variables()) == 4 and node.stats.dropped == {DropReason.VARIABLES: 1}
+    assert len(node.variables()) == 4 and node.stats.filtered["variables"] == 1
     node.declare("/more")                                   # the application always may
     assert len(node.variables()) == 5
 
@@ -309,7 +361,7 @@ def test_all_senders_together_hold_at_most_max_held_bytes():
     cost = len(msgpack.packb("y" * 150)) + PROPOSAL_COST
     node = Node(1, NodeConfig(max_held_bytes=2 * cost))
     drive(node, [command(20 + i, "/own", "y" * 150, 10 + i) for i in range(3)])
-    assert node.stats.dropped == {DropReason.HELD_BYTES: 1}
+    assert node.stats.filtered["held-bytes"] == 1
     assert node.holding().remote_bytes == 2 * cost
 
 
@@ -331,8 +383,10 @@ def test_packets_start_at_most_max_tasks_tasks():
     assert len(node.tasks()) == 5
     drive(node, [heartbeat(9, 0.0)])                      # engaging 9 would start 5 more
     assert node.stats.filtered["task-limit"] == 1 and len(node.tasks()) == 5
-    drive(node, [command(9, "/l3", 1, 2, distribution=Distribution.MONOTONIC_ACCEPTS)], start=0.1)
-    assert node.stats.dropped == {DropReason.TASKS: 1}
+    node.receive(command(9, "/l3", 1, 2, distribution=Distribution.MONOTONIC_ACCEPTS), 0.1)
+    acks = [CODEC.decode(o.data) for o in node.take_outgoing() if o.kind.name == "ACK"]
+    assert node.stats.filtered["task-limit"] == 2 and len(node.tasks()) == 5   # answered once,
+    assert [a.name for a in acks] == ["/l3"] and not acks[0].confirm           # without a task
 
 
 def test_remote_reads_and_writes_of_undeclared_variables_create_nothing():
@@ -359,7 +413,7 @@ def test_responses_to_undeclared_requests_carry_no_proposal():
 MB = 2**20
 
 
-@pytest.mark.parametrize("attack, senders, variables, reason, bound_mb", [
+@pytest.mark.parametrize("attack, senders, variables, refused, bound_mb", [
     # one sender: at most max_sender_variables names, or max_sender_bytes of values
     ("names", 1, 1024, "sender-variables", 4.0),
     ("values", 1, 34, "sender-bytes", 2.0 + 1.0),
@@ -367,13 +421,13 @@ MB = 2**20
     ("names", 20_000, 1024, "peers", 16.0),
     ("values", 2_000, 278, "held-bytes", 16.0 + 8.0),
 ])
-def test_memory_under_the_issues_floods_is_bounded(attack, senders, variables, reason, bound_mb):
+def test_memory_under_the_issues_floods_is_bounded(attack, senders, variables, refused, bound_mb):
     """The issue measured 42 MB after 20,000 names and 124 MB after 2,000 60 kB packets; the
     bounds here follow from the limits (footprint limits plus at most max_tasks engagement
     updates, about 1.5 kB each)."""
     result = flood(attack, senders)
     assert result["variables"] == variables
-    assert set(result["dropped"]) == {reason}
+    assert refused in result["dropped"] or refused in result["filtered"]
     assert result["held_mb"] < bound_mb
 
 

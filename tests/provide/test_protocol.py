@@ -111,8 +111,8 @@ def test_duplicates_outpaced_and_retransmissions(team_of):
     assert acks() == 0 and node.stats.filtered["duplicate"] == 1
     node.receive(command(10, 12, "new"), 1.2)          # resend: same proposal, new id
     assert acks() == 1
-    node.receive(command(8, 9, "old"), 1.3)            # overtaken by the newer one
-    assert acks() == 0 and node.stats.filtered["outpaced"] == 1
+    node.receive(command(8, 9, "old"), 1.3)            # overtaken by the newer one: answered
+    assert acks() == 1 and node.stats.filtered["outpaced"] == 1   # once, never stored
     assert team.values(1, NAME)[5] == "new"
     assert node.lamport >= 12
 
