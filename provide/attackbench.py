@@ -1,4 +1,5 @@
-"""Packets that poison a team, measured: ``python -m provide.attackbench [--json]``.
+"""Packets that poison a team, measured: ``python -m provide.attackbench [--attack A]
+[--senders one|many] [--json]``.
 
 Each attack runs on a fresh node or team (docs/provide.md, "Limits"; figures in
 docs/benchmarks.md):
@@ -138,11 +139,13 @@ def flood(attack: str, senders: int = 1, packets: int | None = None, size: int |
             "seconds": round(seconds, 2)}
 
 
-def run_all() -> list[dict[str, Any]]:
-    rows = [poison_rounds(lamport) for lamport in (None, 2**47 - 5, 2**63 - 1)]
+def run(attacks: Sequence[str], variants: Sequence[str] = ("one", "many")) -> list[dict[str, Any]]:
+    rows = [poison_rounds(lamport) for lamport in (None, 2**47 - 5, 2**63 - 1)] if "lamport" in attacks else []
     for attack, (packets, _) in FLOODS.items():
-        for senders in ((1, packets) if attack in ("names", "values") else (1,)):
-            rows.append(flood(attack, senders))
+        if attack in attacks:
+            many = ("many",) if attack in ("names", "values") else ()
+            for variant in (v for v in ("one", *many) if v in variants):
+                rows.append(flood(attack, 1 if variant == "one" else packets))
     return rows
 
 
@@ -159,9 +162,14 @@ def _line(row: dict[str, Any]) -> str:
 def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m provide.attackbench", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
+    choices = ["lamport", *FLOODS]
+    parser.add_argument("--attack", action="append", choices=choices,
+                        help="run only this attack (repeatable; default all)")
+    parser.add_argument("--senders", choices=("one", "many"),
+                        help="floods from one sender or one packet from each of as many (default both)")
     parser.add_argument("--json", action="store_true", help="print JSON")
     args = parser.parse_args(argv)
-    rows = run_all()
+    rows = run(args.attack or choices, (args.senders,) if args.senders else ("one", "many"))
     print(json.dumps(rows, indent=2) if args.json else "\n".join(map(_line, rows)))
     return 0
 

@@ -36,8 +36,8 @@ class NodeConfig:
     may announce; ``max_depth`` the deepest nesting of lists and maps in a value;
     ``max_peers`` how many other agents the node keeps state for; ``max_sender_variables`` how
     many variables the application has not declared one sender may have a proposal in here,
-    ``max_sender_bytes`` how large a footprint (encoded bytes plus 64 per list or map, 16 per
-    element and 256 per proposal) all of one sender's proposals may have; ``max_variables`` and
+    ``max_sender_bytes`` how large a footprint (the bytes of the packet that brought it, plus 64
+    per list or map, 16 per element and 256 per proposal) all of one sender's proposals may have; ``max_variables`` and
     ``max_held_bytes`` the same for the whole store and all senders. Proposals for declared
     variables are never refused for want of room while proposals in undeclared ones can be
     released for them;

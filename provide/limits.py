@@ -52,31 +52,29 @@ class StepFilter:
     direction are admitted until one of its packets is within the limit again, points the other
     way, or comes after a pause.
 
-    One entry per sender whose last packet was a spike; :meth:`forget` removes a sender.
+    ``spikes`` holds one entry per sender whose last packet was a spike (ahead, since, last).
     """
 
     def __init__(self, limit: float, persistence: float) -> None:
         self.limit = limit
         self.persistence = persistence
-        self._spikes: dict[int, tuple[bool, float, float]] = {}   # ahead, since, last
+        self.spikes: dict[int, tuple[bool, float, float]] = {}
 
     def admit(self, sender: int, step: float, now: float) -> bool:
         if -self.limit <= step <= self.limit:
-            self._spikes.pop(sender, None)
+            if self.spikes:
+                self.spikes.pop(sender, None)
             return True
         ahead = step > 0
-        spike = self._spikes.get(sender)
+        spike = self.spikes.get(sender)
         if spike is None or spike[0] is not ahead or now - spike[2] > self.persistence:
-            self._spikes[sender] = (ahead, now, now)
+            self.spikes[sender] = (ahead, now, now)
             return False
-        self._spikes[sender] = (ahead, spike[1], now)
+        self.spikes[sender] = (ahead, spike[1], now)
         return now - spike[1] >= self.persistence
 
     def forget(self, sender: int) -> None:
-        self._spikes.pop(sender, None)
-
-    def __len__(self) -> int:
-        return len(self._spikes)
+        self.spikes.pop(sender, None)
 
 
 @dataclass(frozen=True, slots=True)
@@ -104,14 +102,12 @@ class Ledger:
     total: int = 0
     _loose: dict[tuple[str, int], None] = field(default_factory=dict)   # undeclared, oldest first
 
-    def cost(self, name: str, agent: int) -> int | None:
-        """The footprint charged for ``agent``'s proposal of ``name``, None if none is held."""
-        return self.costs.get((name, agent))
-
     def hold(self, name: str, agent: int, cost: int, declared: bool) -> None:
         """Charge ``agent``'s proposal of ``name`` at ``cost``, replacing its previous one."""
         key = (name, agent)
         old = self.costs.get(key)
+        if old == cost:
+            return                       # the common case: a new proposal of the same size
         if old is None:
             old = 0
             if not declared:

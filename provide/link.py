@@ -41,6 +41,10 @@ class Link:
         """The sequence number of the newest heartbeat counted, None before the first."""
         return self._last_seq
 
+    def resequence(self) -> None:
+        """The peer's sequence numbers start afresh (it restarted, or leapt ahead)."""
+        self._last_seq = None
+
     def heartbeat(self, now: float, seq: int) -> None:
         """Count a heartbeat and the ones its sequence number shows were lost (eq. 7.24)."""
         if self._last_seq is None:

@@ -358,7 +358,8 @@ class Node:
 
     def receive(self, data: bytes, now: float) -> None:
         """Process one datagram; invalid packets, and packets beyond the node's limits, are
-        counted and dropped, never raised."""
+        counted and dropped (or, over a quota, answered without their proposal being kept),
+        never raised."""
         now = self._advance(now)
         if self.closed:
             self.stats.filtered["closed"] += 1
@@ -370,19 +371,13 @@ class Node:
         if message.sender == self.id:
             self.stats.filtered["own"] += 1
             return
-        refused = self._admit(message, now)
+        refused = self._admit(message, len(data), now)
         if refused is not None:
             self.stats.dropped[refused] += 1
             return
-        try:
-            self._process(message, len(data), now)
-        finally:
-            self._incoming = self._refused = None
-
-    def _process(self, message: Message, size: int, now: float) -> None:
         kind = _TYPES[type(message)]
         self.stats.received[kind] += 1
-        self.stats.received_bytes[kind] += size
+        self.stats.received_bytes[kind] += len(data)
         sender = message.sender
         if isinstance(message, Bye):
             if message.withdraw:
@@ -390,38 +385,45 @@ class Node:
             self._leave(sender, now, LeaveReason.ANNOUNCED)
             return
         period = message.period if isinstance(message, Heartbeat) else None
-        joined = self._team.heard(sender, now, period, self._link(sender).missed_limit)
-        self._handlers[type(message)](message, now)
+        try:
+            joined = self._team.heard(sender, now, period, self._link(sender).missed_limit)
+            self._handlers[type(message)](message, now)
+        finally:
+            self._incoming = self._refused = None
         if joined:
             self._joined(sender, now)
 
     # ------------------------------------------------------------------ limits
 
-    def _admit(self, m: Message, now: float) -> DropReason | None:
-        """The limits on what one packet may do (docs/provide.md, "Limits"), checked before it
-        changes anything. An admitted packet's logical times are taken into the Lamport clock
-        here (Lamport's rule, 7.2.1), so the handlers see them."""
+    def _admit(self, m: Message, size: int, now: float) -> DropReason | None:
+        """The limits on what one packet (of ``size`` bytes) may do (docs/provide.md,
+        "Limits"), checked before it changes anything. An admitted packet's logical times are
+        taken into the Lamport clock here (Lamport's rule, 7.2.1), so the handlers see them."""
         c = self.config
         sender = m.sender
-        if isinstance(m, Bye):
+        kind = type(m)
+        if kind is Bye:
             return None                  # creates nothing; only ends what is there
         if sender not in self._links and len(self._links) >= c.max_peers and not self._forget_a_peer():
             return DropReason.PEERS
-        if isinstance(m, Heartbeat):
-            return DropReason.PERIOD if m.period > c.max_peer_period else None
-        if isinstance(m, ShortAck):
+        if kind is Heartbeat:
+            return DropReason.PERIOD if m.period > c.max_peer_period else None  # type: ignore[union-attr]
+        if kind is ShortAck:
             return None
-        lamport = self.codec.lamport_of(m.msg_id)
-        proposal = m.proposal if isinstance(m, Command | Ack | Response) else None
+        lamport = m.msg_id >> self.codec.id_bits  # type: ignore[union-attr]
+        proposal = None if kind is Read or kind is Write else m.proposal  # type: ignore[union-attr]
         if proposal is not None and proposal.lamport > lamport:
             lamport = proposal.lamport
-        step = max(lamport - self.lamport, 0)
-        if lamport > self._lamport_ceiling or (step > c.max_lamport_step and lamport > self._jump_ceiling):
-            return DropReason.LAMPORT_RANGE
-        if not self._lamport_steps.admit(sender, step, now):
-            return DropReason.LAMPORT_JUMP
+        step = lamport - self.lamport
+        if step > c.max_lamport_step or lamport > self._lamport_ceiling:
+            if lamport > self._jump_ceiling:      # (the ceiling for any step lies above it)
+                return DropReason.LAMPORT_RANGE
+            if not self._lamport_steps.admit(sender, step, now):
+                return DropReason.LAMPORT_JUMP
+        elif self._lamport_steps.spikes:         # within the limit: ends a spike of the sender
+            self._lamport_steps.forget(sender)
         if proposal is not None:
-            refused = self._quota(m.name, proposal)  # type: ignore[union-attr]
+            refused = self._quota(m.name, proposal, size)  # type: ignore[union-attr]
             if refused is not None:
                 # not kept, but the message is answered as usual: refusing the answer would
                 # make the sender resend and then count this node as silent (team flapping)
@@ -431,11 +433,12 @@ class Node:
             self.lamport = lamport
         return None
 
-    def _quota(self, name: str, proposal: Proposal) -> str | None:
+    def _quota(self, name: str, proposal: Proposal, size: int) -> str | None:
         """Why storing a remote proposal would exceed the limits on variables and held bytes
         of its sender or of all senders, None if it would not; remembers its footprint for
-        :meth:`_put`. A proposal for a declared variable makes room by releasing proposals in
-        undeclared ones (the sender's own first, see provide/limits.py)."""
+        :meth:`_put`. ``size``, the packet's, bounds the encoded size of the value in it. A
+        proposal for a declared variable makes room by releasing proposals in undeclared ones
+        (the sender's own first, see provide/limits.py)."""
         c = self.config
         var = self._vars.get(name)
         if var is None:
@@ -446,12 +449,16 @@ class Node:
         declared = var is not None and var.declared
         ledger = self._ledger
         agent = proposal.agent
-        old = ledger.cost(name, agent)
+        old = ledger.costs.get((name, agent))
         if old is None:
             if not declared and ledger.undeclared[agent] >= c.max_sender_variables:
                 return "sender-variables"
             old = 0
-        cost = self._footprint(proposal)
+        value = proposal.value
+        if type(value) is list or type(value) is dict:
+            cost = self._footprint(proposal, size)
+        else:
+            cost = PROPOSAL_COST if value is EMPTY else size + PROPOSAL_COST
         if ledger.held[agent] - old + cost > c.max_sender_bytes:
             if declared:
                 self._release(agent, ledger.held[agent] - old + cost - c.max_sender_bytes)
@@ -476,12 +483,15 @@ class Node:
             freed += self._ledger.release(name, holder)
             self.stats.filtered["released"] += 1
 
-    def _footprint(self, proposal: Proposal) -> int:
-        if proposal.empty:
-            return PROPOSAL_COST
-        value_shape = shape(proposal.value, self.config.max_depth)
+    def _footprint(self, proposal: Proposal, encoded: int) -> int:
+        """What holding ``proposal`` is charged (provide/limits.py), its value encoding in at
+        most ``encoded`` bytes."""
+        value = proposal.value
+        if type(value) is not list and type(value) is not dict:
+            return PROPOSAL_COST if value is EMPTY else encoded + PROPOSAL_COST
+        value_shape = shape(value, self.config.max_depth)
         assert value_shape is not None, "decoding bounds the nesting of values"
-        return footprint(len(msgpack.packb(proposal.value, use_bin_type=True)), value_shape)
+        return footprint(encoded, value_shape)
 
     def _tasks_full(self) -> bool:
         return len(self._commands) + len(self._acks) >= self.config.max_tasks
@@ -542,7 +552,11 @@ class Node:
             self._supersede(var.name, proposal.lamport, now)
         else:
             incoming = self._incoming
-            cost = incoming[1] if incoming is not None and incoming[0] is proposal else self._footprint(proposal)
+            if incoming is not None and incoming[0] is proposal:
+                cost = incoming[1]
+            else:
+                cost = self._footprint(proposal, 0 if proposal.empty else
+                                       len(msgpack.packb(proposal.value, use_bin_type=True)))
             self._ledger.hold(var.name, proposal.agent, cost, var.declared)
         if proposal.validity is not None:
             local = self._clock.local_at(proposal.validity)
@@ -711,15 +725,21 @@ class Node:
 
     def _on_heartbeat(self, m: Heartbeat, now: float) -> None:
         """Presence (counted in :meth:`receive`), loss, round trips and clock data (7.5.1,
-        7.3.6). Only the newest heartbeat of a peer carries current clock data: one that is not
-        (replayed, duplicated, overtaken) counts as presence alone, and so does one whose
-        sequence number leaps more than ``max_missed`` ahead until the peer's next heartbeats
-        continue from there for the persistence time (docs/provide.md "Limits")."""
+        7.3.6). Only a heartbeat that follows the peer's last one (at most ``max_missed`` ahead)
+        carries current clock data; a replayed, duplicated or overtaken one, or one leaping
+        further ahead, counts as presence alone, until the peer's heartbeats have gone on from
+        there for the persistence time (it restarted, or was away): then its count starts
+        afresh (docs/provide.md "Limits")."""
         link = self._link(m.sender)
         last = link.last_seq
-        if last is not None and (m.seq <= last or not self._seq_steps.admit(m.sender, m.seq - last, now)):
-            self.stats.filtered["stale-heartbeat"] += 1
-            return
+        if last is not None:
+            gap = m.seq - last
+            # gaps of 1..max_missed are the step filter's window; behind maps below it
+            if not self._seq_steps.admit(m.sender, gap if gap > 0 else gap - self.config.max_missed - 1, now):
+                self.stats.filtered["stale-heartbeat"] += 1
+                return
+            if not 0 < gap <= self.config.max_missed:
+                link.resequence()
         link.heartbeat(now, m.seq)
         echo = m.echo_for(self.id)
         if echo is not None and echo[0] in self._beats:      # it echoes a heartbeat of ours

@@ -86,6 +86,9 @@ class Shape:
     elements: int
 
 
+_SCALAR = Shape(0, 0, 0)
+
+
 def shape(value: Any, max_depth: int) -> Shape | None:
     """The shape of a msgpack value, or None when it nests deeper than ``max_depth``.
 
@@ -93,7 +96,7 @@ def shape(value: Any, max_depth: int) -> Shape | None:
     pass over their types, so flat values (the common case) are cheap.
     """
     if type(value) is not list and type(value) is not dict:
-        return Shape(0, 0, 0)
+        return _SCALAR
     depth = containers = elements = 0
     level: list[Any] = [value]
     while level:

@@ -159,7 +159,6 @@ class SimNetwork:
         self._wake_at: dict[int, float] = {}
         self._dirty: dict[int, None] = {}
         self._decoded: dict[tuple[int, int, int, int], dict[bytes, object]] = {}
-        self._caches: dict[int, dict[bytes, object]] = {}
         self._in_flight: dict[bytes, int] = {}
 
     @property
@@ -181,8 +180,7 @@ class SimNetwork:
             self.positions[node.id] = position
         codec = node.codec
         layout = (codec.id_bits, codec.max_packet, codec.max_list, codec.max_depth)
-        cache = self._caches[node.id] = self._decoded.setdefault(layout, {})
-        codec.share_decoded(cache)  # type: ignore[arg-type]
+        codec.share_decoded(self._decoded.setdefault(layout, {}))  # type: ignore[arg-type]
         node.set_driver(self._mark)
         self._mark(node)
         self._flush()
@@ -300,11 +298,10 @@ class SimNetwork:
         payload = (out.data, out.kind)
         for receiver, when in arrivals:
             self._push(when, _DELIVER, receiver, payload)
-            cache = self._caches.get(receiver)
-            if cache is not None:
-                cache.setdefault(out.data, None)
         if arrivals:
             self._in_flight[out.data] = self._in_flight.get(out.data, 0) + len(arrivals)
+            for cache in self._decoded.values():
+                cache.setdefault(out.data, None)
 
     def _arrived(self, data: bytes) -> None:
         """One copy of ``data`` arrived; after the last, its shared decoding is let go."""

@@ -394,7 +394,7 @@ class Codec:
 
     def _value(self, value: Any, big: bool) -> Any:
         """A value bounded in nesting and (for packets that could hold more) in encoded size."""
-        if shape(value, self.max_depth) is None:
+        if (type(value) is list or type(value) is dict) and shape(value, self.max_depth) is None:
             raise _Invalid(f"value nested deeper than {self.max_depth}", DropReason.TOO_DEEP)
         if big and len(msgpack.packb(value, use_bin_type=True)) > self.max_value:
             raise _Invalid(f"value over {self.max_value} bytes", DropReason.OVERSIZED)

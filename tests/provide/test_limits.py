@@ -209,6 +209,23 @@ def test_a_sequence_number_leaping_ahead_does_not_stall_a_peers_heartbeats(team_
     assert seq < team[1].link(2).last_seq < 100                 # the real ones still count
 
 
+def test_a_peer_whose_sequence_numbers_start_again_is_believed_after_the_persistence_time(team_of):
+    """A restarted peer counts its heartbeats from 1 again: presence only at first (a replay
+    looks the same), its clock and loss count again once it has gone on for the persistence time."""
+    team = team_of(2, config=CONFIG)
+    team.run(3.0)
+    node = team[1]
+    assert node.link(2).last_seq > 10
+    for k in range(8):                                    # "agent 2 restarted": 1, 2, 3, ...
+        team.net.at(3.0 + 0.2 * k, lambda k=k: node.receive(
+            CODEC.encode(Heartbeat(2, 1 + k, 0.2, team.now(1), node.sync_time(team.now(1)))), team.now(1)))
+    team.net.remove(2)
+    team.run(3.7)
+    assert node.stats.filtered["stale-heartbeat"] == 4 and node.link(2).last_seq > 10
+    team.run(4.5)
+    assert node.link(2).last_seq == 8                     # counted afresh from the fifth on
+
+
 def test_a_heartbeat_period_above_the_limit_is_dropped():
     node = Node(1, CONFIG)
     node.receive(heartbeat(9, 0.0, period=1e300), 0.1)
@@ -322,7 +339,7 @@ def test_one_sender_holds_at_most_max_sender_variables():
 
 def test_one_sender_holds_at_most_max_sender_bytes_and_withdrawing_frees_them():
     value = "x" * 20_000
-    cost = len(msgpack.packb(value)) + PROPOSAL_COST
+    cost = len(command(9, "/v/0", value, 1)) + PROPOSAL_COST   # the packet bounds the value
     node = Node(1, NodeConfig(max_sender_bytes=2 * cost + PROPOSAL_COST + 100))
     drive(node, [command(9, f"/v/{i}", value, 1 + i) for i in range(3)])
     assert node.stats.filtered["sender-bytes"] == 1 and node.holding().largest_sender == 2 * cost
@@ -334,7 +351,7 @@ def test_declared_variables_take_a_senders_proposals_before_undeclared_ones():
     """Forged packets in agent 9's name fill its share with undeclared junk; its proposals for
     what the application declared still get in, releasing the junk."""
     value = "x" * 2_000
-    cost = len(msgpack.packb(value)) + PROPOSAL_COST
+    cost = len(command(9, "/junk/0", value, 1)) + PROPOSAL_COST   # as long as "/app/a"'s
     node = Node(1, NodeConfig(max_sender_variables=4, max_sender_bytes=4 * cost))
     node.declare("/app/a")
     node.declare("/app/b")
@@ -358,7 +375,7 @@ def test_the_store_holds_at_most_max_variables():
 
 
 def test_all_senders_together_hold_at_most_max_held_bytes():
-    cost = len(msgpack.packb("y" * 150)) + PROPOSAL_COST
+    cost = len(command(20, "/own", "y" * 150, 10)) + PROPOSAL_COST
     node = Node(1, NodeConfig(max_held_bytes=2 * cost))
     drive(node, [command(20 + i, "/own", "y" * 150, 10 + i) for i in range(3)])
     assert node.stats.filtered["held-bytes"] == 1
