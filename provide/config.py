@@ -24,26 +24,27 @@ class NodeConfig:
     ``retries`` the retry limit c_r (10 there); ``processing`` the offset c_p of eq. 7.16.
     Before a link has delay samples, ``prior_delay``/``prior_diversity`` stand in for them.
 
-    The ``max_*`` fields bound what packets may do to the node (docs/provide.md, "Limits"); a
-    packet that would exceed one is dropped and counted in ``NodeStats.dropped`` by reason:
-    ``max_lamport_step`` (logical time) and ``max_clock_step`` (seconds of synchronised time)
-    are the largest steps a packet may move those clocks by, unless its sender has asked for
-    such a step in every packet, without pause, for ``step_persistence`` seconds (by default
-    four heartbeat periods; it must exceed the peers' heartbeat periods): a packet with a
-    logical time further ahead is dropped, a heartbeat's clock reading ignored (counted in
-    ``NodeStats.filtered`` as ``clock-jump``); ``max_peer_period`` the longest heartbeat
-    period a peer
-    may announce; ``max_depth`` the deepest nesting of lists and maps in a value;
-    ``max_peers`` how many other agents the node keeps state for; ``max_sender_variables`` how
-    many variables the application has not declared one sender may have a proposal in here,
-    ``max_sender_bytes`` how large a footprint (the bytes of the packet that brought it, plus 64
-    per list or map, 16 per element and 256 per proposal) all of one sender's proposals may have; ``max_variables`` and
-    ``max_held_bytes`` the same for the whole store and all senders. Proposals for declared
-    variables are never refused for want of room while proposals in undeclared ones can be
-    released for them;
-    ``max_tasks`` how many distribution and acknowledgement tasks may run before packets may
-    start no more (engagement updates for newly heard agents, level-3 acknowledgements; the
-    application's own proposals always start theirs).
+    The ``max_*`` fields bound what packets may do to the node (docs/provide.md, "Limits"):
+
+    - ``max_lamport_step`` and ``max_clock_step`` (seconds) are the largest steps a packet may
+      move the logical and the synchronised clock by, unless its sender has asked for such
+      steps in every packet, without pause, for ``step_persistence`` seconds (by default four
+      heartbeat periods; it must exceed the peers' heartbeat periods). A packet with a logical
+      time further ahead is dropped; a heartbeat's clock reading is ignored.
+    - ``max_peer_period`` is the longest heartbeat period a peer may announce, ``max_depth``
+      the deepest nesting of lists and maps in a value, ``max_peers`` how many other agents the
+      node keeps state for; packets beyond them are dropped.
+    - ``max_sender_variables`` is how many variables the application has not declared one
+      sender may have a proposal in, ``max_sender_bytes`` the footprint all its proposals may
+      have (the bytes of the packets that brought them, plus 64 per list or map, 16 per element
+      and 256 per proposal), ``max_variables`` and ``max_held_bytes`` the same for the whole
+      store and all senders. A proposal beyond them is not kept (its message is answered);
+      proposals for declared variables get room by releasing proposals in undeclared ones.
+    - ``max_tasks`` is how many distribution and acknowledgement tasks may run before packets
+      start no more (engagement updates, level-3 acknowledgements); the application's own
+      proposals always start theirs.
+
+    Drops are counted in ``NodeStats.dropped``, the rest in ``NodeStats.filtered``, by reason.
     """
 
     id_bits: int = 16

@@ -7,8 +7,9 @@ Three guards, configured in :class:`~provide.config.NodeConfig` and described in
 - :class:`StepFilter`: a clock (the Lamport clock of 7.2.1, the synchronised clock of 7.3.6)
   is moved by a large step only once the same sender has asked for such a step, in the same
   direction, in every packet and without pause for a persistence time. A corrupted or forged
-  packet is a spike and is dropped, and the sender's own next packet within the limit ends the
-  spike; an honest peer far ahead (a node joining a team that has run for a long time, two
+  packet is a spike and is not believed (a packet with a logical time that far ahead is
+  dropped, a heartbeat's clock reading ignored), and the sender's own next packet within the
+  limit ends the spike; an honest peer far ahead (a node joining a team that has run for a long time, two
   groups meeting, clocks started hours apart) keeps asking and is believed after that time.
   This is the spike suppression and step-out interval of NTP's clock discipline, per sender.
 - a depth limit on values (:func:`provide.proposal.shape`), enforced on decode and on propose,
@@ -28,7 +29,6 @@ from collections import Counter
 from dataclasses import dataclass, field
 
 from .proposal import Shape
-from .wire import DropReason
 
 #: Charged per list or map and per element on top of a value's encoded size, so that a
 #: footprint bounds the memory a value takes in CPython (an empty list is 56 bytes plus the
@@ -38,9 +38,11 @@ ELEMENT_COST = 16
 #: Charged per held proposal: the Proposal object, its store entry and its duplicate record.
 PROPOSAL_COST = 256
 
+
 def footprint(encoded_size: int, value_shape: Shape) -> int:
-    """The bytes a held proposal is charged: its encoded size, its containers and elements, and
-    the per-proposal overhead (see the constants above)."""
+    """The bytes a held proposal is charged: the encoded size of its value (the node charges
+    the size of the packet that brought it, a bound that needs no second encoding), its
+    containers and elements, and the per-proposal overhead (see the constants above)."""
     return (encoded_size + CONTAINER_COST * value_shape.containers
             + ELEMENT_COST * value_shape.elements + PROPOSAL_COST)
 

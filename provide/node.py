@@ -73,8 +73,10 @@ class Outgoing:
 
 @dataclass
 class NodeStats:
-    """Counters of one node. ``filtered`` counts valid packets the protocol ignored on purpose
-    (duplicates, outpaced proposals, own echoes); ``dropped`` counts invalid packets by reason."""
+    """Counters of one node. ``dropped`` counts invalid packets and packets beyond the node's
+    limits by reason (:class:`~provide.wire.DropReason`); ``filtered`` counts what the protocol
+    ignored on purpose in valid packets (duplicates, outpaced proposals, own echoes, stale
+    heartbeats, clock readings and proposals beyond the limits, docs/provide.md "Limits")."""
 
     sent: Counter[MsgType] = field(default_factory=Counter)
     sent_bytes: Counter[MsgType] = field(default_factory=Counter)

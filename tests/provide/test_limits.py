@@ -410,18 +410,15 @@ def test_remote_reads_and_writes_of_undeclared_variables_create_nothing():
     node = Node(2, CONFIG)
     read = CODEC.encode(Read(1, CODEC.message_id(3, 1), 1, "/x"))
     write = CODEC.encode(Write(1, CODEC.message_id(4, 1), 2, "/y", 5, None))
-    drive(node, [read, write])
-    answers = [CODEC.decode(o.data) for o in node.take_outgoing() if o.dest == 1] or None
+    node.receive(read, 0.1)
+    node.receive(write, 0.2)
+    answers = [CODEC.decode(o.data) for o in node.take_outgoing() if o.dest == 1]
+    assert [(a.request, a.name, a.proposal) for a in answers] == [(1, "/x", None), (2, "/y", None)]
     assert node.variables() == [] and node.stats.filtered["undeclared"] == 2
-    node.declare("/x", Distribution.MONOTONIC_ACCEPTS)     # a remote read decided nothing for it
-    assert answers is None or all(a.proposal is None for a in answers)
-
-
-def test_responses_to_undeclared_requests_carry_no_proposal():
-    node = Node(2, CONFIG)
-    node.receive(CODEC.encode(Read(1, CODEC.message_id(3, 1), 1, "/x")), 0.1)
-    responses = [CODEC.decode(o.data) for o in node.take_outgoing() if o.dest == 1]
-    assert len(responses) == 1 and responses[0].proposal is None and responses[0].request == 1
+    node.declare("/x", Distribution.MONOTONIC_ACCEPTS)     # a remote read declared nothing for it
+    node.declare("/y", Distribution.LOCAL)
+    node.receive(CODEC.encode(Write(1, CODEC.message_id(5, 1), 3, "/y", 5, None)), 0.3)
+    assert node.own("/y", 0.3) == 5                        # once declared, writes are served
 
 
 # ---------------------------------------------------------------------------------- memory
