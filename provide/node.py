@@ -26,18 +26,21 @@ from .config import Mode, NodeConfig
 from .decision import DecisionMethod, DecisionView, decide
 from .events import (AgentJoined, AgentLeft, Change, ChangeCause, Distributed, Event,
                      LeaveReason, RequestDone)
+from .limits import PROPOSAL_COST, Holding, Ledger, StepFilter, footprint
 from .link import Link
 from .methods import Acceptance, Decision, Distribution
 from .names import check_name, check_scope, scope_of, within
-from .proposal import EMPTY, Proposal, normalise
+from .proposal import EMPTY, Proposal, normalise, shape
 from .store import Arrival, Subscriber, Variable, VariableSpec
 from .tasks import AckTask, CommandTask, RequestTask, Transmission
 from .team import Team
-from .wire import (Ack, Bye, Codec, Command, Dropped, Heartbeat, Message, MsgType, Read,
-                   Response, ShortAck, Write)
+from .wire import (Ack, Bye, Codec, Command, DropReason, Dropped, Heartbeat, Message, MsgType,
+                   Read, Response, ShortAck, Write)
 
 #: Timers due within this margin of the wake-up time fire in it (float round trips of drivers).
 _EPSILON = 1e-9
+#: Own heartbeat send times remembered to check the echoes peers send back.
+_ECHOED_BEATS = 16
 
 _TYPES: dict[type, MsgType] = {Heartbeat: MsgType.HEARTBEAT, Command: MsgType.COMMAND,
                                Ack: MsgType.ACK, ShortAck: MsgType.SHORT_ACK, Read: MsgType.READ,
@@ -70,8 +73,10 @@ class Outgoing:
 
 @dataclass
 class NodeStats:
-    """Counters of one node. ``filtered`` counts valid packets the protocol ignored on purpose
-    (duplicates, outpaced proposals, own echoes); ``dropped`` counts invalid packets by reason."""
+    """Counters of one node. ``dropped`` counts invalid packets and packets beyond the node's
+    limits by reason (:class:`~provide.wire.DropReason`); ``filtered`` counts what the protocol
+    ignored on purpose in valid packets (duplicates, outpaced proposals, own echoes, stale
+    heartbeats, clock readings and proposals beyond the limits, docs/provide.md "Limits")."""
 
     sent: Counter[MsgType] = field(default_factory=Counter)
     sent_bytes: Counter[MsgType] = field(default_factory=Counter)
@@ -86,7 +91,7 @@ class Node:
 
     def __init__(self, agent_id: int, config: NodeConfig | None = None, now: float = 0.0) -> None:
         self.config = config or NodeConfig()
-        self.codec = Codec(self.config.id_bits, self.config.max_packet)
+        self.codec = Codec(self.config.id_bits, self.config.max_packet, max_depth=self.config.max_depth)
         if not 1 <= agent_id <= self.codec.max_id:
             raise ValueError(f"agent id {agent_id} outside 1..{self.codec.max_id} "
                              f"(id_bits={self.config.id_bits})")
@@ -105,13 +110,28 @@ class Node:
         self._clock_diffs: dict[int, float] = {}
         self._hb_seq = 0
         self._commands: dict[tuple[str, int | None], CommandTask] = {}
+        self._command_dests: dict[str, set[int | None]] = {}
         self._command_ids: dict[int, tuple[str, int | None]] = {}
         self._acks: dict[tuple[str, int], AckTask] = {}
         self._ack_ids: dict[int, tuple[str, int]] = {}
         self._requests: dict[int, RequestTask] = {}
-        self._served: dict[int, tuple[int, Proposal | None, str]] = {}
+        self._served: dict[int, int] = {}
         self._timers: list[tuple[float, int, _Timer, Any]] = []
         self._timer_seq = 0
+        self._timers_compact = 256
+        self._beats: deque[float] = deque(maxlen=_ECHOED_BEATS)
+        self._lamport_steps = StepFilter(self.config.max_lamport_step, self.config.persistence)
+        self._clock_steps = StepFilter(self.config.max_clock_step, self.config.persistence)
+        self._seq_steps = StepFilter(self.config.max_missed, self.config.persistence)
+        #: The logical clock takes no received time in the last quarter of the identifier range
+        #: (left for its own ticks), and no jump beyond ``max_lamport_step`` past the first
+        #: quarter (so a team pushed there keeps half the range for ordinary steps).
+        quarter = self.codec.max_lamport >> 2
+        self._lamport_ceiling = self.codec.max_lamport - quarter
+        self._jump_ceiling = quarter
+        self._ledger = Ledger()
+        self._incoming: tuple[Proposal, int] | None = None
+        self._refused: Proposal | None = None
         self._team_check: float | None = None
         self._slot_at: float | None = None
         self._outgoing: list[Outgoing] = []
@@ -150,6 +170,8 @@ class Node:
         elif var.declared and var.spec != spec:
             raise ValueError(f"variable {name} is already declared with {var.spec}")
         else:
+            if not var.declared:
+                self._ledger.declare(name, [a for a in var.proposals if a != self.id])
             var.respecify(spec)
             var.declared = True
 
@@ -161,13 +183,7 @@ class Node:
         now = self._advance(now)
         self._require_open()
         var = self._declared(name)
-        value = normalise(value)
-        if value is not EMPTY:
-            size = len(msgpack.packb(value, use_bin_type=True))
-            if size > self.config.max_packet - 512:
-                raise ValueError(f"proposal for {name} is {size} bytes, too large for the packet "
-                                 f"limit of {self.config.max_packet}")
-        self._set_own(var, value, now, validity, ChangeCause.APPLICATION)
+        self._set_own(var, self._sendable(name, value), now, validity, ChangeCause.APPLICATION)
 
     def decide(self, name: str, now: float) -> Any:
         """The decided value of ``name``, or EMPTY when no value qualifies yet."""
@@ -253,6 +269,12 @@ class Node:
                   for t in self._requests.values()]
         return lines
 
+    def holding(self) -> Holding:
+        """What the node holds against its limits (docs/provide.md, "Limits")."""
+        ledger = self._ledger
+        return Holding(len(self._vars), len(self._links), len(ledger.costs), ledger.total,
+                       max(ledger.held.values(), default=0), len(self._timers))
+
     @property
     def scopes(self) -> tuple[str, ...]:
         return tuple(self._scopes)
@@ -275,7 +297,8 @@ class Node:
 
     def write(self, agent: int, name: str, value: Any, now: float, validity: float | None = None) -> int:
         """Ask ``agent`` to set its own proposal for ``name`` to ``value`` (7.3.5)."""
-        return self._request(agent, name, now, write=True, value=normalise(value), validity=validity)
+        return self._request(agent, name, now, write=True, value=self._sendable(name, value),
+                             validity=validity)
 
     def forget(self, agent: int, now: float) -> None:
         """The application observed that ``agent`` left (7.5.3): take it out of the team."""
@@ -336,7 +359,9 @@ class Node:
                 self._fire(entry, now)
 
     def receive(self, data: bytes, now: float) -> None:
-        """Process one datagram; invalid packets are counted and dropped, never raised."""
+        """Process one datagram; invalid packets, and packets beyond the node's limits, are
+        counted and dropped (or, over a quota, answered without their proposal being kept),
+        never raised."""
         now = self._advance(now)
         if self.closed:
             self.stats.filtered["closed"] += 1
@@ -348,6 +373,10 @@ class Node:
         if message.sender == self.id:
             self.stats.filtered["own"] += 1
             return
+        refused = self._admit(message, len(data), now)
+        if refused is not None:
+            self.stats.dropped[refused] += 1
+            return
         kind = _TYPES[type(message)]
         self.stats.received[kind] += 1
         self.stats.received_bytes[kind] += len(data)
@@ -358,10 +387,130 @@ class Node:
             self._leave(sender, now, LeaveReason.ANNOUNCED)
             return
         period = message.period if isinstance(message, Heartbeat) else None
-        joined = self._team.heard(sender, now, period, self._link(sender).missed_limit)
-        self._handlers[type(message)](message, now)
+        try:
+            joined = self._team.heard(sender, now, period, self._link(sender).missed_limit)
+            self._handlers[type(message)](message, now)
+        finally:
+            self._incoming = self._refused = None
         if joined:
             self._joined(sender, now)
+
+    # ------------------------------------------------------------------ limits
+
+    def _admit(self, m: Message, size: int, now: float) -> DropReason | None:
+        """The limits on what one packet (of ``size`` bytes) may do (docs/provide.md,
+        "Limits"), checked before it changes anything. An admitted packet's logical times are
+        taken into the Lamport clock here (Lamport's rule, 7.2.1), so the handlers see them."""
+        c = self.config
+        sender = m.sender
+        kind = type(m)
+        if kind is Bye:
+            return None                  # creates nothing; only ends what is there
+        if sender not in self._links and len(self._links) >= c.max_peers and not self._forget_a_peer():
+            return DropReason.PEERS
+        if kind is Heartbeat:
+            return DropReason.PERIOD if m.period > c.max_peer_period else None  # type: ignore[union-attr]
+        if kind is ShortAck:
+            return None
+        lamport = m.msg_id >> self.codec.id_bits  # type: ignore[union-attr]
+        proposal = None if kind is Read or kind is Write else m.proposal  # type: ignore[union-attr]
+        if proposal is not None and proposal.lamport > lamport:
+            lamport = proposal.lamport
+        step = lamport - self.lamport
+        if step > c.max_lamport_step or lamport > self._lamport_ceiling:
+            if lamport > self._jump_ceiling:      # (the ceiling for any step lies above it)
+                return DropReason.LAMPORT_RANGE
+            if not self._lamport_steps.admit(sender, step, now):
+                return DropReason.LAMPORT_JUMP
+        elif self._lamport_steps.spikes:         # within the limit: ends a spike of the sender
+            self._lamport_steps.forget(sender)
+        if proposal is not None:
+            refused = self._quota(m.name, proposal, size)  # type: ignore[union-attr]
+            if refused is not None:
+                # not kept, but the message is answered as usual: refusing the answer would
+                # make the sender resend and then count this node as silent (team flapping)
+                self.stats.filtered[refused] += 1
+                self._refused = proposal
+        if lamport > self.lamport:
+            self.lamport = lamport
+        return None
+
+    def _quota(self, name: str, proposal: Proposal, size: int) -> str | None:
+        """Why storing a remote proposal would exceed the limits on variables and held bytes
+        of its sender or of all senders, None if it would not; remembers its footprint for
+        :meth:`_put`. ``size``, the packet's, bounds the encoded size of the value in it. A
+        proposal for a declared variable makes room by releasing proposals in undeclared ones
+        (the sender's own first, see provide/limits.py)."""
+        c = self.config
+        var = self._vars.get(name)
+        if var is None:
+            if len(self._vars) >= c.max_variables:
+                return "variables"
+        elif not var.is_new(proposal):
+            return None                  # a copy of what is held: it will not be stored
+        declared = var is not None and var.declared
+        ledger = self._ledger
+        agent = proposal.agent
+        old = ledger.costs.get((name, agent))
+        if old is None:
+            if not declared and ledger.undeclared[agent] >= c.max_sender_variables:
+                return "sender-variables"
+            old = 0
+        value = proposal.value
+        if type(value) is list or type(value) is dict:
+            cost = self._footprint(proposal, size)
+        else:
+            cost = PROPOSAL_COST if value is EMPTY else size + PROPOSAL_COST
+        if ledger.held[agent] - old + cost > c.max_sender_bytes:
+            if declared:
+                self._release(agent, ledger.held[agent] - old + cost - c.max_sender_bytes)
+            if ledger.held[agent] - old + cost > c.max_sender_bytes:
+                return "sender-bytes"
+        if ledger.total - old + cost > c.max_held_bytes:
+            if declared:
+                self._release(None, ledger.total - old + cost - c.max_held_bytes)
+            if ledger.total - old + cost > c.max_held_bytes:
+                return "held-bytes"
+        self._incoming = (proposal, cost)
+        return None
+
+    def _release(self, agent: int | None, need: int) -> None:
+        """Forget proposals in undeclared variables (``agent``'s, or anyone's), oldest first,
+        until ``need`` bytes are free; counted in ``filtered`` as ``released``."""
+        freed = 0
+        for name, holder in self._ledger.loose(agent):
+            if freed >= need:
+                break
+            self._vars[name].forget(holder)
+            freed += self._ledger.release(name, holder)
+            self.stats.filtered["released"] += 1
+
+    def _footprint(self, proposal: Proposal, encoded: int) -> int:
+        """What holding ``proposal`` is charged (provide/limits.py), its value encoding in at
+        most ``encoded`` bytes."""
+        value = proposal.value
+        if type(value) is not list and type(value) is not dict:
+            return PROPOSAL_COST if value is EMPTY else encoded + PROPOSAL_COST
+        value_shape = shape(value, self.config.max_depth)
+        assert value_shape is not None, "decoding bounds the nesting of values"
+        return footprint(encoded, value_shape)
+
+    def _tasks_full(self) -> bool:
+        return len(self._commands) + len(self._acks) >= self.config.max_tasks
+
+    def _forget_a_peer(self) -> bool:
+        """Make room for a new peer: drop what is kept about the earliest-met agent that is no
+        longer in the team (its link estimate, its last served request, its clock spikes)."""
+        if len(self._links) <= len(self._team.members):
+            return False                 # every known agent is in the team (members have links)
+        for agent in self._links:
+            if agent not in self._team:
+                del self._links[agent]
+                self._served.pop(agent, None)
+                for steps in (self._lamport_steps, self._clock_steps, self._seq_steps):
+                    steps.forget(agent)
+                return True
+        return False
 
     # ------------------------------------------------------------------ store and acceptance
 
@@ -403,6 +552,14 @@ class Node:
         if proposal.agent == self.id:
             var.acknowledged.clear()
             self._supersede(var.name, proposal.lamport, now)
+        else:
+            incoming = self._incoming
+            if incoming is not None and incoming[0] is proposal:
+                cost = incoming[1]
+            else:
+                cost = self._footprint(proposal, 0 if proposal.empty else
+                                       len(msgpack.packb(proposal.value, use_bin_type=True)))
+            self._ledger.hold(var.name, proposal.agent, cost, var.declared)
         if proposal.validity is not None:
             local = self._clock.local_at(proposal.validity)
             self._schedule(max(local, self._now), _Timer.EXPIRY, (var.name, proposal.agent, proposal.lamport))
@@ -416,7 +573,8 @@ class Node:
         """The acceptance rule: after every store change, adopt the favourite if it outranks
         the own proposal (7.2.3). ``sending`` says the caller is about to send the own proposal
         (in an acknowledgement or a command); otherwise level 3 distributes an adopted proposal,
-        because monotonic accepts keeps accepted proposals consistent too (7.2.2)."""
+        because monotonic accepts keeps accepted proposals consistent too (7.2.2), in variables
+        the application declared (elsewhere the adopted copy travels in acknowledgements only)."""
         if var.spec.distribution is Distribution.LOCAL:
             return                       # local management: no acceptance (7.2.5)
         sync = self.sync_time(now)
@@ -429,7 +587,7 @@ class Node:
         adopted = Proposal(self.id, best.value, self._tick(), best.decision_time, best.validity,
                            spec.distribution, spec.ordering.code)
         self._put(var, adopted, ChangeCause.ACCEPTED, now)
-        if spec.distribution is Distribution.MONOTONIC_ACCEPTS and not sending:
+        if spec.distribution is Distribution.MONOTONIC_ACCEPTS and not sending and var.declared:
             # Usually the command that carried the favourite is still on its way here and the
             # acknowledgement of it will carry the adopted proposal; distribute only if that
             # has not happened within a resend time (7.2.2 still holds, at far less cost).
@@ -463,8 +621,9 @@ class Node:
     def _supersede(self, name: str, lamport: int, now: float) -> None:
         """A newer own proposal ends the tasks still distributing older ones: their copies would
         only be filtered as outpaced and count as silence."""
-        for key, task in list(self._commands.items()):
-            if key[0] == name and task.proposal.lamport < lamport:
+        for dest in list(self._command_dests.get(name, ())):
+            task = self._commands[(name, dest)]
+            if task.proposal.lamport < lamport:
                 self._finish_command(task, now, superseded=True)
 
     def _distribute(self, var: Variable, proposal: Proposal, now: float) -> None:
@@ -479,6 +638,7 @@ class Node:
 
     def _start_command(self, task: CommandTask, now: float) -> None:
         self._commands[(task.name, task.dest)] = task
+        self._command_dests.setdefault(task.name, set()).add(task.dest)
         self._transmit_command(task, now, awaiting=())
         if not task.tx.pending:
             self._finish_command(task, now)
@@ -497,6 +657,10 @@ class Node:
         if self._commands.get(key) is not task:
             return
         del self._commands[key]
+        dests = self._command_dests[task.name]
+        dests.discard(task.dest)
+        if not dests:
+            del self._command_dests[task.name]
         for msg_id in task.tx.ids:
             self._command_ids.pop(msg_id, None)
         failed = task.tx.lost | (task.tx.pending if not superseded else set())
@@ -520,6 +684,10 @@ class Node:
         else:
             if task is not None:
                 self._drop_ack_task(task)
+            if self._tasks_full():                   # beyond max_tasks: answered once, no task
+                self.stats.filtered["task-limit"] += 1
+                self._send_ack(var, origin, acked_id, dest, (), confirm=False, now=now)
+                return
             pending = {origin} if update else self._team.alive(now)
             task = AckTask(var.name, origin, lamport, acked_id, dest, Transmission(now, pending))
             self._acks[key] = task
@@ -558,25 +726,58 @@ class Node:
     # ------------------------------------------------------------------ message handlers
 
     def _on_heartbeat(self, m: Heartbeat, now: float) -> None:
+        """Presence (counted in :meth:`receive`), loss, round trips and clock data (7.5.1,
+        7.3.6). Only a heartbeat that follows the peer's last one (at most ``max_missed`` ahead)
+        carries current clock data; a replayed, duplicated or overtaken one, or one leaping
+        further ahead, counts as presence alone, until the peer's heartbeats have gone on from
+        there for the persistence time (it restarted, or was away): then its count starts
+        afresh (docs/provide.md "Limits")."""
         link = self._link(m.sender)
+        last = link.last_seq
+        if last is not None:
+            gap = m.seq - last
+            # gaps of 1..max_missed are the step filter's window; behind maps below it
+            if not self._seq_steps.admit(m.sender, gap if gap > 0 else gap - self.config.max_missed - 1, now):
+                self.stats.filtered["stale-heartbeat"] += 1
+                return
+            if not 0 < gap <= self.config.max_missed:
+                link.resequence()
         link.heartbeat(now, m.seq)
         echo = m.echo_for(self.id)
-        if echo is not None:
+        if echo is not None and echo[0] in self._beats:      # it echoes a heartbeat of ours
             rtt = now - echo[0] - echo[1]
             if rtt >= 0.0:
                 link.round_trip(now, rtt)
         self._echoes[m.sender] = (m.local_time, now)
-        self._clock_diffs[m.sender] = m.sync_time + link.mean_delay - self._clock.target(now)
+        diff = m.sync_time + link.mean_delay - self._clock.target(now)
+        if self._clock_steps.admit(m.sender, diff, now):
+            self._clock_diffs[m.sender] = diff
+        else:
+            # its presence counts, its clock does not (a spike, docs/provide.md "Limits"):
+            # hiding an agent from the team would be worse than a clock reading it ignores
+            self.stats.filtered["clock-jump"] += 1
 
     def _on_command(self, m: Command, now: float) -> None:
         p = m.proposal
-        self._see(self.codec.lamport_of(m.msg_id), p.lamport)
+        must_answer = p.distribution.acknowledged and (m.update or not m.awaiting or self.id in m.awaiting)
+        if p is self._refused:                       # beyond the limits: answered, not kept
+            var = self._vars.get(m.name)
+            if must_answer and var is None:
+                self._emit(m.sender if m.update else None,
+                           Ack(self.id, self._new_id(), m.name, m.sender, m.msg_id, None, (), False))
+            elif must_answer:
+                self._acknowledge(var, m.sender, m.msg_id, p.lamport, p.distribution, m.update, now)
+            return
         var = self._variable_for(m.name, p)
         arrival = var.arrival(p, m.msg_id)
         if arrival is Arrival.OUTPACED or arrival is Arrival.DUPLICATE:
             self.stats.filtered[arrival.value] += 1
+            if arrival is Arrival.OUTPACED and must_answer:
+                # answered once all the same: normally its sender's task has moved on, but a
+                # replica newer than the sender's own proposal (forged in its name, 8.3) would
+                # otherwise make it resend, count this node as silent and engage it again, forever
+                self._send_ack(var, m.sender, m.msg_id, m.sender if m.update else None, (), False, now)
             return
-        must_answer = p.distribution.acknowledged and (m.update or not m.awaiting or self.id in m.awaiting)
         if arrival is Arrival.NEW:
             self._store_remote(var, p, now, sending=must_answer)
         if must_answer:
@@ -584,9 +785,8 @@ class Node:
 
     def _on_ack(self, m: Ack, now: float) -> None:
         p = m.proposal
-        self._see(self.codec.lamport_of(m.msg_id), 0 if p is None else p.lamport)
-        var = self._variable_for(m.name, p)
-        if p is not None:
+        if p is not None and p is not self._refused:  # (one beyond the limits is not kept)
+            var = self._variable_for(m.name, p)
             arrival = var.arrival(p, m.msg_id)
             if arrival is Arrival.NEW:
                 self._store_remote(var, p, now, sending=False)
@@ -595,7 +795,8 @@ class Node:
         if m.origin == self.id:
             key = self._command_ids.get(m.acked_id)
             task = self._commands.get(key) if key is not None else None
-            if task is not None and (task.dest is None or task.dest == m.sender):
+            if task is not None and task.name == m.name and (task.dest is None or task.dest == m.sender):
+                var = self._vars[task.name]
                 own = var.proposals.get(self.id)
                 if own is not None and own.lamport == task.proposal.lamport:
                     var.acknowledged.add(m.sender)
@@ -613,28 +814,31 @@ class Node:
             self._drop_ack_task(task)
 
     def _on_request(self, m: Read | Write, now: float) -> None:
-        self._see(self.codec.lamport_of(m.msg_id))
+        """Serve a remote read or write (7.3.5) of a variable the application has declared; a
+        request for another name is answered without a proposal and creates nothing. A repeated
+        request (its response was lost) is answered again with the proposal as it is now."""
         served = self._served.get(m.sender)
-        if served is not None and m.request < served[0]:
+        if served is not None and m.request < served:
             self.stats.filtered["outpaced"] += 1
             return
-        if served is None or m.request > served[0]:
-            var = self._declared(m.name)
-            if isinstance(m, Write):
+        var = self._vars.get(m.name)
+        if var is None or not var.declared:
+            self.stats.filtered["undeclared"] += 1
+            answer = None
+        else:
+            if isinstance(m, Write) and (served is None or m.request > served):
                 self._set_own(var, m.value, now, m.validity, ChangeCause.WRITTEN)
             answer = self._valid(var, now).get(self.id)
-            served = (m.request, answer, m.name)
-            self._served[m.sender] = served
-        self._emit(m.sender, Response(self.id, self._new_id(), served[0], served[2], served[1]))
+        self._served[m.sender] = m.request
+        self._emit(m.sender, Response(self.id, self._new_id(), m.request, m.name, answer))
 
     def _on_response(self, m: Response, now: float) -> None:
-        self._see(self.codec.lamport_of(m.msg_id), 0 if m.proposal is None else m.proposal.lamport)
         task = self._requests.get(m.request)
         if task is None or task.target != m.sender or task.name != m.name:
             self.stats.filtered["duplicate"] += 1
             return
         del self._requests[m.request]
-        if m.proposal is not None:
+        if m.proposal is not None and m.proposal is not self._refused:
             var = self._variable_for(m.name, m.proposal)
             if var.arrival(m.proposal, m.msg_id) is Arrival.NEW:
                 self._store_remote(var, m.proposal, now, sending=False)
@@ -679,11 +883,18 @@ class Node:
 
     def _engage(self, agent: int, now: float) -> None:
         """Restore consistency with a newly seen agent (7.5.4): unicast updates for every own
-        proposal meeting the inconsistency conditions 7.37-7.40."""
+        proposal meeting the inconsistency conditions 7.37-7.40, in variables the application
+        declared (an own proposal elsewhere is only a copy adopted from packets; spreading it in
+        this agent's name would spread whatever packets brought). Beyond ``max_tasks`` running
+        tasks the engagement stops there (counted as ``task-limit``); the updates left out go
+        with the next change of those proposals."""
         sync = self.sync_time(now)
         for var in list(self._vars.values()):
+            if self._tasks_full():
+                self.stats.filtered["task-limit"] += 1
+                return
             own = var.proposals.get(self.id)
-            if own is None or not own.valid_at(sync) or not own.distribution.acknowledged:
+            if own is None or not var.declared or not own.valid_at(sync) or not own.distribution.acknowledged:
                 continue
             if not any(within(scope_of(var.name), s) for s in self._scopes):
                 continue
@@ -736,8 +947,18 @@ class Node:
         self._timer_seq += 1
         first = not self._timers or when < self._timers[0][0]
         heapq.heappush(self._timers, (when, self._timer_seq, kind, key))
+        if len(self._timers) > self._timers_compact:
+            self._compact_timers()
         if first and self._driver is not None:
             self._driver(self)
+
+    def _compact_timers(self) -> None:
+        """Drop timers that will not fire. Superseded timers stay in the heap until they come
+        due (lazy deletion), and a stream of proposals with far validity times would make them
+        pile up; compacting when the heap has doubled keeps it within twice the live timers."""
+        self._timers = [entry for entry in self._timers if self._live(entry)]
+        heapq.heapify(self._timers)
+        self._timers_compact = max(2 * len(self._timers), 256)
 
     def _live(self, entry: tuple[float, int, _Timer, Any]) -> bool:
         when, _, kind, key = entry
@@ -757,6 +978,10 @@ class Node:
         if kind is _Timer.ADOPTION:
             var = self._vars.get(key)
             return var is not None and var.undistributed is not None
+        if kind is _Timer.EXPIRY:
+            var = self._vars.get(key[0])
+            proposal = var.proposals.get(key[1]) if var is not None else None
+            return proposal is not None and proposal.lamport == key[2] and proposal.validity is not None
         return True
 
     def _fire(self, entry: tuple[float, int, _Timer, Any], now: float) -> None:
@@ -799,6 +1024,7 @@ class Node:
         for peer in peers:
             del self._echoes[peer]
         self._hb_seq += 1
+        self._beats.append(now)
         self._emit(None, Heartbeat(self.id, self._hb_seq, self.config.heartbeat_period, now,
                                    self._clock.target(now), tuple(peers), sent, hold))
         self._schedule(now + self.config.heartbeat_period, _Timer.HEARTBEAT, None)
@@ -897,19 +1123,35 @@ class Node:
             self._now = now
         return self._now
 
+    def _sendable(self, name: str, value: Any) -> Any:
+        """``value`` as it arrives elsewhere (:func:`normalise`); ``ValueError`` if it nests
+        deeper than ``max_depth`` or is too large for a packet (the limits every receiver
+        applies, docs/provide.md "Limits")."""
+        value = normalise(value)
+        if value is EMPTY:
+            return value
+        if shape(value, self.config.max_depth) is None:
+            raise ValueError(f"value for {name} nests lists and maps deeper than "
+                             f"max_depth={self.config.max_depth}")
+        size = len(msgpack.packb(value, use_bin_type=True))
+        if size > self.codec.max_value:
+            raise ValueError(f"value for {name} is {size} bytes, too large for the packet limit of "
+                             f"{self.config.max_packet} ({self.codec.max_value} for the value)")
+        return value
+
     def _require_open(self) -> None:
         if self.closed:
             raise RuntimeError(f"node {self.id} has left the team")
 
     def _tick(self) -> int:
+        """The next logical time. Received times are taken only up to three quarters of the
+        identifier range (:meth:`_admit`), so this fails only after a quarter of the range in
+        own ticks (2**45 with 16-bit ids), never by what packets say."""
+        if self.lamport >= self.codec.max_lamport:
+            raise RuntimeError(f"node {self.id}: logical clock exhausted at {self.lamport} "
+                               f"(id_bits={self.config.id_bits})")
         self.lamport += 1
         return self.lamport
-
-    def _see(self, *lamports: int) -> None:
-        """Lamport's rule: a higher received logical time overwrites the local one (7.2.1)."""
-        for lamport in lamports:
-            if lamport > self.lamport:
-                self.lamport = lamport
 
     def _new_id(self) -> int:
         return self.codec.message_id(self._tick(), self.id)
