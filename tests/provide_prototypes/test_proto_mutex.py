@@ -377,18 +377,23 @@ class _OneWay:
         return [(r, t) for r, t in self.inner.transmit(net, sender, dest, size) if (sender, r) not in self.cut]
 
 
+def _one_way_team(seed: int, lease: float) -> tuple[_OneWay, SimNetwork, dict[int, Node], dict[int, Mutex]]:
+    """Agents 1-3 with a mutex each, on a channel whose directed links the test cuts."""
+    channel = _OneWay()
+    net = SimNetwork(seed=seed, channel=channel)
+    nodes = {a: Node(a, CONFIG) for a in (1, 2, 3)}
+    for node in nodes.values():
+        net.add(node)
+    return channel, net, nodes, {a: Mutex(node, NAME, lease=lease, now=0.0) for a, node in nodes.items()}
+
+
 def test_withdrawing_a_claim_never_ends_a_grant_it_did_not_know_of():
     """Agents 1 and 3 do not hear each other, so 1 is granted the lock on 2's support alone;
     3, which has just stopped hearing 2 as well, claims it too, knowing of no claim, and waits
     for 2. 3's withdrawal must free only its own claim: a release that outranked every claim of
     its generation would make 2 drop its support and end 1's holding while 1 still needs it (a
     vehicle lost an area mid-junction on ``cross2`` at 50 % loss this way)."""
-    channel = _OneWay()
-    net = SimNetwork(seed=9, channel=channel)
-    nodes = {a: Node(a, CONFIG) for a in (1, 2, 3)}
-    for node in nodes.values():
-        net.add(node)
-    mx = {a: Mutex(node, NAME, lease=2.0, now=0.0) for a, node in nodes.items()}
+    channel, net, nodes, mx = _one_way_team(seed=9, lease=2.0)
     net.run_until(1.0)
     channel.cut = {(1, 3), (3, 1)}
     net.run_until(4.9)                                   # 1 and 3 lose each other, past memory
@@ -418,12 +423,7 @@ def test_asking_again_takes_up_a_withdrawn_claim_that_still_stands():
     the claim, and a claim outranks the free state of its generation. Asking again takes the old
     claim up with its place in the order, instead of waiting a lease for the copies to expire,
     and it is granted once 2 hears it."""
-    channel = _OneWay()
-    net = SimNetwork(seed=10, channel=channel)
-    nodes = {a: Node(a, CONFIG) for a in (1, 2, 3)}
-    for node in nodes.values():
-        net.add(node)
-    mx = {a: Mutex(node, NAME, lease=5.0, now=0.0) for a, node in nodes.items()}
+    channel, net, nodes, mx = _one_way_team(seed=10, lease=5.0)
     net.run_until(1.0)
     channel.cut = {(3, 2), (1, 2)}
     mx[3].request(net.local_time(3))
@@ -471,12 +471,7 @@ def test_a_seized_lock_still_excludes_every_agent_that_hears_its_holder():
     (its own claim stands in its view). Agents 2 and 3 hear it: neither is granted while 1
     holds, since 1's copy backs its own claim, and one of them is once 1 releases. Seizing is
     refused while another agent's claim stands."""
-    channel = _OneWay()
-    net = SimNetwork(seed=12, channel=channel)
-    nodes = {a: Node(a, CONFIG) for a in (1, 2, 3)}
-    for node in nodes.values():
-        net.add(node)
-    mx = {a: Mutex(node, NAME, lease=2.0, now=0.0) for a, node in nodes.items()}
+    channel, net, nodes, mx = _one_way_team(seed=12, lease=2.0)
     net.run_until(1.0)
     channel.cut = {(2, 1), (3, 1)}
     mx[1].request(net.local_time(1))
