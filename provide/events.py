@@ -14,11 +14,13 @@ class ChangeCause(Enum):
     ACCEPTED = "accepted"         # the acceptance method adopted another proposal as own
     EXPIRED = "expired"           # its validity time passed
     WRITTEN = "written"           # a remote write request set the own proposal
+    RESTARTED = "restarted"       # its agent restarted: the old run's proposal is void
 
 
 @dataclass(frozen=True, slots=True)
 class Change:
-    """One proposal of a variable changed; ``new`` is None when it expired."""
+    """One proposal of a variable changed; ``new`` is None when it expired or its agent
+    restarted (cause ``RESTARTED``)."""
 
     name: str
     agent: int
@@ -32,6 +34,7 @@ class LeaveReason(Enum):
     RETRIES = "retries"       # the retry limit of a transmission was exceeded (7.3.2)
     ANNOUNCED = "announced"   # the agent said goodbye
     FORGOTTEN = "forgotten"   # the local application said the agent left
+    RESTARTED = "restarted"   # a packet of a new incarnation arrived: the old run is gone
 
 
 @dataclass(frozen=True, slots=True)

@@ -47,6 +47,11 @@ class Link:
         self._last_seq = seq
         self.missed_limit = self._limit()
 
+    def restarted(self) -> None:
+        """The peer restarted: its heartbeats count from 1 again. Delay and loss estimates
+        describe the path and stay."""
+        self._last_seq = None
+
     def round_trip(self, now: float, rtt: float) -> None:
         before = self._delay.current
         self._delay.add(now, rtt)

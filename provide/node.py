@@ -26,6 +26,7 @@ from .config import Mode, NodeConfig
 from .decision import DecisionMethod, DecisionView, decide
 from .events import (AgentJoined, AgentLeft, Change, ChangeCause, Distributed, Event,
                      LeaveReason, RequestDone)
+from .incarnation import MAX_INCARNATION, Incarnations, Seen
 from .link import Link
 from .methods import Acceptance, Decision, Distribution
 from .names import check_name, check_scope, scope_of, within
@@ -84,13 +85,20 @@ class NodeStats:
 class Node:
     """One agent's PROViDE instance. See the module docstring and docs/provide.md."""
 
-    def __init__(self, agent_id: int, config: NodeConfig | None = None, now: float = 0.0) -> None:
+    def __init__(self, agent_id: int, config: NodeConfig | None = None, now: float = 0.0,
+                 incarnation: int = 1) -> None:
+        """``incarnation`` names this run of the agent and must exceed every earlier run's
+        (:mod:`provide.incarnation`; a real agent takes :func:`provide.incarnation.at_start`)."""
         self.config = config or NodeConfig()
         self.codec = Codec(self.config.id_bits, self.config.max_packet)
         if not 1 <= agent_id <= self.codec.max_id:
             raise ValueError(f"agent id {agent_id} outside 1..{self.codec.max_id} "
                              f"(id_bits={self.config.id_bits})")
+        if type(incarnation) is not int or not 1 <= incarnation <= MAX_INCARNATION:
+            raise ValueError(f"incarnation {incarnation!r} outside 1..{MAX_INCARNATION}")
         self.id = agent_id
+        self.incarnation = incarnation
+        self._incarnations = Incarnations()
         self.stats = NodeStats()
         self.lamport = 0
         self.closed = False
@@ -300,7 +308,7 @@ class Node:
         if self.closed:
             return
         for _ in range(max(copies, 1)):
-            self._emit(None, Bye(self.id, withdraw), force=True)
+            self._emit(None, Bye(self.id, withdraw, self.incarnation), force=True)
         for task in list(self._commands.values()):
             self._finish_command(task, now, superseded=True)
         self._acks.clear()
@@ -352,6 +360,12 @@ class Node:
         self.stats.received[kind] += 1
         self.stats.received_bytes[kind] += len(data)
         sender = message.sender
+        seen = self._incarnations.classify(sender, message.incarnation, self._team.present(sender, now))
+        if seen is Seen.STALE:
+            self.stats.filtered["old-incarnation"] += 1
+            return
+        if seen is Seen.RESTARTED:
+            self._restarted(sender, now)
         if isinstance(message, Bye):
             if message.withdraw:
                 self._withdrawn(sender, now)
@@ -471,7 +485,7 @@ class Node:
         name = var.name
         var.undistributed = None
         if proposal.distribution is Distribution.FIRE_AND_FORGET:
-            self._emit(None, Command(self.id, self._new_id(), name, proposal, (), False))
+            self._emit(None, Command(self.id, self._new_id(), name, proposal, (), False, self.incarnation))
             self._event(Distributed(name, proposal.lamport, frozenset(), frozenset(), now, now))
             return
         pending = self._team.alive(now)
@@ -488,7 +502,8 @@ class Node:
         task.tx.ids[msg_id] = now
         self._command_ids[msg_id] = (task.name, task.dest)
         update = task.dest is not None
-        self._emit(task.dest, Command(self.id, msg_id, task.name, task.proposal, awaiting, update))
+        self._emit(task.dest, Command(self.id, msg_id, task.name, task.proposal, awaiting, update,
+                                      self.incarnation))
         task.tx.due = now + self._resend_time(task.tx.pending)
         self._schedule(task.tx.due, _Timer.COMMAND, (task.name, task.dest))
 
@@ -542,7 +557,8 @@ class Node:
             own = None
         if own is not None and own.lamport == var.undistributed and dest is None and confirm and not awaiting:
             var.undistributed = None             # this level-3 acknowledgement, awaited from all, carries it
-        self._emit(dest, Ack(self.id, msg_id, var.name, origin, acked_id, own, awaiting, confirm))
+        self._emit(dest, Ack(self.id, msg_id, var.name, origin, acked_id, own, awaiting, confirm,
+                             self.incarnation))
         return msg_id
 
     def _drop_ack_task(self, task: AckTask) -> None:
@@ -602,7 +618,7 @@ class Node:
                 if task.tx.answer(m.sender):
                     self._finish_command(task, now)
         if m.confirm and (not m.awaiting or self.id in m.awaiting):
-            self._emit(m.sender, ShortAck(self.id, m.sender, m.msg_id))
+            self._emit(m.sender, ShortAck(self.id, m.sender, m.msg_id, self.incarnation))
 
     def _on_short_ack(self, m: ShortAck, now: float) -> None:
         if m.acker != self.id:
@@ -625,7 +641,8 @@ class Node:
             answer = self._valid(var, now).get(self.id)
             served = (m.request, answer, m.name)
             self._served[m.sender] = served
-        self._emit(m.sender, Response(self.id, self._new_id(), served[0], served[2], served[1]))
+        self._emit(m.sender, Response(self.id, self._new_id(), served[0], served[2], served[1],
+                                      self.incarnation))
 
     def _on_response(self, m: Response, now: float) -> None:
         self._see(self.codec.lamport_of(m.msg_id), 0 if m.proposal is None else m.proposal.lamport)
@@ -657,9 +674,10 @@ class Node:
         msg_id = self._new_id()
         task.tx.ids[msg_id] = now
         if task.write:
-            message: Read | Write = Write(self.id, msg_id, task.request, task.name, task.value, task.validity)
+            message: Read | Write = Write(self.id, msg_id, task.request, task.name, task.value,
+                                           task.validity, self.incarnation)
         else:
-            message = Read(self.id, msg_id, task.request, task.name)
+            message = Read(self.id, msg_id, task.request, task.name, self.incarnation)
         self._emit(task.target, message)
         task.tx.due = now + self._resend_time([task.target])
         self._schedule(task.tx.due, _Timer.REQUEST, task.request)
@@ -706,6 +724,19 @@ class Node:
             void = Proposal(agent, EMPTY, proposal.lamport, proposal.decision_time, proposal.validity,
                             proposal.distribution, proposal.acceptance)
             self._store_remote(var, void, now, sending=False)
+
+    def _restarted(self, agent: int, now: float) -> None:
+        """``agent`` restarted and lost its memory: void everything its old run said and did here,
+        so that it counts as newly joined and is engaged (7.5.4) — its proposals (and with them
+        their support and acknowledgements), the tasks towards it, its team entry, its remote
+        requests and its heartbeat sequence."""
+        self._leave(agent, now, LeaveReason.RESTARTED)
+        self._served.pop(agent, None)
+        self._link(agent).restarted()
+        for var in list(self._vars.values()):
+            old = var.forget(agent)
+            if old is not None:
+                self._notify(var, Change(var.name, agent, old, None, ChangeCause.RESTARTED))
 
     def _leave(self, agent: int, now: float, reason: LeaveReason) -> None:
         if not self._team.remove(agent):
@@ -800,7 +831,7 @@ class Node:
             del self._echoes[peer]
         self._hb_seq += 1
         self._emit(None, Heartbeat(self.id, self._hb_seq, self.config.heartbeat_period, now,
-                                   self._clock.target(now), tuple(peers), sent, hold))
+                                   self._clock.target(now), tuple(peers), sent, hold, self.incarnation))
         self._schedule(now + self.config.heartbeat_period, _Timer.HEARTBEAT, None)
 
     def _resend_command(self, task: CommandTask, now: float) -> None:

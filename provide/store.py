@@ -100,6 +100,16 @@ class Variable:
         seen.ids.add(msg_id)
         return Arrival.RETRANSMISSION
 
+    def forget(self, agent: int) -> Proposal | None:
+        """Drop ``agent``'s proposal with its duplicate-filter state and acknowledgement (its
+        agent restarted); return the dropped proposal."""
+        old = self.proposals.pop(agent, None)
+        self._seen.pop(agent, None)
+        self.acknowledged.discard(agent)
+        if self._favourite is not None and self._favourite.agent == agent:
+            self._favourite = None
+        return old
+
     def lamport_of(self, agent: int) -> int:
         proposal = self.proposals.get(agent)
         return 0 if proposal is None else proposal.lamport

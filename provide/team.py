@@ -46,6 +46,10 @@ class Team:
         member.deadline = member.last_heard + (missed_limit + 0.5) * member.period
         return new
 
+    def present(self, agent: int, now: float) -> bool:
+        member = self.members.get(agent)
+        return member is not None and member.deadline > now
+
     def alive(self, now: float) -> set[int]:
         return {a for a, m in self.members.items() if m.deadline > now}
 

@@ -1,6 +1,9 @@
 """The wire format: versioned msgpack arrays, every field validated on decode (8.3, 8.7).
 
-A packet is ``[version, type, sender, ...fields]``. Decoding never raises into the protocol: a
+A packet is ``[version, type, sender, incarnation, ...fields]``. ``incarnation`` names the run of
+the sender that sent it (a restarted agent has a new, normally higher one), so a receiver sees a
+restart with the first packet of the new run (docs/provide.md, "Agents that restart"). Decoding
+never raises into the protocol: a
 packet that is oversized, not msgpack, truncated, of another version, of an unknown type, or has
 any field of the wrong type or range yields a :class:`Dropped` with the reason, which the node
 counts. Message identifiers follow 8.3: ``lamport << id_bits | sender``, unique per transmission.
@@ -19,7 +22,7 @@ from .methods import Acceptance, Distribution
 from .names import check_name
 from .proposal import EMPTY, Proposal
 
-VERSION = 1
+VERSION = 2
 MAX_INT = 2**63 - 1
 _INT = {int}
 _FLOAT = {float}
@@ -62,6 +65,7 @@ class Heartbeat:
     echo_peers: tuple[int, ...] = ()
     echo_sent: tuple[float, ...] = ()
     echo_hold: tuple[float, ...] = ()
+    incarnation: int = 1
 
     def echo_for(self, agent: int) -> tuple[float, float] | None:
         """(sent, hold) of the echo addressed to ``agent``, if any."""
@@ -82,6 +86,7 @@ class Command:
     proposal: Proposal
     awaiting: tuple[int, ...]
     update: bool
+    incarnation: int = 1
 
 
 @dataclass(frozen=True, slots=True)
@@ -100,6 +105,7 @@ class Ack:
     proposal: Proposal | None
     awaiting: tuple[int, ...]
     confirm: bool
+    incarnation: int = 1
 
 
 @dataclass(frozen=True, slots=True)
@@ -109,6 +115,7 @@ class ShortAck:
     sender: int
     acker: int
     acked_id: int
+    incarnation: int = 1
 
 
 @dataclass(frozen=True, slots=True)
@@ -117,6 +124,7 @@ class Read:
     msg_id: int
     request: int
     name: str
+    incarnation: int = 1
 
 
 @dataclass(frozen=True, slots=True)
@@ -127,6 +135,7 @@ class Write:
     name: str
     value: Any
     validity: float | None
+    incarnation: int = 1
 
 
 @dataclass(frozen=True, slots=True)
@@ -138,6 +147,7 @@ class Response:
     request: int
     name: str
     proposal: Proposal | None
+    incarnation: int = 1
 
 
 @dataclass(frozen=True, slots=True)
@@ -146,6 +156,7 @@ class Bye:
 
     sender: int
     withdraw: bool = False
+    incarnation: int = 1
 
 
 Message = Heartbeat | Command | Ack | ShortAck | Read | Write | Response | Bye
@@ -267,7 +278,7 @@ class Codec:
             kind = MsgType.BYE
         else:
             raise TypeError(f"not a PROViDE message: {m!r}")
-        data = msgpack.packb([VERSION, int(kind), m.sender, *body], use_bin_type=True)
+        data = msgpack.packb([VERSION, int(kind), m.sender, m.incarnation, *body], use_bin_type=True)
         if len(data) > self.max_packet:
             raise ValueError(f"{kind.name.lower()} for sender {m.sender} is {len(data)} bytes, "
                              f"over the packet limit of {self.max_packet}")
@@ -376,7 +387,10 @@ class Codec:
 
     def _decode(self, kind: MsgType, raw: list[Any]) -> Message:
         sender = self._sender(raw[2])
-        f = raw[3:]
+        if len(raw) < 4:
+            raise _Invalid("no incarnation")
+        inc = _int(raw[3], 1)
+        f = raw[4:]
         if kind is MsgType.HEARTBEAT:
             _list(f, 7)
             period = _nonnegative(f[1])
@@ -384,35 +398,35 @@ class Codec:
                 raise _Invalid("heartbeat period is zero")
             peers = self._agents(f[4])
             return Heartbeat(sender, _int(f[0]), period, _time(f[2]), _time(f[3]), peers,
-                             self._times(f[5], len(peers), False), self._times(f[6], len(peers), True))
+                             self._times(f[5], len(peers), False), self._times(f[6], len(peers), True), inc)
         if kind is MsgType.COMMAND:
             _list(f, 5)
             proposal = self._decode_proposal(f[2], sender)
             if proposal is None:
                 raise _Invalid("command without a proposal")
             return Command(sender, self._msg_id(f[0], sender), self._name(f[1]), proposal,
-                           self._agents(f[3]), _bool(f[4]))
+                           self._agents(f[3]), _bool(f[4]), inc)
         if kind is MsgType.ACK:
             _list(f, 7)
             origin = self._sender(f[2])
             return Ack(sender, self._msg_id(f[0], sender), self._name(f[1]), origin,
                        self._msg_id(f[3], origin), self._decode_proposal(f[4], sender),
-                       self._agents(f[5]), _bool(f[6]))
+                       self._agents(f[5]), _bool(f[6]), inc)
         if kind is MsgType.SHORT_ACK:
             _list(f, 2)
             acker = self._sender(f[0])
-            return ShortAck(sender, acker, self._msg_id(f[1], acker))
+            return ShortAck(sender, acker, self._msg_id(f[1], acker), inc)
         if kind is MsgType.READ:
             _list(f, 3)
-            return Read(sender, self._msg_id(f[0], sender), _int(f[1]), self._name(f[2]))
+            return Read(sender, self._msg_id(f[0], sender), _int(f[1]), self._name(f[2]), inc)
         if kind is MsgType.WRITE:
             _list(f, 6)
             empty = _bool(f[3])
             return Write(sender, self._msg_id(f[0], sender), _int(f[1]), self._name(f[2]),
-                         EMPTY if empty else f[4], _optional_time(f[5]))
+                         EMPTY if empty else f[4], _optional_time(f[5]), inc)
         if kind is MsgType.RESPONSE:
             _list(f, 4)
             return Response(sender, self._msg_id(f[0], sender), _int(f[1]), self._name(f[2]),
-                            self._decode_proposal(f[3], sender))
+                            self._decode_proposal(f[3], sender), inc)
         _list(f, 1)
-        return Bye(sender, _bool(f[0]))
+        return Bye(sender, _bool(f[0]), inc)

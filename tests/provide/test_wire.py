@@ -27,6 +27,8 @@ MESSAGES = [
     Response(7, MID, 40, "/x", None),
     Bye(7),
     Bye(7, withdraw=True),
+    Bye(7, incarnation=2**63 - 1),
+    Command(7, MID, "/a/b", P, (), False, incarnation=1_700_000_000_123_456_789),
 ]
 
 
@@ -41,21 +43,25 @@ def raw(*fields):
 
 @pytest.mark.parametrize("data, reason", [
     (b"\xc1", DropReason.MALFORMED),
-    (b"\x93\x01", DropReason.TRUNCATED),
-    (raw(1, 8, 7, False) + b"\x00", DropReason.MALFORMED),
-    (raw(2, 8, 7, False), DropReason.VERSION),
-    (raw(True, 8, 7, False), DropReason.VERSION),
-    (raw(1, 99, 7, False), DropReason.UNKNOWN_TYPE),
-    (raw(1, 8, 0, False), DropReason.INVALID_FIELD),           # agent id 0
-    (raw(1, 8, 7, False, "extra"), DropReason.INVALID_FIELD),
-    (raw(1, 5, 7, codec.message_id(3, 8), 3, "/x"), DropReason.INVALID_FIELD),   # id of another sender
-    (raw(1, 5, 7, MID, 3, "no-slash"), DropReason.INVALID_FIELD),
-    (raw(1, 1, 7, 1, 0.5, 1.0, 1.0, [2], [1.0], [-0.1]), DropReason.INVALID_FIELD),  # negative hold
-    (raw(1, 1, 7, 1, 0.5, 1.0, float("nan"), [], [], []), DropReason.INVALID_FIELD),
-    (raw(1, 2, 7, MID, "/x", [1, False, 0, 0.0, None, 9, 0], [], False), DropReason.INVALID_FIELD),
+    (b"\x93\x02", DropReason.TRUNCATED),
+    (raw(2, 8, 7, 1, False) + b"\x00", DropReason.MALFORMED),
+    (raw(1, 8, 7, False), DropReason.VERSION),                  # version 1: no incarnation
+    (raw(3, 8, 7, 1, False), DropReason.VERSION),
+    (raw(True, 8, 7, 1, False), DropReason.VERSION),
+    (raw(2, 99, 7, 1, False), DropReason.UNKNOWN_TYPE),
+    (raw(2, 8, 0, 1, False), DropReason.INVALID_FIELD),        # agent id 0
+    (raw(2, 8, 7, 0, False), DropReason.INVALID_FIELD),        # incarnation 0
+    (raw(2, 8, 7, "1", False), DropReason.INVALID_FIELD),
+    (raw(2, 8, 7), DropReason.INVALID_FIELD),                  # no incarnation
+    (raw(2, 8, 7, 1, False, "extra"), DropReason.INVALID_FIELD),
+    (raw(2, 5, 7, 1, codec.message_id(3, 8), 3, "/x"), DropReason.INVALID_FIELD),   # id of another sender
+    (raw(2, 5, 7, 1, MID, 3, "no-slash"), DropReason.INVALID_FIELD),
+    (raw(2, 1, 7, 1, 1, 0.5, 1.0, 1.0, [2], [1.0], [-0.1]), DropReason.INVALID_FIELD),  # negative hold
+    (raw(2, 1, 7, 1, 1, 0.5, 1.0, float("nan"), [], [], []), DropReason.INVALID_FIELD),
+    (raw(2, 2, 7, 1, MID, "/x", [1, False, 0, 0.0, None, 9, 0], [], False), DropReason.INVALID_FIELD),
     (b"\x00" * 70000, DropReason.OVERSIZED),
-    (raw(1, 2, 7, MID, "/x", [1, False, 0, 0.0, None, 2, 0], [[1]], False), DropReason.INVALID_FIELD),
-    (msgpack.packb([1, 8, {(1,): 2}]) if False else raw(1, 8, [1]), DropReason.INVALID_FIELD),
+    (raw(2, 2, 7, 1, MID, "/x", [1, False, 0, 0.0, None, 2, 0], [[1]], False), DropReason.INVALID_FIELD),
+    (raw(2, 8, [1], 1), DropReason.INVALID_FIELD),
 ])
 def test_invalid_packets_are_dropped_with_a_reason(data, reason):
     result = codec.decode(data)

@@ -1,0 +1,105 @@
+"""Incarnations: which run of an agent a packet comes from (docs/provide.md, "Agents that restart").
+
+An agent that crashes and restarts keeps its id but loses its memory. Every packet carries the
+sender's *incarnation*, a number naming its current run, so that a peer sees a restart with the
+first packet of the new run, drops everything it counted from the old run and engages the
+newcomer (7.5.4) instead of counting support that no longer exists.
+
+Where the number comes from is the transport's business (the protocol never reads a clock,
+DESIGN.md 2.1): on the simulated medium it is a constructor argument of the node; a real agent
+takes :func:`at_start`, the wall clock at start in nanoseconds, raised above the last incarnation
+recorded in a state directory when one is given. The clock alone makes every run larger than the
+previous one as long as the clock does not go back by more than the previous run lasted; the
+durable counter alone would repeat a number if its file were lost. Together they fail only when
+both do, and even then nobody is locked out (see :class:`Incarnations`).
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from enum import Enum
+from pathlib import Path
+
+from .durable import atomic_write
+
+#: The largest incarnation the wire format carries (a msgpack int64).
+MAX_INCARNATION = 2**63 - 1
+#: Superseded incarnations remembered per agent, so that a late packet of an older run is never
+#: taken for a newer restart.
+_PAST = 4
+
+
+def at_start(agent: int, state_dir: str | Path | None = None,
+             clock: Callable[[], int] = time.time_ns) -> int:
+    """The incarnation of an agent starting now: the wall clock in nanoseconds, and with
+    ``state_dir`` at least one more than the incarnation recorded there by the previous run, which
+    is then replaced (durably, before the agent sends anything) by the new one."""
+    incarnation = max(clock(), 1)
+    if state_dir is not None:
+        path = Path(state_dir) / f"agent-{agent}.incarnation"
+        try:
+            text = path.read_text(encoding="ascii").strip()
+        except FileNotFoundError:
+            text = ""
+        except OSError as error:
+            raise ValueError(f"incarnation file {path}: {error.strerror}") from None
+        if text:
+            if not text.isdigit() or not 1 <= int(text) < MAX_INCARNATION:
+                raise ValueError(f"incarnation file {path}: {text[:40]!r} is not an incarnation")
+            incarnation = max(incarnation, int(text) + 1)
+        atomic_write(path, f"{incarnation}\n".encode("ascii"))
+    return min(incarnation, MAX_INCARNATION)
+
+
+class Seen(Enum):
+    """How a packet's incarnation relates to what the receiver knows of its sender."""
+
+    CURRENT = "current"      # the run the receiver knows (or the first it hears of)
+    RESTARTED = "restarted"  # a new run: whatever the old one said is void
+    STALE = "stale"          # an older run: the packet is dropped
+
+
+@dataclass(slots=True)
+class _Agent:
+    current: int
+    past: tuple[int, ...] = field(default=())
+
+
+class Incarnations:
+    """The incarnation of every peer this node has heard, and the rule that classifies packets.
+
+    A higher incarnation than the known one is a restart. A lower one is a late packet of an
+    older run and is dropped, with one exception: when the known run has left the team (nothing
+    heard from it for the team timeout, 7.5.1), a lower unknown incarnation is taken as a restart
+    too, because a restarted agent whose clock went back must not be locked out for good. The
+    few incarnations a restart superseded stay remembered, so a late packet of one of them is
+    dropped even then.
+    """
+
+    def __init__(self) -> None:
+        self._agents: dict[int, _Agent] = {}
+
+    def __contains__(self, agent: int) -> bool:
+        return agent in self._agents
+
+    def of(self, agent: int) -> int | None:
+        """The incarnation of ``agent`` this node knows, None before the first packet."""
+        known = self._agents.get(agent)
+        return None if known is None else known.current
+
+    def classify(self, agent: int, incarnation: int, present: bool) -> Seen:
+        """Classify a packet of ``agent``'s run ``incarnation`` and record a restart;
+        ``present`` says whether the known run is still in the team estimate."""
+        known = self._agents.get(agent)
+        if known is None:
+            self._agents[agent] = _Agent(incarnation)
+            return Seen.CURRENT
+        if incarnation == known.current:
+            return Seen.CURRENT
+        if incarnation in known.past or (incarnation < known.current and present):
+            return Seen.STALE
+        known.past = (known.current, *known.past)[:_PAST]
+        known.current = incarnation
+        return Seen.RESTARTED

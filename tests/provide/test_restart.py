@@ -1,0 +1,164 @@
+"""Agents that crash and restart: incarnations on the wire, the old run's support dropped at once,
+the newcomer re-synchronised by engagement (7.5.4), packets of older runs dropped and counted."""
+
+from __future__ import annotations
+
+import pytest
+
+from provide import (Acceptance, AgentJoined, AgentLeft, Change, ChangeCause, Decision, Distribution,
+                     LeaveReason, MsgType, Node, NodeConfig, Proposal)
+from provide.incarnation import Incarnations, Seen, at_start
+from provide.wire import Codec, Command, Heartbeat, Read
+
+from .conftest import Team
+
+NAME = "/team/x"
+CONFIG = NodeConfig(heartbeat_period=0.2)
+codec = Codec()
+
+
+def restart(team: Team, agent: int, incarnation: int) -> Node:
+    """Replace ``agent`` by a fresh node (same id, nothing remembered) with ``incarnation``."""
+    clock = team.net.clocks[agent]
+    team.net.remove(agent)
+    node = Node(agent, team.config, now=clock.local(team.net.now), incarnation=incarnation)
+    node.declare(NAME, Distribution.MONOTONIC_ACCEPTS, Acceptance.HAPPENED_AFTER, Decision.UNANIMOUS)
+    team.net.add(node, clock=clock)
+    team.nodes[agent] = node
+    return node
+
+
+def test_a_restart_is_seen_at_once_its_old_support_dropped_and_the_newcomer_resynchronised():
+    team = Team(3, config=CONFIG, seed=3)
+    team.declare_all(NAME, Distribution.MONOTONIC_ACCEPTS, Acceptance.HAPPENED_AFTER, Decision.UNANIMOUS)
+    team.run(1.0)
+    team.propose(1, NAME, "a")
+    team.run(2.0)
+    assert [team.decide(a, NAME) for a in (1, 2, 3)] == ["a"] * 3
+    events, changes = [], []
+    team[1].add_listener(events.append)
+    team[1].subscribe(NAME, changes.append, agent=3)
+    restart(team, 3, incarnation=2)
+    while not events and team.net.now < 3.0:             # until node 1 hears the new run
+        team.run(team.net.now + 0.0005)
+    # agent 3's old support is void at once, and 3 is in range with nothing
+    assert [(type(e), e.agent) for e in events[:2]] == [(AgentLeft, 3), (AgentJoined, 3)]
+    assert events[0].reason is LeaveReason.RESTARTED
+    assert changes[0].cause is ChangeCause.RESTARTED and changes[0].new is None
+    assert changes[0].old.value == "a"
+    assert team.decide(1, NAME) is not None and team.decide(1, NAME) != "a"     # EMPTY: 3 has nothing
+    team.run(team.net.now + 0.1)                          # engagement: 1 and 2 re-send to 3
+    assert [team.decide(a, NAME) for a in (1, 2, 3)] == ["a"] * 3
+    assert team.values(3, NAME) == {1: "a", 2: "a", 3: "a"}
+
+
+def test_without_incarnations_a_restarted_agent_would_stay_empty():
+    """The same restart with the incarnation unchanged (what a peer saw before incarnations):
+    nobody drops anything, nobody re-sends, and the newcomer's store stays empty."""
+    team = Team(3, config=CONFIG, seed=3)
+    team.declare_all(NAME, Distribution.MONOTONIC_ACCEPTS, Acceptance.HAPPENED_AFTER, Decision.UNANIMOUS)
+    team.run(1.0)
+    team.propose(1, NAME, "a")
+    team.run(2.0)
+    restart(team, 3, incarnation=1)
+    team.run(4.0)
+    assert team.values(3, NAME) == {}
+    assert team.decide(1, NAME) == "a"                    # still counting 3's old support
+
+
+def test_packets_of_an_older_run_are_dropped_and_counted():
+    node = Node(1, CONFIG)
+    node.declare(NAME, Distribution.MONOTONIC_UPDATES)
+
+    def command(incarnation: int, lamport: int, value: str) -> bytes:
+        p = Proposal(5, value, lamport, 0.0, None, Distribution.MONOTONIC_UPDATES, Acceptance.HAPPENED_AFTER)
+        return codec.encode(Command(5, codec.message_id(lamport + 1, 5), NAME, p, (), False, incarnation))
+
+    node.receive(command(7, 40, "old run"), 1.0)
+    node.receive(command(8, 2, "new run"), 1.1)          # restarted: its Lamport clock is low again
+    assert node.proposals(NAME, 1.1)[5].value == "new run"
+    node.receive(command(7, 41, "late packet of the old run"), 1.2)
+    assert node.proposals(NAME, 1.2)[5].value == "new run"
+    assert node.stats.filtered["old-incarnation"] == 1
+    acks = [o for o in node.take_outgoing() if o.kind is MsgType.ACK]
+    assert len(acks) == 2                                 # the old-run packet was not answered
+
+
+def test_a_restarted_requester_is_served_again_from_request_number_one():
+    node = Node(1, CONFIG)
+    node.declare("/robot/goal", Distribution.LOCAL)
+    node.propose("/robot/goal", 42, 0.5)
+    node.receive(codec.encode(Read(5, codec.message_id(90, 5), 30, "/robot/goal", 1)), 1.0)
+    node.receive(codec.encode(Read(5, codec.message_id(3, 5), 1, "/robot/goal", 2)), 1.1)
+    responses = [o for o in node.take_outgoing() if o.kind is MsgType.RESPONSE]
+    assert len(responses) == 2 and node.stats.filtered["outpaced"] == 0
+
+
+def test_a_lower_incarnation_is_a_restart_only_once_the_old_run_has_left_the_team():
+    """A restarted agent whose clock went back (no state directory) gets a lower incarnation:
+    while its old run is still in the team estimate its packets are taken for late ones; once
+    the old run has timed out it is accepted as a restart, and the old run stays dropped."""
+    node = Node(1, CONFIG)
+    joined: list[int] = []
+    node.add_listener(lambda e: joined.append(e.agent) if isinstance(e, AgentJoined) else None)
+
+    def heartbeat(seq: int, incarnation: int, t: float) -> bytes:
+        return codec.encode(Heartbeat(5, seq, 0.2, t, t, incarnation=incarnation))
+
+    node.receive(heartbeat(1, 1000, 0.0), 0.0)
+    node.receive(heartbeat(1, 999, 0.1), 0.1)
+    assert node.stats.filtered["old-incarnation"] == 1 and node.team(0.1) == {1, 5}
+    node.wake(2.0)                                        # the old run missed its heartbeats
+    assert node.team(2.0) == {1}
+    node.receive(heartbeat(2, 999, 2.0), 2.0)
+    assert node.team(2.0) == {1, 5} and joined == [5, 5]
+    node.receive(heartbeat(9, 1000, 2.1), 2.1)            # a very late packet of the old run
+    assert node.stats.filtered["old-incarnation"] == 2
+
+
+def test_incarnations_classify_by_order_presence_and_history():
+    seen = Incarnations()
+    assert seen.classify(3, 10, present=False) is Seen.CURRENT and seen.of(3) == 10
+    assert seen.classify(3, 10, present=True) is Seen.CURRENT
+    assert seen.classify(3, 9, present=True) is Seen.STALE
+    assert seen.classify(3, 11, present=True) is Seen.RESTARTED and seen.of(3) == 11
+    assert seen.classify(3, 5, present=False) is Seen.RESTARTED and seen.of(3) == 5   # clock went back
+    assert seen.classify(3, 11, present=False) is Seen.STALE       # superseded runs stay dropped
+    assert seen.classify(3, 10, present=False) is Seen.STALE
+    assert seen.of(4) is None
+
+
+def test_incarnations_at_start_grow_with_a_state_directory_even_if_the_clock_goes_back(tmp_path):
+    clock = iter([5_000, 4_000, 9_000]).__next__
+    assert at_start(2, clock=lambda: 77) == 77                       # no directory: the clock
+    first = at_start(2, tmp_path, clock)
+    second = at_start(2, tmp_path, clock)                           # the clock went back
+    third = at_start(2, tmp_path, clock)
+    assert (first, second, third) == (5_000, 5_001, 9_000)
+    assert (tmp_path / "agent-2.incarnation").read_text() == "9000\n"
+    assert [p.name for p in tmp_path.iterdir()] == ["agent-2.incarnation"]      # no temp files left
+    (tmp_path / "agent-3.incarnation").write_text("garbage")
+    with pytest.raises(ValueError, match="agent-3.incarnation.*not an incarnation"):
+        at_start(3, tmp_path)
+
+
+def test_bad_incarnations_are_refused():
+    with pytest.raises(ValueError, match="incarnation 0 outside"):
+        Node(1, CONFIG, incarnation=0)
+    with pytest.raises(ValueError, match="incarnation 2.5 outside"):
+        Node(1, CONFIG, incarnation=2.5)                             # type: ignore[arg-type]
+
+
+def test_restart_changes_reach_subscribers_with_their_cause(team_of):
+    team = team_of(2, config=CONFIG)
+    team.declare_all(NAME, Distribution.MONOTONIC_UPDATES)
+    team.run(1.0)
+    team.propose(2, NAME, 5)
+    team.run(1.5)
+    seen: list[Change] = []
+    team[1].subscribe(NAME, seen.append)
+    restart(team, 2, incarnation=9)
+    team.run(2.5)
+    assert [c.cause for c in seen][:1] == [ChangeCause.RESTARTED]
+    assert all(c.agent == 2 for c in seen)
+
