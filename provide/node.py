@@ -416,6 +416,7 @@ class Node:
         old = var.put(proposal, self.sync_time(now))
         if proposal.agent == self.id:
             var.acknowledged.clear()
+            var.missed.clear()
             self._supersede(var.name, proposal.lamport, now)
         if proposal.validity is not None:
             local = self._clock.local_at(proposal.validity)
@@ -515,6 +516,10 @@ class Node:
         for msg_id in task.tx.ids:
             self._command_ids.pop(msg_id, None)
         failed = task.tx.lost | (task.tx.pending if not superseded else set())
+        var = self._vars[task.name]
+        own = var.proposals.get(self.id)
+        if own is not None and own.lamport == task.proposal.lamport:
+            var.missed |= failed
         self._event(Distributed(task.name, task.proposal.lamport, frozenset(task.tx.answered),
                                 frozenset(failed), task.tx.started, now, superseded))
 
@@ -594,7 +599,9 @@ class Node:
             return
         must_answer = p.distribution.acknowledged and (m.update or not m.awaiting or self.id in m.awaiting)
         if arrival is Arrival.NEW:
-            self._store_remote(var, p, now, sending=must_answer)
+            # the answer to a unicast engagement update reaches its sender only, so a level-3
+            # adoption it causes must still be distributed to the team
+            self._store_remote(var, p, now, sending=must_answer and not m.update)
         if must_answer:
             self._acknowledge(var, m.sender, m.msg_id, p.lamport, p.distribution, m.update, now)
 
@@ -615,6 +622,7 @@ class Node:
                 own = var.proposals.get(self.id)
                 if own is not None and own.lamport == task.proposal.lamport:
                     var.acknowledged.add(m.sender)
+                    var.missed.discard(m.sender)
                 if task.tx.answer(m.sender):
                     self._finish_command(task, now)
         if m.confirm and (not m.awaiting or self.id in m.awaiting):
@@ -697,7 +705,10 @@ class Node:
 
     def _engage(self, agent: int, now: float) -> None:
         """Restore consistency with a newly seen agent (7.5.4): unicast updates for every own
-        proposal meeting the inconsistency conditions 7.37-7.40."""
+        proposal meeting the inconsistency conditions 7.37-7.40, and for every own proposal whose
+        distribution gave up on the agent: that it missed it is known, whatever its own proposal
+        says (7.38 and 7.39 only guess it from the agent's proposal, and a unanimous decision
+        there waits for the replica of ours)."""
         sync = self.sync_time(now)
         for var in list(self._vars.values()):
             own = var.proposals.get(self.id)
@@ -706,7 +717,8 @@ class Node:
             if not any(within(scope_of(var.name), s) for s in self._scopes):
                 continue
             replica = var.proposals.get(agent)
-            if replica is not None and (replica.lamport >= own.lamport or replica.value == own.value):
+            if (agent not in var.missed and replica is not None
+                    and (replica.lamport >= own.lamport or replica.value == own.value)):
                 continue
             if (var.name, agent) in self._commands:
                 continue

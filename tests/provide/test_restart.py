@@ -149,6 +149,27 @@ def test_bad_incarnations_are_refused():
         Node(1, CONFIG, incarnation=2.5)                             # type: ignore[arg-type]
 
 
+def test_engagement_resends_what_a_failed_distribution_missed_even_if_values_agree():
+    """Agent 3 missed agent 1's newer proposal (its distribution gave up on 3); 3's own proposal
+    has the same value, which conditions 7.38/7.39 take for consistency. On re-engagement 1
+    still sends it, so 3's unanimous decision, which waits for 1's replica, completes."""
+    team = Team(3, config=NodeConfig(heartbeat_period=0.2, retries=2), seed=5)
+    team.declare_all(NAME, Distribution.MONOTONIC_UPDATES, Acceptance.COLLECTION, Decision.UNANIMOUS)
+    team.run(1.0)
+    for a in (2, 3):
+        team.propose(a, NAME, "v")
+    team.run(1.5)
+    channel = team.net.channel
+    from provide import LinkModel
+    channel.set_link(1, 3, LinkModel(1.0))                            # 3 hears nothing from 1
+    team.propose(1, NAME, "v")
+    team.run(2.0)
+    assert 3 in team[1]._vars[NAME].missed
+    channel.set_link(1, 3, channel.default)
+    team.run(4.0)
+    assert team.values(3, NAME)[1] == "v" and team.decide(3, NAME) == "v"
+
+
 def test_restart_changes_reach_subscribers_with_their_cause(team_of):
     team = team_of(2, config=CONFIG)
     team.declare_all(NAME, Distribution.MONOTONIC_UPDATES)
@@ -162,3 +183,20 @@ def test_restart_changes_reach_subscribers_with_their_cause(team_of):
     assert [c.cause for c in seen][:1] == [ChangeCause.RESTARTED]
     assert all(c.agent == 2 for c in seen)
 
+
+def test_an_adoption_caused_by_a_unicast_engagement_update_is_distributed_to_the_team():
+    """The acknowledgement of an engagement update goes to its sender only; when the update makes
+    the receiver adopt at level 3, the team must still learn the adopted proposal (else a peer
+    that holds an older replica of it waits for it forever)."""
+    node = Node(1, CONFIG)
+    node.declare(NAME, Distribution.MONOTONIC_ACCEPTS, Acceptance.HAPPENED_AFTER, Decision.UNANIMOUS)
+    node.receive(codec.encode(Heartbeat(6, 1, 0.2, 0.0, 0.0)), 0.0)      # a third agent in range
+    p = Proposal(5, "a", 50, 0.0, None, Distribution.MONOTONIC_ACCEPTS, Acceptance.HAPPENED_AFTER)
+    node.receive(codec.encode(Command(5, codec.message_id(51, 5), NAME, p, (), True)), 0.1)
+    assert node.own(NAME, 0.1) == "a"
+    first = node.take_outgoing()
+    assert [(o.kind, o.dest) for o in first if o.kind is not MsgType.HEARTBEAT] == [(MsgType.ACK, 5)]
+    node.wake(node.next_wakeup())
+    node.wake(0.5)
+    commands = [codec.decode(o.data) for o in node.take_outgoing() if o.kind is MsgType.COMMAND]
+    assert commands and commands[0].proposal.value == "a" and commands[0].update is False
