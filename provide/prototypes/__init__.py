@@ -8,12 +8,14 @@ time as an argument, so it runs on the simulated medium and on UDP alike.
 from .causal import causally_after, decision_lamport, dependent_decision
 from .election import ELECTION_ORDER, Election
 from .mutex import FREE, MUTEX_METHODS, MUTEX_ORDER, LockView, Mutex, MutexState, MutexVariant
-from .paxos import Paxos, PaxosState
+from .paxos import (AcceptorRecord, AcceptorStore, FileAcceptorStore, MemoryAcceptorStore, Paxos,
+                    PaxosState)
 from .tasklist import Task, TaskId, TaskList
 from .whiteboard import Whiteboard
 
 __all__ = [
-    "ELECTION_ORDER", "Election", "FREE", "LockView", "MUTEX_METHODS", "MUTEX_ORDER", "Mutex", "MutexState",
-    "MutexVariant", "Paxos", "PaxosState", "Task", "TaskId", "TaskList", "Whiteboard",
-    "causally_after", "decision_lamport", "dependent_decision",
+    "AcceptorRecord", "AcceptorStore", "ELECTION_ORDER", "Election", "FREE", "FileAcceptorStore", "LockView",
+    "MUTEX_METHODS", "MUTEX_ORDER", "MemoryAcceptorStore", "Mutex", "MutexState", "MutexVariant", "Paxos",
+    "PaxosState", "Task", "TaskId", "TaskList", "Whiteboard", "causally_after", "decision_lamport",
+    "dependent_decision",
 ]

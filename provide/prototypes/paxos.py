@@ -22,6 +22,19 @@ the others' replicated states:
 
 Ballots are unique: the counter in the high bits, the agent id in the low 16 bits (12.5).
 
+Restarts. An acceptor must never forget what it promised or accepted: one that restarted empty
+would promise and accept anew, and two majorities could choose different values. So an acceptor
+given an :class:`AcceptorStore` writes its record there *before* the promise or accept leaves
+(the subscription runs before the acknowledgement is sent, and the record is saved before the
+new state is proposed), and a restarted agent reads it back. Its own ballots stay unique too,
+because an agent always promises its own ballot, so the saved ``promised`` is at least the
+highest ballot it ever used. :class:`FileAcceptorStore` keeps the record in a small file replaced
+atomically (:func:`provide.durable.atomic_write`); :class:`MemoryAcceptorStore` is the same for
+the simulated medium, where the store object outlives the simulated crash. Without a store an
+acceptor's state is lost with its process: such an agent must not come back as an acceptor.
+The peers drop a restarted agent's old replicated state (docs/provide.md, "Agents that
+restart") and count it again once the restored state arrives.
+
 Differences from the printed listings 12.1/12.2, which are sketches: the acceptance method is
 collection, not the ordering of eq. 12.5, because adopting another agent's tuple as one's own
 would overwrite the acceptor's record of what it promised and accepted, which Paxos must never
@@ -37,8 +50,12 @@ import random
 from collections import Counter
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, replace
-from typing import Any
+from pathlib import Path
+from typing import Any, Protocol
 
+import msgpack
+
+from ..durable import atomic_write
 from ..events import Change
 from ..methods import Acceptance, Decision, Distribution
 from ..node import Node
@@ -70,22 +87,92 @@ class PaxosState:
         return PaxosState(promised, accepted_ballot, accepted_value, ballot, phase, proposed)
 
 
+@dataclass(frozen=True, slots=True)
+class AcceptorRecord:
+    """What an acceptor must keep across a restart: the highest ballot it promised and the
+    ballot and value it accepted last."""
+
+    promised: int = 0
+    accepted_ballot: int = 0
+    accepted_value: Any = None
+
+
+class AcceptorStore(Protocol):
+    """Durable storage of one acceptor's record; ``save`` returns once the record is durable."""
+
+    def load(self) -> AcceptorRecord | None: ...
+
+    def save(self, record: AcceptorRecord) -> None: ...
+
+
+class MemoryAcceptorStore:
+    """An :class:`AcceptorStore` in memory: on the simulated medium, hand the same object to the
+    agent that replaces a crashed one."""
+
+    def __init__(self) -> None:
+        self.record: AcceptorRecord | None = None
+        self.saves = 0
+
+    def load(self) -> AcceptorRecord | None:
+        return self.record
+
+    def save(self, record: AcceptorRecord) -> None:
+        self.record = record
+        self.saves += 1
+
+
+class FileAcceptorStore:
+    """An :class:`AcceptorStore` in one small msgpack file, replaced atomically on every save."""
+
+    _VERSION = 1
+
+    def __init__(self, path: str | Path) -> None:
+        self.path = Path(path)
+
+    def load(self) -> AcceptorRecord | None:
+        try:
+            data = self.path.read_bytes()
+        except FileNotFoundError:
+            return None
+        except OSError as error:
+            raise ValueError(f"paxos acceptor file {self.path}: {error.strerror}") from None
+        try:
+            raw = msgpack.unpackb(data, raw=False, strict_map_key=False)
+        except (ValueError, TypeError, msgpack.ExtraData):
+            raw = None
+        if (not isinstance(raw, list) or len(raw) != 4 or raw[0] != self._VERSION
+                or not all(type(v) is int and v >= 0 for v in raw[1:3])):
+            raise ValueError(f"paxos acceptor file {self.path} is not an acceptor record "
+                             f"(version {self._VERSION}); refusing to start without the promises it held")
+        return AcceptorRecord(raw[1], raw[2], raw[3])
+
+    def save(self, record: AcceptorRecord) -> None:
+        atomic_write(self.path, msgpack.packb([self._VERSION, record.promised, record.accepted_ballot,
+                                               record.accepted_value], use_bin_type=True))
+
+
 class Paxos:
     """Consensus on one value among the fixed set ``acceptors`` (majorities of it decide).
 
     ``propose(value, now)`` starts this agent as a proposer; ``learned`` is the chosen value once
     known (``chosen`` says whether it is). Call :meth:`poll` periodically (for example every
-    100 ms) so that a pre-empted or stalled proposer retries after ``retry`` seconds.
+    100 ms) so that a pre-empted or stalled proposer retries after ``retry`` seconds. ``store``
+    keeps the acceptor's record across restarts (see the module docstring).
     """
 
-    def __init__(self, node: Node, name: str, acceptors: Iterable[int], retry: float = 0.5) -> None:
+    def __init__(self, node: Node, name: str, acceptors: Iterable[int], retry: float = 0.5,
+                 store: AcceptorStore | None = None) -> None:
         self.node = node
         self.name = name
         self.acceptors = frozenset(acceptors)
         if node.id not in self.acceptors:
             raise ValueError(f"paxos {name}: agent {node.id} is not among the acceptors {sorted(self.acceptors)}")
         self.retry = retry
-        self.state = PaxosState()
+        self.store = store
+        record = None if store is None else store.load()
+        self.state = PaxosState() if record is None else PaxosState(
+            record.promised, record.accepted_ballot, record.accepted_value)
+        self._published = record is None          # a restored record is proposed at the first step
         self.chosen = False
         self.learned: Any = None
         self._wanted: Any = None
@@ -117,6 +204,8 @@ class Paxos:
         self._time(now)
         if self._proposing and not self.chosen and now >= self._next_retry:
             self._prepare()
+        elif not self._published:
+            self._step(self.state)
 
     # ------------------------------------------------------------------ protocol
 
@@ -166,7 +255,11 @@ class Paxos:
                 others[self.node.id] = self.state
                 changed = True
         self._learn(others)
-        if self.state != before:
+        if self.state != before or not self._published:
+            record = _record(self.state)
+            if self.store is not None and record != _record(before):
+                self.store.save(record)            # durable before the promise or accept leaves
+            self._published = True
             self.node.propose(self.name, self.state.encode(), self._now)
 
     def _proposer(self, states: dict[int, PaxosState]) -> PaxosState:
@@ -197,6 +290,10 @@ class Paxos:
                 for listener in self._listeners:
                     listener(value)
                 return
+
+
+def _record(state: PaxosState) -> AcceptorRecord:
+    return AcceptorRecord(state.promised, state.accepted_ballot, state.accepted_value)
 
 
 def _acceptor(own: PaxosState, request: PaxosState) -> PaxosState:

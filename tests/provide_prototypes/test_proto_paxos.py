@@ -7,8 +7,9 @@ import random
 
 import pytest
 
-from provide import LinkModel, Node, NodeConfig, SimNetwork, UniformChannel
-from provide.prototypes import Paxos, PaxosState
+from provide import Acceptance, Distribution, LinkModel, Node, NodeConfig, Proposal, SimNetwork, UniformChannel
+from provide.prototypes import AcceptorRecord, FileAcceptorStore, MemoryAcceptorStore, Paxos, PaxosState
+from provide.wire import Ack, Codec, Command
 from tests.provide.conftest import Team
 
 NAME = "/team/plan"
@@ -108,3 +109,89 @@ def test_paxos_property_no_two_agents_learn_different_values():
         assert not never, f"seed {seed}: agents {never} never learned"
         duplicates += dup
     assert duplicates > 20 * SEEDS
+
+
+# ---------------------------------------------------------------------------------- restarts
+
+def _acceptor_crash_scenario(durable: bool) -> dict[int, object]:
+    """Acceptors 1-3. Proposer 1 gets "x" accepted by itself and 3 while 2 hears neither; 3
+    crashes and restarts; then 1 is cut off and proposer 2 asks for "y" with 2 and 3 as its
+    majority. Returns what each agent learned."""
+    team = Team(3, seed=7, config=NodeConfig(heartbeat_period=0.2))
+    channel = team.net.channel
+    stores = {a: MemoryAcceptorStore() for a in team.nodes}
+    paxos = {a: Paxos(team[a], NAME, acceptors=team.nodes, store=stores[a] if durable else None)
+             for a in team.nodes}
+    learned: dict[int, object] = {}
+    for a in team.nodes:
+        paxos[a].on_learned(lambda v, a=a: learned.setdefault(a, v))
+    team.run(1.0)
+    for b in (1, 3):
+        channel.set_link(2, b, LinkModel(1.0))           # 2 hears nothing of the first round
+    paxos[1].propose("x", team.now(1))
+    team.run(1.5)
+    assert learned == {1: "x", 3: "x"}
+    clock = team.net.clocks[3]
+    team.net.remove(3)                                   # 3 crashes ...
+    node = Node(3, team.config, now=clock.local(team.net.now), incarnation=2)
+    team.net.add(node, clock=clock)                      # ... and restarts with its memory gone
+    team.nodes[3] = node
+    paxos[3] = Paxos(node, NAME, acceptors=[1, 2, 3], store=stores[3] if durable else None)
+    paxos[3].on_learned(lambda v: learned.setdefault(30, v))
+    channel.set_link(2, 3, channel.default)
+    channel.set_link(1, 3, LinkModel(1.0))               # now 1 is the one cut off
+    team.run(2.5)
+    paxos[2].propose("y", team.now(2))
+    for t in (3.0, 3.5, 4.0, 4.5, 5.0):
+        team.run(t)
+        for a in team.net.nodes:
+            paxos[a].poll(team.now(a))
+    return learned
+
+
+def test_a_restarted_acceptor_without_its_record_lets_two_values_be_chosen():
+    learned = _acceptor_crash_scenario(durable=False)
+    assert learned[1] == "x" and learned[2] == "y"       # the violation the store prevents
+
+
+def test_a_restarted_acceptor_keeps_its_promises_and_acceptances_from_its_store():
+    learned = _acceptor_crash_scenario(durable=True)
+    assert set(learned.values()) == {"x"} and {2, 30} <= set(learned)
+
+
+def test_the_record_is_durable_before_the_promise_leaves():
+    node = Node(1, NodeConfig())
+
+    class Checking(MemoryAcceptorStore):
+        def save(self, record):
+            # nothing carrying the new record may have been queued yet
+            queued = [Codec().decode(o.data) for o in node.take_outgoing()]
+            carried = [PaxosState.decode(m.proposal.value) for m in queued
+                       if getattr(m, "proposal", None) is not None]
+            assert all(s is None or s.promised < record.promised for s in carried)
+            super().save(record)
+
+    store = Checking()
+    Paxos(node, NAME, acceptors=[1, 5, 6], store=store)
+    prepare = PaxosState(ballot=(3 << 16) | 5, phase=1).encode()
+    p = Proposal(5, prepare, 9, 0.0, None, Distribution.MONOTONIC_UPDATES, Acceptance.COLLECTION)
+    codec = Codec()
+    node.receive(codec.encode(Command(5, codec.message_id(10, 5), NAME, p, (), False)), 1.0)
+    assert store.record is not None and store.record.promised == (3 << 16) | 5 and store.saves == 1
+    answers = [codec.decode(o.data) for o in node.take_outgoing()]
+    acks = [m for m in answers if isinstance(m, Ack) and m.origin == 5]
+    assert acks and PaxosState.decode(acks[0].proposal.value).promised == (3 << 16) | 5
+
+
+def test_file_store_round_trips_atomically_and_refuses_a_corrupt_record(tmp_path):
+    path = tmp_path / "paxos" / "acceptor-3.state"
+    store = FileAcceptorStore(path)
+    assert store.load() is None
+    store.save(AcceptorRecord(70, 65, {"plan": [1, "b"]}))
+    assert FileAcceptorStore(path).load() == AcceptorRecord(70, 65, {"plan": [1, "b"]})
+    assert sorted(p.name for p in path.parent.iterdir()) == ["acceptor-3.state"]
+    restored = Paxos(Node(3, NodeConfig()), NAME, acceptors=[1, 2, 3], store=FileAcceptorStore(path))
+    assert (restored.state.promised, restored.state.accepted_value) == (70, {"plan": [1, "b"]})
+    path.write_bytes(b"\x93garbage")
+    with pytest.raises(ValueError, match="acceptor-3.state is not an acceptor record"):
+        FileAcceptorStore(path).load()
