@@ -10,6 +10,17 @@ winner left. Unanimity counts every agent known to the store, and proposals of a
 persist until their validity (7.5.3): give the election a ``lease`` if a vanished winner must not
 block the next round forever (a standing result then also lapses after the lease, unless the
 agents stand again).
+
+A newly started agent (a restarted one included: its memory is gone) names nobody for ``settle``
+seconds after the handle's creation: its store is still empty, and unanimity over an empty store
+would make it name itself. Meanwhile the others engage it (7.5.4) and it adopts the round's
+favourite. And an agent names a winner only when every agent it has had in range within
+``memory`` (default ten heartbeat periods) supports it too (:mod:`.recent`): under heavy loss a
+peer can drop out of the team estimate for a moment while it still names another candidate. An
+agent that has heard nobody at all names a winner only once it has lived for ``memory``: until
+then it cannot tell being alone from not having heard the team yet (a newcomer's memory is empty
+because it did not exist, not because nobody was there). After that it decides alone, as any
+agent cut off from its team for that long does.
 """
 
 from __future__ import annotations
@@ -20,6 +31,7 @@ from ..acceptance import Ordering
 from ..methods import Decision, Distribution
 from ..node import Node
 from ..proposal import Proposal
+from .recent import RecentAgents
 
 
 def _ballot(value: Any) -> tuple[int, int] | None:
@@ -39,11 +51,21 @@ ELECTION_ORDER = Ordering.by(_rank, name="election")
 
 
 class Election:
-    def __init__(self, node: Node, name: str, lease: float | None = None) -> None:
+    """One agent's handle on the election ``name``; ``settle`` defaults to three heartbeat
+    periods from ``now`` (or from the first call, if ``now`` is not given), ``memory`` to ten."""
+
+    def __init__(self, node: Node, name: str, lease: float | None = None, settle: float | None = None,
+                 now: float | None = None, memory: float | None = None) -> None:
         self.node = node
         self.name = name
         self.lease = lease
+        period = node.config.heartbeat_period
+        self.settle = 3.0 * period if settle is None else settle
+        self.memory = 10.0 * period if memory is None else memory
+        self._created = now
         node.declare(name, Distribution.MONOTONIC_ACCEPTS, ELECTION_ORDER, Decision.UNANIMOUS)
+        self._recent = RecentAgents(node, self.memory)
+        node.subscribe(name, self._recent.on_change)
 
     def round(self, now: float) -> int:
         """The highest round among the valid proposals (0 before any)."""
@@ -63,10 +85,29 @@ class Election:
         return round_
 
     def _stand(self, round_: int, now: float) -> None:
+        self.settled(now)
         validity = None if self.lease is None else self.node.sync_time(now) + self.lease
         self.node.propose(self.name, [round_, self.node.id], now, validity)
 
+    def settled(self, now: float) -> bool:
+        """True once the handle is older than ``settle`` (and than ``memory`` while it has heard
+        nobody): before, :meth:`winner` names nobody."""
+        if self._created is None:
+            self._created = now
+        self._recent.listen(now)
+        age = now - self._created
+        return age >= self.settle and (self._recent.anyone or age >= self.memory)
+
     def winner(self, now: float) -> int | None:
-        """The elected agent once every known agent agrees, else None."""
-        ballot = _ballot(self.node.decide(self.name, now))
+        """The elected agent once every known agent, and every agent in range within ``memory``,
+        agrees (and the handle has settled), else None."""
+        if not self.settled(now):
+            return None
+        decided = self.node.decide(self.name, now)
+        proposals = self.node.proposals(self.name, now)
+        sync = self.node.sync_time(now)
+        if any(agent not in proposals or proposals[agent].value != decided
+               for agent in self._recent.agents(sync)):
+            return None
+        ballot = _ballot(decided)
         return None if ballot is None else ballot[1]

@@ -58,10 +58,11 @@ from enum import Enum
 from typing import Any
 
 from ..acceptance import Ordering
-from ..events import AgentLeft, Change, ChangeCause, Event, LeaveReason
+from ..events import AgentLeft, Change, Event
 from ..methods import Decision, Distribution
 from ..node import Node
 from ..proposal import Proposal
+from .recent import RecentAgents
 
 FREE = -1
 
@@ -167,13 +168,13 @@ class Mutex:
         distribution, decision = MUTEX_METHODS[variant]
         node.declare(name, distribution, MUTEX_ORDER, decision)
         node.subscribe(name, self._on_change)
+        self._recent = RecentAgents(node, self.memory)   # before our listener: it sees departures first
         node.add_listener(self._on_event)
         self._requested: float | None = None       # sync time of the pending request (FCFS key)
         self._request_lease = lease
         self._claim: list[Any] | None = None       # the own claim value while requesting/holding
         self._granted = False
         self._supporters: frozenset[int] = frozenset()   # whose support the grant rests on
-        self._heard: dict[int, float] = {}          # agent -> sync time it was last in range
         self._generation = 0                        # highest generation seen
         self._now = -math.inf                       # latest local time given to this handle
         self._waiters: list[asyncio.Future[None]] = []
@@ -288,14 +289,7 @@ class Mutex:
             self._now = now
         if self._settled_at is None:
             self._settled_at = now + self.settle
-        self._listen()
-
-    def _listen(self) -> None:
-        """Remember when each agent was last in range (see :meth:`_recent`)."""
-        sync = self.node.sync_time(self._now)
-        for agent in self.node.team(self._now):
-            if agent != self.node.id:
-                self._heard[agent] = sync
+        self._recent.listen(self._now)
 
     def _propose(self, value: list[Any], lease: float) -> None:
         # Inside callbacks the node is at its own current time: calls with an earlier local
@@ -342,7 +336,7 @@ class Mutex:
         sync = self.node.sync_time(self._now)
         proposals = self.node.proposals(self.name, self._now)
         if self.variant is MutexVariant.STRICT and not all(
-                self._supports(p, sync) or self._gone(p, sync) for p in map(proposals.get, self._recent(sync))):
+                self._supports(p, sync) or self._gone(p, sync) for p in map(proposals.get, self._recent.agents(sync))):
             return                                   # someone heard lately has not agreed yet
         self._supporters = frozenset(a for a, p in proposals.items() if a != self.node.id and self._supports(p, sync))
         self._granted = True
@@ -353,14 +347,6 @@ class Mutex:
             marked = LockView(view.generation, view.holder, view.requested, True).value()
             self._claim = marked
             self._propose(marked, self._request_lease)
-
-    def _recent(self, sync: float) -> list[int]:
-        """The agents in range and those that dropped out of range (missed heartbeats, the
-        retry limit) or sent a proposal within ``memory``: an agent that loses everyone for a
-        while (their heartbeats lost, their proposals expired) must not grant itself the lock
-        alone while they may still hold it."""
-        recent = [a for a, t in self._heard.items() if sync - t < self.memory]
-        return sorted(set(recent) | (self.node.team(self._now) - {self.node.id}))
 
     def _try_claim(self) -> None:
         """Claim if a request is pending and the lock is free or empty in this agent's view."""
@@ -383,9 +369,7 @@ class Mutex:
         self._propose(claim, self._request_lease)
 
     def _on_change(self, change: Change) -> None:
-        self._listen()
-        if change.agent != self.node.id and change.cause is ChangeCause.REMOTE:
-            self._heard[change.agent] = self.node.sync_time(self._now)
+        self._recent.on_change(change)
         for proposal in (change.old, change.new):
             view = None if proposal is None else LockView.parse(proposal.value)
             if view is not None and view.generation > self._generation:
@@ -397,11 +381,7 @@ class Mutex:
         self._wake_waiters()
 
     def _on_event(self, event: Event) -> None:
-        if isinstance(event, AgentLeft):
-            if event.reason in (LeaveReason.TIMEOUT, LeaveReason.RETRIES):
-                self._heard[event.agent] = self.node.sync_time(self._now)
-            else:                                    # said goodbye, or the application knows
-                self._heard.pop(event.agent, None)
+        if isinstance(event, AgentLeft):            # the recent agents have seen it already
             self._check_grant()                      # a smaller team may complete agreement
             self._wake_waiters()
 

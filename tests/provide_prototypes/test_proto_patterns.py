@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from provide import EMPTY, NodeConfig, SimNetwork, UniformChannel, Node
+from provide import EMPTY, AgentLeft, LinkModel, Node, NodeConfig, SimNetwork, UniformChannel
 from provide.prototypes import (Election, TaskList, Whiteboard, causally_after, decision_lamport,
                                 dependent_decision)
 from tests.provide.conftest import Team
@@ -76,6 +76,71 @@ def test_a_new_round_replaces_a_winner_that_left():
     team.run(3.2)                                          # proposal persists until its lease
     winners = {elections[a].winner(team.now(a)) for a in remaining}
     assert len(winners) == 1 and winners <= set(remaining)
+
+
+def _restart(team: Team, agent: int, incarnation: int) -> Node:
+    clock = team.net.clocks[agent]
+    team.net.remove(agent)
+    node = Node(agent, team.config, now=clock.local(team.net.now), incarnation=incarnation)
+    team.net.add(node, clock=clock)
+    team.nodes[agent] = node
+    return node
+
+
+@pytest.mark.parametrize("who", ["another agent", "the winner"])
+def test_a_restarted_agent_that_stands_again_names_nobody_until_it_has_the_teams_winner(who):
+    team = Team(5, loss=0.2, seed=11, config=CONFIG)
+    elections = {a: Election(team[a], "/task/leader", now=0.0) for a in team.nodes}
+    team.run(1.0)
+    for a in team.nodes:
+        elections[a].start(team.now(a))
+    team.run(3.0)
+    (winner,) = {elections[a].winner(team.now(a)) for a in team.nodes}
+    assert winner is not None
+    victim = winner if who == "the winner" else 1 + winner % 5
+    node = _restart(team, victim, incarnation=2)
+    elections[victim] = Election(node, "/task/leader", now=team.now(victim))
+    elections[victim].start(team.now(victim))              # its application re-enters the plan
+    named: set[int | None] = set()
+    while team.net.now < 5.0:
+        team.run(team.net.now + 0.01)
+        named |= {elections[a].winner(team.now(a)) for a in team.nodes}
+    assert named <= {winner, None}                         # never itself, nor anyone else
+    assert {elections[a].winner(team.now(a)) for a in team.nodes} == {winner}
+
+
+def test_an_agent_that_hears_nobody_names_itself_only_after_its_memory():
+    team = Team(1, config=CONFIG)
+    election = Election(team[1], "/task/leader", now=0.0)
+    election.start(0.0)
+    team.run(1.9)                                          # settled (0.6 s), but heard nobody
+    assert election.winner(team.now(1)) is None
+    team.run(2.0)                                          # memory: ten heartbeat periods
+    assert election.winner(team.now(1)) == 1
+
+
+def test_an_agent_that_dropped_out_of_range_still_counts_for_its_memory():
+    """Agent 3 was heard, then nothing more of it: unanimity among the agents in range (1 and 2)
+    is not enough until 3 has been out of range for the memory (it may name someone else)."""
+    team = Team(3, seed=12, config=CONFIG)
+    elections = {a: Election(team[a], "/task/leader", now=0.0) for a in team.nodes}
+    left: list[float] = []
+    team[1].add_listener(lambda e: left.append(team.net.now) if isinstance(e, AgentLeft) else None)
+    team.run(1.0)
+    for b in (1, 2):
+        team.net.channel.set_link(3, b, LinkModel(1.0))
+    team.run(1.1)
+    for a in (1, 2):
+        elections[a].start(team.now(a))
+    team.run(2.5)
+    assert len(left) == 1 and 3 not in team[1].team(team.now(1))
+    decided = team[1].decide("/task/leader", team.now(1))
+    assert decided in ([1, 1], [1, 2])                    # unanimous among 1 and 2 ...
+    memory = elections[1].memory
+    team.run(left[0] + memory - 0.05)
+    assert elections[1].winner(team.now(1)) is None       # ... but 3 counts for its memory
+    team.run(left[0] + memory + 0.05)
+    assert {elections[a].winner(team.now(a)) for a in (1, 2)} == {decided[1]}
 
 
 # ---------------------------------------------------------------------------------- task list
