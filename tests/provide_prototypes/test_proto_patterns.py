@@ -173,6 +173,34 @@ def test_task_lists_of_separated_groups_merge_when_they_meet():
     assert all([x.id for x in lists[a].items(t(a))] == [v1] for a in nodes)
 
 
+@pytest.mark.parametrize("victim", [1, 2])                 # the producer, then the consumer
+def test_a_restart_neither_loses_nor_revives_tasks_and_new_ids_stay_distinct(victim):
+    """Agent 1 adds two tasks, agent 2 consumes the first; then ``victim`` crashes and restarts
+    with nothing. The others drop its old proposals and take over what they held, so at agent 3
+    the second task never disappears and the first never comes back; the restarted producer's
+    new tasks (numbered from one again) get ids of their own."""
+    team = Team(3, loss=0.2, seed=13, config=CONFIG)
+    lists = {a: TaskList(team[a], "/search/victims") for a in team.nodes}
+    team.run(1.0)
+    t1 = lists[1].add("north", team.now(1))
+    t2 = lists[1].add("south", team.now(1))
+    team.run(2.0)
+    assert lists[2].consume(t1, team.now(2))
+    team.run(3.0)
+    assert [x.id for x in lists[3].items(team.now(3))] == [t2]
+    node = _restart(team, victim, incarnation=2)
+    lists[victim] = TaskList(node, "/search/victims")
+    t3 = lists[victim].add("east", team.now(victim))
+    assert t3 == (victim, 2, 1) and t3 not in (t1, t2)
+    while team.net.now < 5.0:
+        team.run(team.net.now + 0.01)
+        seen = {x.id for x in lists[3].items(team.now(3))}
+        assert t2 in seen and t1 not in seen and t1 in lists[3].removed(team.now(3))
+    views = [[(x.id, x.payload) for x in lists[a].items(team.now(a))] for a in team.nodes]
+    assert views == [sorted([(t2, "south"), (t3, "east")])] * 3
+    assert all(lists[a].removed(team.now(a)) == {t1} for a in team.nodes)
+
+
 # ---------------------------------------------------------------------------------- causality
 
 def test_a_decision_is_causally_valid_only_after_the_decision_it_depends_on():
