@@ -2,6 +2,7 @@
 
 ``python -m provide.bench replication|bandwidth|consistency|throughput [options] [--json]``
 ``python -m provide.bench replication|bandwidth|latency|message-times --transport udp [options] [--json]``
+``python -m provide.bench faults [--prototype mutex|election|paxos|tasklist|all] [options] [--json]``
 
 Every simulated run is seeded and uses virtual time, so its figures (except the wall-clock
 throughput) are exactly reproducible. ``--transport udp`` runs agent processes on real sockets
@@ -21,6 +22,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
+from . import faults as fault_runs
 from .config import NodeConfig
 from .events import ChangeCause, Distributed
 from .methods import Decision, Distribution
@@ -254,6 +256,39 @@ def throughput(args: argparse.Namespace, loss: float) -> dict[str, Any]:
     }
 
 
+# ---------------------------------------------------------------------------------- faults
+
+def faults(args: argparse.Namespace, point: tuple[str, float]) -> dict[str, Any]:
+    """Reliability: ``trials`` seeded fault runs of one prototype (provide.faults) with loss up to
+    the point's rate, duplication, reordering, partitions and crash/restart; safety violations
+    found, and how long after the faults end the prototype was live again."""
+    prototype, loss = point
+    spec = fault_runs.Faults(max_loss=loss, max_duplicate=args.duplicate, restarts=args.restarts,
+                             partitions=args.partitions, delay=args.delay_ms / 1000.0)
+    outcomes = [fault_runs.run(prototype, seed, spec, NodeConfig(heartbeat_period=args.heartbeat_ms / 1000.0,
+                                                                  seed=seed))
+                for seed in range(args.seed, args.seed + args.trials)]
+    unsafe = [o for o in outcomes if o.violations]
+    live = sorted(o.live_after for o in outcomes if o.live_after is not None)
+    return {
+        "prototype": prototype,
+        "agents": fault_runs.RUNS[prototype].agents,
+        "max_loss": loss,
+        "max_duplicate": args.duplicate,
+        "seeds": args.trials,
+        "first_seed": args.seed,
+        "restarts": sum(o.restarts for o in outcomes),
+        "partitions": sum(o.partitions for o in outcomes),
+        "unsafe_seeds": len(unsafe),
+        "violations": [{"seed": o.seed, "loss": round(o.loss, 3), "first": o.violations[0]} for o in unsafe[:5]],
+        "live_seeds": len(live),
+        "bound_s": spec.bound,
+        "median_live_after_s": statistics.median(live) if live else None,
+        "max_live_after_s": live[-1] if live else None,
+        "not_live": [o.seed for o in outcomes if o.live_after is None][:20],
+    }
+
+
 # ---------------------------------------------------------------------------------- command line
 
 BENCHES: dict[str, tuple[Callable[[argparse.Namespace, float], dict[str, Any]], dict[str, Any]]] = {
@@ -270,6 +305,8 @@ BENCHES: dict[str, tuple[Callable[[argparse.Namespace, float], dict[str, Any]], 
     "message-times": (udpbench.message_times, dict(agents=2, loss="0,0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8",
                                                    distribution="monotonic-updates", trials=100,
                                                    interval=0.1, horizon_ms=5000.0)),
+    "faults": (faults, dict(agents=4, loss="0.8", distribution="monotonic-accepts", trials=200,
+                            heartbeat_ms=200.0)),
 }
 #: The real-network variants and their trial counts where the simulated default would take hours.
 UDP_BENCHES: dict[str, tuple[Callable[[argparse.Namespace, Any], dict[str, Any]], int | None]] = {
@@ -310,6 +347,12 @@ def _parser() -> argparse.ArgumentParser:
                        help="udp: agents in network namespaces behind the TUN impairer (needs root), or "
                             "on loopback behind the UDP relay; auto picks namespaces where possible")
         p.add_argument("--size", default="10", help="payload bytes, or a comma-separated list (latency)")
+        p.add_argument("--prototype", default="all", choices=(*fault_runs.PROTOTYPES, "all"),
+                       help="faults: the prototype to run (--trials seeds from --seed; --loss is the maximum; "
+                            "team sizes are the prototype's: 4 for mutex and task list, 5 for election and Paxos)")
+        p.add_argument("--duplicate", type=float, default=0.3, help="faults: maximum duplication rate")
+        p.add_argument("--restarts", type=int, default=2, help="faults: crashes (each with a restart) per run")
+        p.add_argument("--partitions", type=int, default=2, help="faults: partitions per run")
         p.add_argument("--json", action="store_true", help="print JSON")
         p.set_defaults(**{k: v for k, v in defaults.items() if k != "trials"})
     return parser
@@ -359,6 +402,8 @@ def _check(args: argparse.Namespace) -> None:
         problems.append(f"--p-resend must lie strictly between 0 and 1, got {args.p_resend}")
     if args.delay_ms < 0 or args.diversity_ms < 0 or args.heartbeat_ms <= 0 or args.rate_hz <= 0:
         problems.append("--delay-ms and --diversity-ms must be >= 0, --heartbeat-ms and --rate-hz > 0")
+    if not 0.0 <= args.duplicate <= 1.0 or args.restarts < 0 or args.partitions < 0:
+        problems.append("--duplicate must lie in [0, 1], --restarts and --partitions must be >= 0")
     if problems:
         raise SystemExit("; ".join(problems))
 
@@ -382,9 +427,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     _check(args)
     function = BENCHES[args.bench][0] if args.transport == "sim" else UDP_BENCHES[args.bench][0]
     points: Sequence[Any] = _sizes(args.size) if args.bench == "latency" else _losses(args.loss)
+    if args.bench == "faults":
+        chosen = fault_runs.PROTOTYPES if args.prototype == "all" else (args.prototype,)
+        points = [(prototype, loss) for prototype in chosen for loss in points]
     if args.bench == "message-times":
         args.size = _sizes(args.size)[0]
-    if not args.json:
+    if not args.json and args.bench == "faults":
+        print(f"faults: {args.trials} seeds from {args.seed}, duplication up to {args.duplicate}, "
+              f"{args.restarts} crash/restarts and {args.partitions} partitions per run, "
+              f"heartbeats every {args.heartbeat_ms} ms")
+    elif not args.json:
         print(f"{args.bench}: {args.agents} agents, {args.distribution}, delay {args.delay_ms} ms "
               f"(diversity {args.diversity_ms} ms), retries {args.retries}, P(De<=tr) {args.p_resend}"
               f"{'' if args.transport == 'sim' else ', real UDP sockets'}")

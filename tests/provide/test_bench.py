@@ -44,3 +44,13 @@ def test_bad_arguments_are_named():
         main(["replication", "--loss", "1.5"])
     with pytest.raises(SystemExit, match="--agents"):
         main(["replication", "--agents", "1"])
+
+
+def test_faults_reports_safety_and_liveness_per_prototype(capsys):
+    out = run(capsys, "faults", "--prototype", "paxos", "--trials", "3", "--loss", "0.5")
+    assert out["prototype"] == "paxos" and out["seeds"] == 3 and out["agents"] == 5
+    assert out["unsafe_seeds"] == 0 and out["violations"] == []
+    assert out["live_seeds"] == 3 and out["max_live_after_s"] <= out["bound_s"]
+    assert out["restarts"] >= 3 and out["partitions"] >= 3
+    with pytest.raises(SystemExit, match="--duplicate"):
+        main(["faults", "--duplicate", "2"])
