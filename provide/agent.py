@@ -35,9 +35,9 @@ from .events import AgentJoined, AgentLeft, Change, Distributed, Event, RequestD
 from .methods import Acceptance, Decision, Distribution
 from .node import Node
 from .proposal import EMPTY
-from .options import (CLI_ACCEPTANCES, add_network_arguments, add_node_arguments, jsonable,
-                      run_command_line,
-                      method_name, node_config, parse_declaration, parse_method, udp_config)
+from .options import (CLI_ACCEPTANCES, add_network_arguments, add_node_arguments, incarnation, jsonable,
+                      method_name, node_config, parse_declaration, parse_method, run_command_line,
+                      udp_config)
 from .udp import UdpTransport, start
 
 
@@ -158,7 +158,8 @@ class AgentProcess:
                       received={method_name(k): v for k, v in sorted(s.received.items())},
                       dropped={_key(k): v for k, v in s.dropped.items()}, filtered=dict(s.filtered),
                       transport={"sent": ts.sent, "sent_bytes": ts.sent_bytes, "received": ts.received,
-                                 "received_bytes": ts.received_bytes, "dropped": dict(ts.dropped)},
+                                 "received_bytes": ts.received_bytes, "dropped": dict(ts.dropped),
+                                 "handshakes": dict(ts.handshakes)},
                       busy=node.busy)
         elif op in ("leave", "quit"):
             self.stopped.set()
@@ -211,7 +212,7 @@ def _value(text: str) -> Any:
 
 
 async def run(args: argparse.Namespace) -> int:
-    node = Node(args.id, node_config(args), now=time.monotonic())
+    node = Node(args.id, node_config(args), now=time.monotonic(), incarnation=incarnation(args))
     transport = await start(node, udp_config(args))
     agent = AgentProcess(transport, report_changes=args.events, silent=args.silent)
     for text in args.declare:
@@ -225,7 +226,7 @@ async def run(args: argparse.Namespace) -> int:
     for sig in (signal.SIGTERM, signal.SIGINT):
         loop.add_signal_handler(sig, agent.stopped.set)
     host, port = transport.address
-    agent.emit("ready", id=node.id, address=f"{host}:{port}")
+    agent.emit("ready", id=node.id, address=f"{host}:{port}", incarnation=node.incarnation)
     proposals = []
     for text in args.propose:
         name, sep, value = text.partition("=")

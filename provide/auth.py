@@ -1,21 +1,37 @@
-"""Message authentication for a team sharing one secret key (HMAC, stdlib only).
+"""Message authentication for a team sharing one secret key (HMAC, stdlib only), with replay
+protection that survives either side restarting.
 
 With a team key every datagram travels in an envelope
 
-    ``b"PV" | version (1) | sender (4) | epoch (8) | seq (8) | payload | tag (16)``
+    ``b"PV" | version (1) | kind (1) | sender (4) | epoch (8) | seq (8) | body | tag (16)``
 
-where the tag is the first 16 bytes of HMAC-SHA256 over everything before it. ``epoch`` names one
-run of the sender (its wall-clock start in nanoseconds, used as an identifier only) and ``seq``
-counts its datagrams, so (sender, epoch, seq) is a unique transport message id. A receiver keeps,
-per sender, the newest epoch and a sliding window of the last :data:`WINDOW` sequence numbers, and
-drops a packet without an envelope, with a wrong tag, whose sender differs from the sender inside
-the payload, or whose id it has seen or that is older than the window or the epoch — a replay.
-UDP reorders datagrams, hence a window rather than "newer than the last".
+where the tag is the first 16 bytes of HMAC-SHA256 over everything before it. ``epoch`` is the
+sender's incarnation (:mod:`provide.incarnation`: one number per run of the agent) and ``seq``
+counts the datagrams of that run, so (sender, epoch, seq) is a unique transport message id.
+``kind`` is data (a PROViDE packet), or one of the two handshake messages below.
 
-Limitation: a receiver that has never heard the sender in its current epoch cannot tell a replay
-of that epoch's datagrams from the live stream, so the first replayed datagrams can pass until the
-sender's live traffic moves the window past them. The protocol's own duplicate filter (Lamport
-times and message ids, 8.3) then still discards replayed proposals it already holds.
+What a receiver accepts. A replay window alone cannot protect a receiver that has just
+(re)started: it has no window yet, and a datagram recorded earlier looks exactly like a live one
+— whatever the clocks say, since the protocol does not trust synchronised wall clocks across
+restarts. So a receiver accepts data from a sender only in the run (epoch) that has proved to be
+alive to *this* run of the receiver: the first datagram of an unknown (sender, epoch) is dropped
+and answered with a **challenge** carrying a fresh random nonce; the sender answers with a
+**response** carrying the nonce, sealed in its current run; from then on the receiver accepts
+that run's datagrams sealed *after* the response (a sliding window of :data:`WINDOW` sequence
+numbers, as in IPsec, because UDP reorders), each once. Guarantee: **no datagram sealed before
+the receiver's current run challenged the sender is ever accepted, and nothing of a sender's run
+other than the one that answered** — so a datagram captured earlier and replayed to a restarted
+receiver is dropped, whether its sender is still alive (in the same or a newer run) or has
+crashed (a dead run answers no challenge). A sender that restarts is challenged and accepted
+again whatever its new epoch is (a clock that went back locks nobody out); the protocol's
+incarnation rule (docs/provide.md) then orders the runs. Not covered: a datagram sealed after the
+handshake that an attacker intercepted before it arrived can still be delivered late, once,
+inside the window (a delay, not a replay).
+
+The handshake costs one round trip per pair of runs, during which the sender's datagrams are
+dropped (counted ``auth-unverified``; the protocol resends). Challenges are repeated at most every
+``challenge_interval`` seconds while the sender's datagrams keep arriving, so under loss p one
+attempt succeeds with probability (1 - p)^2.
 """
 
 from __future__ import annotations
@@ -23,21 +39,34 @@ from __future__ import annotations
 import hashlib
 import hmac
 import os
+import secrets
 import struct
 import time
 from collections import Counter
+from collections.abc import Callable
 from dataclasses import dataclass
-from enum import Enum
+from enum import Enum, IntEnum
 from pathlib import Path
 
 MAGIC = b"PV"
-VERSION = 1
+VERSION = 2
 TAG_SIZE = 16
+NONCE_SIZE = 16
 WINDOW = 1024
-_HEADER = struct.Struct("!2sBIQQ")
+_HEADER = struct.Struct("!2sBBIQQ")
 HEADER_SIZE = _HEADER.size
+#: Offset of the sender id in the header (relays read it without the key).
+SENDER_OFFSET = 4
+_HANDSHAKE = struct.Struct(f"!I{NONCE_SIZE}s")
+_KINDS = frozenset(int(k) for k in (0, 1, 2))
 #: Keys shorter than this are refused: an HMAC is only as strong as its key.
 MIN_KEY_BYTES = 16
+
+
+class Kind(IntEnum):
+    DATA = 0
+    CHALLENGE = 1
+    RESPONSE = 2
 
 
 class AuthDrop(Enum):
@@ -45,13 +74,21 @@ class AuthDrop(Enum):
 
     MISSING = "auth-missing"          # no envelope (an unkeyed or foreign sender)
     BAD_TAG = "auth-bad-tag"          # the tag does not match: forged or corrupted
-    REPLAYED = "auth-replayed"        # an id seen before, or older than the window or epoch
+    REPLAYED = "auth-replayed"        # an id seen before, older than the window or the handshake
     SENDER = "auth-sender-mismatch"   # the envelope and the packet name different senders
+    UNVERIFIED = "auth-unverified"    # a run that has not answered this receiver's challenge yet
+
+
+class Handshake(Enum):
+    """A handshake datagram that was consumed (nothing for the protocol)."""
+
+    ANSWERED = "answered"             # a challenge to us: the response is in take_replies()
+    VERIFIED = "verified"             # the response to our challenge: the sender's run is live
 
 
 @dataclass(frozen=True, slots=True)
 class Opened:
-    """A datagram whose envelope checked out."""
+    """A data datagram whose envelope checked out."""
 
     sender: int
     payload: bytes
@@ -61,17 +98,30 @@ class Opened:
 class _Window:
     epoch: int
     highest: int
-    seen: int          # bit i set: sequence number ``highest - i`` was received
+    seen: int          # bit i set: sequence number ``highest - i`` was received (or is too old)
+
+
+@dataclass(slots=True)
+class _Challenge:
+    nonce: bytes
+    sent_at: float
+
+
+_ALL = (1 << WINDOW) - 1
 
 
 class TeamKey:
-    """Seals outgoing and opens incoming datagrams of one agent.
+    """Seals outgoing and opens incoming datagrams of one run of one agent (sans-I/O: time is an
+    argument, and the handshake datagrams to send back are collected by :meth:`take_replies`).
 
-    ``epoch`` defaults to the wall-clock start time in nanoseconds: it only has to grow from one
-    run of an agent to the next, so a restarted agent is not mistaken for a replay of itself.
+    ``epoch`` is the run's incarnation (default: the wall clock at start in nanoseconds);
+    ``payload_sender`` reads the sender id inside a data payload, so that a team member cannot
+    send in another's name.
     """
 
-    def __init__(self, key: bytes, sender: int, epoch: int | None = None) -> None:
+    def __init__(self, key: bytes, sender: int, epoch: int | None = None,
+                 payload_sender: Callable[[bytes], int | None] | None = None,
+                 challenge_interval: float = 0.05) -> None:
         if len(key) < MIN_KEY_BYTES:
             raise ValueError(f"team key is {len(key)} bytes; use at least {MIN_KEY_BYTES} "
                              f"(for example 32 random bytes: python -c 'import os; print(os.urandom(32).hex())')")
@@ -80,47 +130,103 @@ class TeamKey:
         self._key = bytes(key)
         self.sender = sender
         self.epoch = epoch if epoch is not None else time.time_ns()
+        self.challenge_interval = challenge_interval
+        self._payload_sender = payload_sender
         self._seq = 0
         self._windows: dict[int, _Window] = {}
+        self._challenges: dict[int, _Challenge] = {}
+        self._replies: list[bytes] = []
         self.dropped: Counter[AuthDrop] = Counter()
 
     def seal(self, payload: bytes) -> bytes:
-        self._seq += 1
-        header = _HEADER.pack(MAGIC, VERSION, self.sender, self.epoch, self._seq)
-        body = header + payload
-        return body + hmac.digest(self._key, body, hashlib.sha256)[:TAG_SIZE]
+        """A data datagram."""
+        return self._seal(Kind.DATA, payload)
 
-    def open(self, packet: bytes) -> Opened | AuthDrop:
-        """Check a datagram; count and return the reason if it must be dropped."""
-        result = self._check(packet)
+    def open(self, packet: bytes, now: float) -> Opened | AuthDrop | Handshake:
+        """Check a datagram received at local time ``now``; count and return the reason if it
+        must be dropped. Handshake datagrams to send back to where it came from are queued."""
+        result = self._check(packet, now)
         if isinstance(result, AuthDrop):
             self.dropped[result] += 1
         return result
 
-    def _check(self, packet: bytes) -> Opened | AuthDrop:
+    def take_replies(self) -> list[bytes]:
+        """Handshake datagrams to send to the address of the datagram just opened."""
+        replies, self._replies = self._replies, []
+        return replies
+
+    def verified(self, sender: int) -> int | None:
+        """The run (epoch) of ``sender`` this receiver accepts data from, None before any."""
+        window = self._windows.get(sender)
+        return None if window is None else window.epoch
+
+    # ------------------------------------------------------------------ internals
+
+    def _seal(self, kind: Kind, body: bytes) -> bytes:
+        self._seq += 1
+        header = _HEADER.pack(MAGIC, VERSION, int(kind), self.sender, self.epoch, self._seq)
+        data = header + body
+        return data + hmac.digest(self._key, data, hashlib.sha256)[:TAG_SIZE]
+
+    def _check(self, packet: bytes, now: float) -> Opened | AuthDrop | Handshake:
         if len(packet) < HEADER_SIZE + TAG_SIZE or packet[:2] != MAGIC:
             return AuthDrop.MISSING
-        body, tag = packet[:-TAG_SIZE], packet[-TAG_SIZE:]
-        if not hmac.compare_digest(hmac.digest(self._key, body, hashlib.sha256)[:TAG_SIZE], tag):
+        data, tag = packet[:-TAG_SIZE], packet[-TAG_SIZE:]
+        if not hmac.compare_digest(hmac.digest(self._key, data, hashlib.sha256)[:TAG_SIZE], tag):
             return AuthDrop.BAD_TAG
-        _, version, sender, epoch, seq = _HEADER.unpack_from(body)
-        if version != VERSION:
+        _, version, kind, sender, epoch, seq = _HEADER.unpack_from(data)
+        if version != VERSION or kind not in _KINDS:
             return AuthDrop.MISSING
-        if not self._fresh(sender, epoch, seq):
-            return AuthDrop.REPLAYED
-        return Opened(sender, body[HEADER_SIZE:])
-
-    def _fresh(self, sender: int, epoch: int, seq: int) -> bool:
-        """Anti-replay window (as in IPsec): accept each (epoch, seq) once, reject older ones."""
+        body = data[HEADER_SIZE:]
+        if kind == Kind.DATA:
+            return self._data(sender, epoch, seq, body, now)
+        if len(body) != _HANDSHAKE.size:
+            return AuthDrop.MISSING
+        peer, nonce = _HANDSHAKE.unpack(body)
+        if peer != self.sender:
+            return AuthDrop.SENDER                 # a handshake meant for another agent
+        if kind == Kind.CHALLENGE:
+            self._replies.append(self._seal(Kind.RESPONSE, _HANDSHAKE.pack(sender, nonce)))
+            return Handshake.ANSWERED
+        challenge = self._challenges.get(sender)
+        if challenge is None or not hmac.compare_digest(challenge.nonce, nonce):
+            return AuthDrop.REPLAYED               # not the answer to a challenge we await
+        del self._challenges[sender]
         window = self._windows.get(sender)
-        if window is None or epoch > window.epoch:
-            self._windows[sender] = _Window(epoch, seq, 1)
-            return True
-        if epoch < window.epoch:
-            return False
+        if window is None or window.epoch != epoch:
+            # the run that answered: nothing it sealed up to this response is accepted
+            self._windows[sender] = _Window(epoch, seq, _ALL)
+        return Handshake.VERIFIED
+
+    def _data(self, sender: int, epoch: int, seq: int, body: bytes, now: float) -> Opened | AuthDrop:
+        if self._payload_sender is not None:
+            inner = self._payload_sender(body)
+            if inner is not None and inner != sender:
+                return AuthDrop.SENDER
+        window = self._windows.get(sender)
+        if window is None or window.epoch != epoch:
+            self._challenge(sender, now)
+            return AuthDrop.UNVERIFIED
+        if not self._fresh(window, seq):
+            return AuthDrop.REPLAYED
+        return Opened(sender, body)
+
+    def _challenge(self, sender: int, now: float) -> None:
+        """Challenge ``sender`` (again, if the last challenge is older than the interval)."""
+        challenge = self._challenges.get(sender)
+        if challenge is not None and now - challenge.sent_at < self.challenge_interval:
+            return
+        # a security nonce, not a simulation choice: it must be unpredictable, hence not seeded
+        nonce = challenge.nonce if challenge is not None else secrets.token_bytes(NONCE_SIZE)
+        self._challenges[sender] = _Challenge(nonce, now)
+        self._replies.append(self._seal(Kind.CHALLENGE, _HANDSHAKE.pack(sender, nonce)))
+
+    @staticmethod
+    def _fresh(window: _Window, seq: int) -> bool:
+        """Anti-replay window (as in IPsec): accept each seq once, reject older ones."""
         if seq > window.highest:
             shift = seq - window.highest
-            window.seen = ((window.seen << shift) | 1) & ((1 << WINDOW) - 1) if shift < WINDOW else 1
+            window.seen = ((window.seen << shift) | 1) & _ALL if shift < WINDOW else 1
             window.highest = seq
             return True
         offset = window.highest - seq

@@ -46,7 +46,7 @@ from .events import AgentJoined, AgentLeft, Event, RequestDone
 from .methods import Acceptance, Decision, Distribution
 from .names import check_name, check_scope, scope_of, within
 from .node import Node, Outgoing
-from .options import (CLI_ACCEPTANCES, add_network_arguments, add_node_arguments, jsonable,
+from .options import (CLI_ACCEPTANCES, add_network_arguments, add_node_arguments, incarnation, jsonable,
                       run_command_line,
                       method_name, node_config, parse_method, udp_config)
 from .udp import UdpTransport, start
@@ -390,7 +390,7 @@ def _parser() -> argparse.ArgumentParser:
 
 
 async def run(args: argparse.Namespace) -> int:
-    node = Node(args.id, node_config(args), now=time.monotonic())
+    node = Node(args.id, node_config(args), now=time.monotonic(), incarnation=incarnation(args))
     transport = await start(node, udp_config(args))
     monitor = Monitor(transport)
     monitor.quiet.enabled = args.quiet

@@ -16,6 +16,7 @@ from typing import Any, TypeVar
 
 from .auth import load_key
 from .config import NodeConfig
+from .incarnation import at_start
 from .methods import Acceptance, Decision, Distribution
 from .proposal import EMPTY
 from .udp import UdpConfig, parse_address
@@ -75,6 +76,9 @@ def add_node_arguments(parser: argparse.ArgumentParser) -> None:
     g.add_argument("--p-resend", type=float, default=0.75, help="P(D_e <= t_r) of eq. 7.22")
     g.add_argument("--scope", action="append", default=[], help="scope of interest (repeatable; default /)")
     g.add_argument("--seed", type=int, default=0)
+    g.add_argument("--state-dir", metavar="DIR",
+                   help="keep the agent's last incarnation here, so that a restart gets a larger one "
+                        "even if the clock went back (default: the wall clock at start only)")
 
 
 def udp_config(args: argparse.Namespace) -> UdpConfig:
@@ -83,6 +87,11 @@ def udp_config(args: argparse.Namespace) -> UdpConfig:
     key = load_key(args.key_file, args.key_hex, args.key_env)
     return UdpConfig(group=group, peers=peers, bind=parse_address(args.bind, "--bind"),
                      interface=args.interface, ttl=args.ttl, key=key)
+
+
+def incarnation(args: argparse.Namespace) -> int:
+    """This run's incarnation: the wall clock at start, above the one in ``--state-dir``."""
+    return at_start(args.id, args.state_dir)
 
 
 def node_config(args: argparse.Namespace) -> NodeConfig:

@@ -12,9 +12,11 @@ agent was last heard from: every agent sends everything from one unicast socket,
 address of its datagrams (multicast ones included) is where it can be reached. A unicast message
 to an agent not heard yet is dropped and counted (``no-route``); the protocol resends it.
 
-With a team key (:mod:`provide.auth`) every datagram is sealed and checked; rejects are counted in
-:attr:`UdpTransport.stats` by reason. Malformed payloads are the node's business and land in
-``node.stats.dropped`` as before.
+With a team key (:mod:`provide.auth`) every datagram is sealed and checked, and each run of a
+peer is accepted only after it answered this run's challenge (the handshake datagrams go back to
+the address the triggering datagram came from); rejects are counted in :attr:`UdpTransport.stats`
+by reason. The envelope's epoch is the node's incarnation. Malformed payloads are the node's
+business and land in ``node.stats.dropped`` as before.
 """
 
 from __future__ import annotations
@@ -29,7 +31,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from . import auth
-from .auth import AuthDrop, Opened, TeamKey
+from .auth import Handshake, Opened, TeamKey
 from .node import Node, Outgoing
 
 Address = tuple[str, int]
@@ -85,13 +87,15 @@ class UdpConfig:
 @dataclass
 class TransportStats:
     """Datagrams through the sockets; ``dropped`` counts rejects by reason (``auth-*``,
-    ``no-route``, ``own``: own multicast echoes, ``send-error``, ``filtered``)."""
+    ``no-route``, ``own``: own multicast echoes, ``send-error``, ``filtered``), ``handshakes``
+    the handshake datagrams consumed (``answered``, ``verified``)."""
 
     sent: int = 0
     sent_bytes: int = 0
     received: int = 0
     received_bytes: int = 0
     dropped: Counter[str] = field(default_factory=Counter)
+    handshakes: Counter[str] = field(default_factory=Counter)
 
 
 def peek_sender(data: bytes) -> int | None:
@@ -125,7 +129,7 @@ def datagram_sender(data: bytes) -> int | None:
     """The sender of a datagram as it travels: from the team-key envelope if sealed (its
     header is not secret), else from the packet itself. Used by relays, which hold no key."""
     if data[:2] == auth.MAGIC and len(data) >= auth.HEADER_SIZE:
-        return int(struct.unpack_from("!I", data, 3)[0])
+        return int(struct.unpack_from("!I", data, auth.SENDER_OFFSET)[0])
     return peek_sender(data)
 
 
@@ -156,7 +160,8 @@ class UdpTransport:
         self.routes: dict[int, Address] = {}
         self.outgoing_filter: Callable[[Outgoing], bool] | None = None
         self.incoming_hook: Callable[[bytes], None] | None = None
-        self._auth = TeamKey(config.key, node.id) if config.key is not None else None
+        self._auth = (TeamKey(config.key, node.id, node.incarnation, payload_sender=peek_sender)
+                      if config.key is not None else None)
         self._loop: asyncio.AbstractEventLoop | None = None
         self._unicast: asyncio.DatagramTransport | None = None
         self._multicast: asyncio.DatagramTransport | None = None
@@ -219,22 +224,22 @@ class UdpTransport:
         stats.received += 1
         stats.received_bytes += len(data)
         payload = data
-        sender = None
+        if datagram_sender(data) == self.node.id:     # an own multicast echo (or a forgery)
+            stats.dropped["own"] += 1
+            return
         if self._auth is not None:
-            opened = self._auth.open(data)
+            opened = self._auth.open(data, self.clock())
+            for reply in self._auth.take_replies():
+                self._sendto(reply, (addr[0], addr[1]))
+            if isinstance(opened, Handshake):
+                stats.handshakes[opened.value] += 1
+                return
             if not isinstance(opened, Opened):
                 stats.dropped[opened.value] += 1
                 return
             payload, sender = opened.payload, opened.sender
-            inner = peek_sender(payload)
-            if inner is not None and inner != sender:
-                stats.dropped[AuthDrop.SENDER.value] += 1
-                return
         else:
             sender = peek_sender(payload)
-        if sender == self.node.id:
-            stats.dropped["own"] += 1
-            return
         if sender is not None:
             self.routes[sender] = addr[0], addr[1]
         if self.incoming_hook is not None:
@@ -305,11 +310,14 @@ class UdpTransport:
                 self.stats.dropped["no-route"] += 1
                 return
             targets = [route]
-        assert self._unicast is not None
         for target in targets:
-            self._unicast.sendto(data, target)
-            self.stats.sent += 1
-            self.stats.sent_bytes += len(data)
+            self._sendto(data, target)
+
+    def _sendto(self, data: bytes, target: Address) -> None:
+        assert self._unicast is not None
+        self._unicast.sendto(data, target)
+        self.stats.sent += 1
+        self.stats.sent_bytes += len(data)
 
 
 async def start(node: Node, config: UdpConfig, clock: Callable[[], float] = time.monotonic) -> UdpTransport:

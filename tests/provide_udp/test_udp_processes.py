@@ -42,7 +42,10 @@ def test_three_processes_negotiate_detect_a_crash_and_a_goodbye(group):
         left = fleet[1].expect(lambda e: e.get("event") == "left" and e["agent"] == 2, 3.0, "agent 2 leaving")
         assert left["reason"] == "announced"
         stats = fleet[1].request("stats", "stats")
-        assert set(stats["transport"]["dropped"]) <= {"own"} and not stats["dropped"]
+        dropped = stats["transport"]["dropped"]
+        assert set(dropped) <= {"own", "auth-unverified"} and not stats["dropped"]
+        assert dropped.get("auth-unverified", 0) <= 6               # until each peer's run answered
+        assert stats["transport"]["handshakes"]["verified"] == 2   # agent 1 verified 2 and 3
 
 
 def test_an_agent_with_the_wrong_key_is_not_heard(group):
@@ -75,3 +78,14 @@ def test_command_line_and_control_errors_are_reported(group):
         assert error["event"] == "error" and "/scope/name" in error["message"]
         agent.send("state", name=NAME)
         assert agent.expect(lambda e: e.get("event") == "state", 3.0)["decision"] is None
+
+
+def test_a_restarted_agent_process_takes_a_larger_incarnation_from_its_state_directory(group, tmp_path):
+    runs = []
+    with Fleet() as fleet:
+        for _ in range(2):
+            agent = fleet.start(4, args(group, "--state-dir", str(tmp_path), "--key-hex", KEY))
+            runs.append(agent.expect(lambda e: e.get("event") == "ready", 5.0, "ready", since=0)["incarnation"])
+            assert agent.stop() == 0
+    assert runs[0] < runs[1]
+    assert (tmp_path / "agent-4.incarnation").read_text() == f"{runs[1]}\n"

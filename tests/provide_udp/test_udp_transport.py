@@ -14,7 +14,8 @@ import pytest
 
 from provide import (EMPTY, Acceptance, AgentLeft, Decision, Distribution, DropReason,
                      LeaveReason, Node, NodeConfig, Proposal, RequestDone)
-from provide.auth import Opened, TeamKey
+from provide import auth
+from provide.auth import TeamKey
 from provide.prototypes import Mutex
 from provide.udp import UdpConfig, UdpTransport, parse_address, peek_sender, start
 from provide.wire import Codec, Command
@@ -56,7 +57,8 @@ def test_multicast_team_negotiates_with_authentication(group):
             ts[1].node.propose(NAME, [4, "x"], ts[1].now())
             await wait_until(lambda: all(t.node.decide(NAME, t.now()) == [4, "x"] for t in ts))
             for t in ts:
-                assert set(t.stats.dropped) <= {"own"}            # own multicast echoes only
+                assert set(t.stats.dropped) <= {"own", "auth-unverified"}   # own echoes, handshakes
+                assert t.stats.handshakes["verified"] == 2
                 assert not t.node.stats.dropped
                 assert t.now() == pytest.approx(time.monotonic(), abs=0.05)
             assert ts[0].routes[2] == ts[1].address                # learned from its datagrams
@@ -110,10 +112,11 @@ def _sniffer(group) -> socket.socket:
 
 
 def _is_command_of(packet: bytes, sender: int, value: object) -> bool:
-    opened = TeamKey(KEY, 99).open(packet)        # a fresh key: no replay state
-    if not isinstance(opened, Opened):
+    """Whether a recorded datagram is ``sender``'s command for ``value`` (the recorder knows the
+    layout of the envelope, not its key: the payload is not encrypted)."""
+    if packet[:2] != auth.MAGIC or packet[3] != auth.Kind.DATA:
         return False
-    message = Codec().decode(opened.payload)
+    message = Codec().decode(packet[auth.HEADER_SIZE:-auth.TAG_SIZE])
     return isinstance(message, Command) and message.sender == sender and message.proposal.value == value
 
 
@@ -174,7 +177,7 @@ def test_without_a_key_sealed_and_malformed_packets_are_the_nodes_to_drop(group)
         (t,) = await team(group, 1)
         sender = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         try:
-            for packet in (TeamKey(KEY, 5).seal(b"\x90"), b"\xc1garbage", b"\x93\x01\x63\x05"):
+            for packet in (TeamKey(KEY, 5).seal(b"\x90"), b"\xc1garbage", b"\x94\x02\x63\x05\x01"):
                 sender.sendto(packet, t.address)
             await wait_until(lambda: sum(t.node.stats.dropped.values()) == 3)
             assert t.node.stats.dropped[DropReason.MALFORMED] == 2
