@@ -416,7 +416,7 @@ class Node:
         old = var.put(proposal, self.sync_time(now))
         if proposal.agent == self.id:
             var.acknowledged.clear()
-            var.missed.clear()
+            var.addressed.clear()
             self._supersede(var.name, proposal.lamport, now)
         if proposal.validity is not None:
             local = self._clock.local_at(proposal.validity)
@@ -494,6 +494,7 @@ class Node:
 
     def _start_command(self, task: CommandTask, now: float) -> None:
         self._commands[(task.name, task.dest)] = task
+        self._vars[task.name].addressed |= task.tx.pending
         self._transmit_command(task, now, awaiting=())
         if not task.tx.pending:
             self._finish_command(task, now)
@@ -519,7 +520,7 @@ class Node:
         var = self._vars[task.name]
         own = var.proposals.get(self.id)
         if own is not None and own.lamport == task.proposal.lamport:
-            var.missed |= failed
+            var.addressed -= failed
         self._event(Distributed(task.name, task.proposal.lamport, frozenset(task.tx.answered),
                                 frozenset(failed), task.tx.started, now, superseded))
 
@@ -560,8 +561,10 @@ class Node:
         own = var.proposals.get(self.id)
         if own is not None and not own.valid_at(self.sync_time(now)):
             own = None
-        if own is not None and own.lamport == var.undistributed and dest is None and confirm and not awaiting:
-            var.undistributed = None             # this level-3 acknowledgement, awaited from all, carries it
+        if own is not None:
+            var.addressed.update(self._team.members if dest is None else (dest,))
+            if own.lamport == var.undistributed and dest is None and confirm and not awaiting:
+                var.undistributed = None         # this level-3 acknowledgement, awaited from all, carries it
         self._emit(dest, Ack(self.id, msg_id, var.name, origin, acked_id, own, awaiting, confirm,
                              self.incarnation))
         return msg_id
@@ -622,7 +625,6 @@ class Node:
                 own = var.proposals.get(self.id)
                 if own is not None and own.lamport == task.proposal.lamport:
                     var.acknowledged.add(m.sender)
-                    var.missed.discard(m.sender)
                 if task.tx.answer(m.sender):
                     self._finish_command(task, now)
         if m.confirm and (not m.awaiting or self.id in m.awaiting):
@@ -705,10 +707,12 @@ class Node:
 
     def _engage(self, agent: int, now: float) -> None:
         """Restore consistency with a newly seen agent (7.5.4): unicast updates for every own
-        proposal meeting the inconsistency conditions 7.37-7.40, and for every own proposal whose
-        distribution gave up on the agent: that it missed it is known, whatever its own proposal
-        says (7.38 and 7.39 only guess it from the agent's proposal, and a unanimous decision
-        there waits for the replica of ours)."""
+        proposal meeting the inconsistency conditions 7.37-7.40. Conditions 7.38 and 7.39 guess
+        from the agent's own proposal (older, or of another value) whether it missed ours; the
+        guess is used only for agents a message carrying ours was sent to and not given up on.
+        An agent that was out of range when we distributed, or that our distribution gave up
+        on, is updated even if its proposal has our value: its unanimous decisions wait for our
+        replica. An agent that acknowledged ours is never updated again."""
         sync = self.sync_time(now)
         for var in list(self._vars.values()):
             own = var.proposals.get(self.id)
@@ -716,8 +720,10 @@ class Node:
                 continue
             if not any(within(scope_of(var.name), s) for s in self._scopes):
                 continue
+            if agent in var.acknowledged:
+                continue                         # it confirmed having the current own proposal
             replica = var.proposals.get(agent)
-            if (agent not in var.missed and replica is not None
+            if (agent in var.addressed and replica is not None
                     and (replica.lamport >= own.lamport or replica.value == own.value)):
                 continue
             if (var.name, agent) in self._commands:

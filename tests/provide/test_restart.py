@@ -6,7 +6,7 @@ from __future__ import annotations
 import pytest
 
 from provide import (Acceptance, AgentJoined, AgentLeft, Change, ChangeCause, Decision, Distribution,
-                     LeaveReason, MsgType, Node, NodeConfig, Proposal)
+                     LeaveReason, LinkModel, MsgType, Node, NodeConfig, Proposal)
 from provide.incarnation import Incarnations, Seen, at_start
 from provide.wire import Codec, Command, Heartbeat, Read
 
@@ -149,25 +149,42 @@ def test_bad_incarnations_are_refused():
         Node(1, CONFIG, incarnation=2.5)                             # type: ignore[arg-type]
 
 
-def test_engagement_resends_what_a_failed_distribution_missed_even_if_values_agree():
-    """Agent 3 missed agent 1's newer proposal (its distribution gave up on 3); 3's own proposal
-    has the same value, which conditions 7.38/7.39 take for consistency. On re-engagement 1
-    still sends it, so 3's unanimous decision, which waits for 1's replica, completes."""
+@pytest.mark.parametrize("how", ["given up on", "out of range"])
+def test_engagement_updates_an_agent_that_missed_our_proposal_even_if_its_value_agrees(how):
+    """Agent 3 missed agent 1's proposal — 1's distribution gave up on it, or 3 was out of
+    range when 1 distributed — and 3's own proposal has the same value, which conditions
+    7.38/7.39 take for consistency. On re-engagement 1 still sends it, so 3's unanimous
+    decision, which waits for 1's replica, completes."""
     team = Team(3, config=NodeConfig(heartbeat_period=0.2, retries=2), seed=5)
     team.declare_all(NAME, Distribution.MONOTONIC_UPDATES, Acceptance.COLLECTION, Decision.UNANIMOUS)
     team.run(1.0)
-    for a in (2, 3):
-        team.propose(a, NAME, "v")
+    team.propose(3, NAME, "v")
     team.run(1.5)
     channel = team.net.channel
-    from provide import LinkModel
-    channel.set_link(1, 3, LinkModel(1.0))                            # 3 hears nothing from 1
+    channel.set_link(1, 3, LinkModel(1.0))                            # 1 and 3 hear nothing of each other
+    if how == "out of range":
+        team.run(3.0)
+        assert 3 not in team[1].team(team.now(1))
+    for a in (1, 2):
+        team.propose(a, NAME, "v")
+    team.run(team.net.now + 1.0)
+    assert 3 not in team[1]._vars[NAME].addressed
+    channel.set_link(1, 3, channel.default)
+    team.run(team.net.now + 2.0)
+    assert team.values(3, NAME)[1] == "v" and team.decide(3, NAME) == "v"
+
+
+def test_engagement_does_not_repeat_what_an_agent_acknowledged_or_was_sent(team_of):
+    team = team_of(2)
+    team.declare_all(NAME, Distribution.MONOTONIC_UPDATES)
+    team.run(1.0)
+    team.propose(2, NAME, "v")                                       # 1 answers with its own: none
     team.propose(1, NAME, "v")
     team.run(2.0)
-    assert 3 in team[1]._vars[NAME].missed
-    channel.set_link(1, 3, channel.default)
-    team.run(4.0)
-    assert team.values(3, NAME)[1] == "v" and team.decide(3, NAME) == "v"
+    before = team.net.counters[1].sent[MsgType.COMMAND]
+    team[1].forget(2, team.now(1))
+    team.run(3.0)                                                    # 2 re-joins: acknowledged "v"
+    assert 2 in team[1].team(team.now(1)) and team.net.counters[1].sent[MsgType.COMMAND] == before
 
 
 def test_restart_changes_reach_subscribers_with_their_cause(team_of):
