@@ -233,7 +233,7 @@ class _MutexRun(_Run):
 
     def started(self, agent: int, node: Node) -> None:
         self.mx[agent] = Mutex(node, self.NAME, MutexVariant.STRICT, lease=1.0, guard=0.01,
-                               now=self.local(agent))
+                               now=self.local(agent), restarted=self.incarnation[agent] > 1)
         self.plan[agent] = ["idle", self.net.now]
 
     def step(self, a: int) -> None:

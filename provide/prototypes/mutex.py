@@ -141,7 +141,11 @@ class Mutex:
     agree. ``settle`` (default three heartbeat periods) delays the first claim after the
     handle's creation at local time ``now`` (or its first use, if ``now`` is not given), so that
     an agent that has just arrived first hears the team and the claims it must respect
-    (engagement, 7.5.4) instead of granting itself the lock alone.
+    (engagement, 7.5.4) instead of granting itself the lock alone. Pass ``restarted=True`` for
+    an agent that ran before and lost its memory in a crash: as long as it has heard nobody
+    since the handle's creation, it is granted the lock alone only after ``memory``, because
+    the others may still count on its old run's support or hold a lock granted while it was
+    down (a partition around the restart would otherwise let it take the lock at once).
 
     Non-blocking use (any transport, time as an argument)::
 
@@ -154,7 +158,7 @@ class Mutex:
 
     def __init__(self, node: Node, name: str, variant: MutexVariant = MutexVariant.STRICT,
                  lease: float = 2.0, guard: float = 0.02, settle: float | None = None,
-                 now: float | None = None, memory: float | None = None) -> None:
+                 now: float | None = None, memory: float | None = None, restarted: bool = False) -> None:
         if lease <= 0.0 or guard < 0.0 or guard >= lease:
             raise ValueError(f"mutex {name}: need lease > guard >= 0, got lease={lease}, guard={guard}")
         self.node = node
@@ -165,6 +169,7 @@ class Mutex:
         self.settle = 3.0 * node.config.heartbeat_period if settle is None else settle
         self.memory = lease if memory is None else memory
         self._settled_at: float | None = None if now is None else now + self.settle
+        self.restarted = restarted
         distribution, decision = MUTEX_METHODS[variant]
         node.declare(name, distribution, MUTEX_ORDER, decision)
         node.subscribe(name, self._on_change)
@@ -338,6 +343,9 @@ class Mutex:
         if self.variant is MutexVariant.STRICT and not all(
                 self._supports(p, sync) or self._gone(p, sync) for p in map(proposals.get, self._recent.agents(sync))):
             return                                   # someone heard lately has not agreed yet
+        if (self.variant is MutexVariant.STRICT and self.restarted and not self._recent.anyone
+                and self._settled_at is not None and self._now < self._settled_at - self.settle + self.memory):
+            return                                   # restarted and heard nobody: not alone yet
         self._supporters = frozenset(a for a, p in proposals.items() if a != self.node.id and self._supports(p, sync))
         self._granted = True
         self._grants += 1

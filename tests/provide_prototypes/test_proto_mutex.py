@@ -133,6 +133,41 @@ def test_a_holder_cut_off_at_its_grant_loses_the_lock_with_its_supporters_copies
     assert len(holders(team, mx)) == 1                  # together again: one holder
 
 
+@pytest.mark.parametrize("restarted", [True, False])
+def test_an_agent_restarting_inside_a_partition_does_not_take_a_held_lock(restarted):
+    """Agent 2 holds the lock and renews it; agent 3 crashes and restarts cut off from everyone
+    for 0.8 s and asks for the lock at once. Having heard nobody since it started, it must not
+    be granted alone before its memory (one lease) has passed, by which time the partition has
+    healed and it sees 2's claim. Without ``restarted`` it takes the lock beside 2 after its
+    settle time: the case the flag exists for."""
+    team = Team(3, config=CONFIG, seed=14, diversity=0.0)
+    mx = mutexes(team, lease=2.0)
+    channel = team.net.channel
+    team.run(1.0)
+    mx[2].request(team.now(2))
+    team.run(1.5)
+    assert mx[2].held(team.now(2))
+    clock = team.net.clocks[3]
+    team.net.remove(3)
+    node = Node(3, team.config, now=clock.local(team.net.now), incarnation=2)
+    for b in (1, 2):
+        channel.set_link(3, b, LinkModel(1.0))
+        team.net.at(team.net.now + 0.8, lambda b=b: channel.set_link(3, b, channel.default))
+    team.net.add(node, clock=clock)
+    team.nodes[3] = node
+    mx[3] = Mutex(node, NAME, lease=2.0, now=team.now(3), restarted=restarted)
+    mx[3].request(team.now(3))
+    both = False
+    while team.net.now < 4.0:
+        team.run(team.net.now + 0.01)
+        if mx[2].held(team.now(2)) and round(team.net.now * 100) % 30 == 0:
+            mx[2].renew(team.now(2))
+        both |= mx[2].held(team.now(2)) and mx[3].held(team.now(3))
+    assert both is not restarted
+    if restarted:
+        assert mx[2].held(team.now(2)) and mx[3].state(team.now(3)) is MutexState.WAITING
+
+
 def test_a_supporter_leaving_with_a_goodbye_neither_ends_a_hold_nor_delays_the_next_grant():
     """Regression (provide-mutex, half demand, seed 5): a vehicle that had supported a holder's
     claim left the zone with a withdrawing goodbye; its voided copy ended the hold for one step,
