@@ -1,10 +1,15 @@
 """The election variable (12.2): the team picks exactly one of its members, and all learn whom.
 
 It is the mutex's negotiation with every agent proposing at once, triggered by an outside event
-(a team entering a plan). Each agent proposes itself as ``[round, candidate]`` with monotonic
-accepts; within a round the proposal with the highest logical timestamp wins (happened-after,
-ties to the lower agent id), so the conflicting proposals converge on one candidate (7.4), and
-unanimous agreement makes an agent name the winner only once every known agent supports it. A
+(a team entering a plan). Each agent proposes itself as ``[round, candidate, stood]`` with
+monotonic accepts, ``stood`` being the Lamport time of the candidacy; within a round the newest
+candidacy wins (happened-after, ties to the lower candidate id), so the conflicting proposals
+converge on one candidate (7.4), and unanimous agreement makes an agent name the winner only
+once every known agent supports it. The order ranks the candidacy, not the copy: 12.2 ranks each
+proposal by its own Lamport time, but an adopted copy gets a new one, so under loss an agent
+could move back and forth between two candidates while the team converged, and two agents could
+name different winners for a moment (seen at 43 % loss). Ranked by the candidacy, an agent's
+support only ever moves up, so two agents that know each other never name different winners. A
 higher round outranks every older one: :meth:`Election.restart` elects anew, for example after the
 winner left. Unanimity counts every agent known to the store, and proposals of agents that left
 persist until their validity (7.5.3): give the election a ``lease`` if a vanished winner must not
@@ -34,19 +39,20 @@ from ..proposal import Proposal
 from .recent import RecentAgents
 
 
-def _ballot(value: Any) -> tuple[int, int] | None:
-    if (isinstance(value, list) and len(value) == 2 and all(type(v) is int for v in value)
-            and value[0] >= 1 and value[1] >= 1):
-        return value[0], value[1]
+def _ballot(value: Any) -> tuple[int, int, int] | None:
+    """``(round, candidate, stood)`` of an election proposal, None for anything else."""
+    if (isinstance(value, list) and len(value) == 3 and all(type(v) is int for v in value)
+            and value[0] >= 1 and value[1] >= 1 and value[2] >= 0):
+        return value[0], value[1], value[2]
     return None
 
 
-def _rank(proposal: Proposal) -> tuple[int, int]:
+def _rank(proposal: Proposal) -> tuple[int, int, int]:
     ballot = _ballot(proposal.value)
-    return (0, 0) if ballot is None else (ballot[0], proposal.lamport)
+    return (0, 0, 0) if ballot is None else (ballot[0], ballot[2], -ballot[1])
 
 
-#: Higher round first, then happened-after (12.2).
+#: Higher round first, then the newer candidacy (happened-after, 12.2), then the lower candidate.
 ELECTION_ORDER = Ordering.by(_rank, name="election")
 
 
@@ -87,7 +93,8 @@ class Election:
     def _stand(self, round_: int, now: float) -> None:
         self.settled(now)
         validity = None if self.lease is None else self.node.sync_time(now) + self.lease
-        self.node.propose(self.name, [round_, self.node.id], now, validity)
+        # the proposal's Lamport time is the node's next tick: the candidacy's time
+        self.node.propose(self.name, [round_, self.node.id, self.node.lamport + 1], now, validity)
 
     def settled(self, now: float) -> bool:
         """True once the handle is older than ``settle`` (and than ``memory`` while it has heard

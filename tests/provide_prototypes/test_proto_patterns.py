@@ -6,7 +6,7 @@ from __future__ import annotations
 import pytest
 
 from provide import EMPTY, AgentLeft, LinkModel, Node, NodeConfig, SimNetwork, UniformChannel
-from provide.prototypes import (Election, TaskList, Whiteboard, causally_after, decision_lamport,
+from provide.prototypes import (ELECTION_ORDER, Election, TaskList, Whiteboard, causally_after, decision_lamport,
                                 dependent_decision)
 from tests.provide.conftest import Team
 
@@ -78,6 +78,21 @@ def test_a_new_round_replaces_a_winner_that_left():
     assert len(winners) == 1 and winners <= set(remaining)
 
 
+def test_the_election_ranks_candidacies_so_support_only_moves_up():
+    """A copy gets a new Lamport time when adopted; ranked by it (12.2 as printed), a late copy of
+    an older candidacy outranked a newer one and agents moved back and forth; ranked by the
+    candidacy it does not. Seed 197 of the fault runs named two winners at once that way (43 %
+    loss, no crash)."""
+    from provide import Acceptance, Distribution, Proposal
+    from provide.faults import Faults, run
+    older_copy = Proposal(4, [1, 2, 5], 20, 0.0, None, Distribution.MONOTONIC_ACCEPTS, Acceptance.CUSTOM)
+    newer = Proposal(3, [1, 3, 10], 10, 0.0, None, Distribution.MONOTONIC_ACCEPTS, Acceptance.CUSTOM)
+    next_round = Proposal(5, [2, 5, 1], 1, 0.0, None, Distribution.MONOTONIC_ACCEPTS, Acceptance.CUSTOM)
+    assert ELECTION_ORDER.favourite([older_copy, newer]) is newer
+    assert ELECTION_ORDER.favourite([older_copy, newer, next_round]) is next_round
+    assert not run("election", 197, Faults(max_loss=0.8, restarts=0, partitions=0)).violations
+
+
 def _restart(team: Team, agent: int, incarnation: int) -> Node:
     clock = team.net.clocks[agent]
     team.net.remove(agent)
@@ -135,7 +150,7 @@ def test_an_agent_that_dropped_out_of_range_still_counts_for_its_memory():
     team.run(2.5)
     assert len(left) == 1 and 3 not in team[1].team(team.now(1))
     decided = team[1].decide("/task/leader", team.now(1))
-    assert decided in ([1, 1], [1, 2])                    # unanimous among 1 and 2 ...
+    assert decided[:2] in ([1, 1], [1, 2])                # unanimous among 1 and 2 ...
     memory = elections[1].memory
     team.run(left[0] + memory - 0.05)
     assert elections[1].winner(team.now(1)) is None       # ... but 3 counts for its memory
