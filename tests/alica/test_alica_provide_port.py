@@ -6,7 +6,7 @@ import random
 
 import pytest
 
-from provide import Node, NodeConfig, SimNetwork, UniformChannel
+from provide import Acceptance, Node, NodeConfig, SimNetwork, UniformChannel
 
 from alica import Engine, Library
 from alica.messages import MessageKind
@@ -59,8 +59,10 @@ def test_malformed_proposals_are_dropped_and_counted() -> None:
     team = Team(program, {1: "Striker", 2: "Defender"}, loss=0.0, seed=2)
     rogue = Node(9, NodeConfig(heartbeat_period=0.2))
     team.net.add(rogue)
-    rogue.declare("/alica/plantree")
-    rogue.declare("/alica/role")
+    # collection: the rogue sends only its malformed proposals (with happened-after it would
+    # adopt a teammate's plan tree and republish it, a valid one, and rightly count as a member)
+    rogue.declare("/alica/plantree", acceptance=Acceptance.COLLECTION)
+    rogue.declare("/alica/role", acceptance=Acceptance.COLLECTION)
     team.net.at(0.5, lambda: rogue.propose("/alica/plantree", {"not": "a plan tree"}, team.net.local_time(9)))
     team.net.at(0.5, lambda: rogue.propose("/alica/role", [42], team.net.local_time(9)))
     team.run_until(1.5)
