@@ -26,6 +26,7 @@ and by ``python -m provide.bench faults`` (docs/benchmarks.md, "Reliability").
 from __future__ import annotations
 
 import random
+from abc import ABC, abstractmethod
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
@@ -102,7 +103,7 @@ class FaultChannel(UniformChannel):
         return arrivals + extra
 
 
-class _Run:
+class FaultRun(ABC):
     """One seeded run: the medium, the agents' runs, the fault schedule and the checks."""
 
     agents = 4
@@ -204,20 +205,23 @@ class _Run:
 
     # -- per prototype -----------------------------------------------------------------------
 
+    @abstractmethod
     def started(self, agent: int, node: Node) -> None:
-        raise NotImplementedError
+        """The application of a new run of ``agent`` starts on ``node``."""
 
+    @abstractmethod
     def check(self, agent: int) -> None:
-        raise NotImplementedError
+        """Check safety after an event of ``agent``'s node; record violations."""
 
     def faults_ended(self) -> None:
         """Hook: the application's last moves once the faults are over."""
 
+    @abstractmethod
     def live(self) -> bool:
-        raise NotImplementedError
+        """Whether the prototype serves every agent again."""
 
 
-class _MutexRun(_Run):
+class MutexRun(FaultRun):
     """Four agents cycle request, hold, release on one strict mutex (lease 1 s)."""
 
     NAME = "/faults/mutex"
@@ -270,7 +274,7 @@ class _MutexRun(_Run):
         return not self.final and all(self.plan[a][0] == "idle" for a in self.ids)
 
 
-class _ElectionRun(_Run):
+class ElectionRun(FaultRun):
     """Five agents stand at once in one election; restarted agents stand again at once."""
 
     agents = 5
@@ -305,8 +309,9 @@ class _ElectionRun(_Run):
         return len(winners) == 1 and None not in winners
 
 
-class _PaxosRun(_Run):
-    """Five acceptors, two to four competing proposers; acceptor records survive restarts."""
+class PaxosRun(FaultRun):
+    """Five acceptors, two to four competing proposers; acceptor records survive restarts
+    (``durable=False`` makes them volatile, which the checks must catch)."""
 
     agents = 5
     NAME = "/faults/plan"
@@ -353,7 +358,7 @@ class _PaxosRun(_Run):
         return all(self.paxos[a].chosen for a in self.ids)
 
 
-class _TaskListRun(_Run):
+class TaskListRun(FaultRun):
     """Four agents add tasks and consume visible ones on one task list."""
 
     SCOPE = "/faults/tasks"
@@ -412,8 +417,8 @@ class _TaskListRun(_Run):
         return all(v == views[0] for v in views)
 
 
-RUNS: dict[str, Callable[[int, Faults, NodeConfig], _Run]] = {
-    "mutex": _MutexRun, "election": _ElectionRun, "paxos": _PaxosRun, "tasklist": _TaskListRun,
+RUNS: dict[str, Callable[[int, Faults, NodeConfig], FaultRun]] = {
+    "mutex": MutexRun, "election": ElectionRun, "paxos": PaxosRun, "tasklist": TaskListRun,
 }
 
 

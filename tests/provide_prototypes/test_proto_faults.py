@@ -11,7 +11,7 @@ import os
 import pytest
 
 from provide import NodeConfig
-from provide.faults import Faults, _PaxosRun, run
+from provide.faults import Faults, PaxosRun, run
 
 SCALE = int(os.environ.get("PROVIDE_PROPERTY_SEEDS", "20")) / 20
 FAULTS = Faults(max_loss=0.8, max_duplicate=0.3, restarts=2, partitions=2)
@@ -36,6 +36,6 @@ def test_prototypes_stay_safe_and_recover_under_crash_restart_and_network_faults
 def test_the_paxos_check_finds_acceptors_that_forget_on_restart():
     """The same runs with volatile acceptors (no store) do break agreement: the check is real."""
     unsafe = next((seed for seed in range(100)
-                   if _PaxosRun(seed, FAULTS, NodeConfig(heartbeat_period=0.2, seed=seed),
+                   if PaxosRun(seed, FAULTS, NodeConfig(heartbeat_period=0.2, seed=seed),
                                 durable=False).execute().violations), None)
     assert unsafe is not None
