@@ -7,31 +7,13 @@ import random
 
 import pytest
 
-from provide import Acceptance, Distribution, LinkModel, Node, NodeConfig, Proposal, SimNetwork, UniformChannel
+from provide import Acceptance, Distribution, LinkModel, Node, NodeConfig, Proposal, SimNetwork
 from provide.prototypes import AcceptorRecord, FileAcceptorStore, MemoryAcceptorStore, Paxos, PaxosState
+from provide.faults import FaultChannel
 from provide.wire import Ack, Codec, Command
 from tests.provide.conftest import Team
 
 NAME = "/team/plan"
-
-
-class DuplicatingChannel(UniformChannel):
-    """Uniform loss and Laplace delay, plus a delayed duplicate of some copies: with a wide
-    delay the copies of one transmission, and of consecutive ones, arrive out of order."""
-
-    def __init__(self, loss: float, delay: float, diversity: float, duplicate: float) -> None:
-        super().__init__(loss, delay, diversity)
-        self.duplicate = duplicate
-        self.duplicates = 0
-
-    def transmit(self, net, sender, dest, size):
-        arrivals = super().transmit(net, sender, dest, size)
-        extra = []
-        for receiver, when in arrivals:
-            if net.rng.random() < self.duplicate:
-                extra.append((receiver, when + net.rng.uniform(0.0, 4 * self.default.delay)))
-        self.duplicates += len(extra)
-        return arrivals + extra
 
 
 def test_two_proposers_and_one_value_learned_by_all():
@@ -72,7 +54,7 @@ SEEDS = 3 * int(os.environ.get("PROVIDE_PROPERTY_SEEDS", "20"))
 def _run_paxos_scenario(seed: int) -> tuple[dict[int, list[object]], list[int], int]:
     rng = random.Random(seed)
     loss, delay = rng.uniform(0.0, 0.35), rng.uniform(0.002, 0.02)
-    channel = DuplicatingChannel(loss, delay, delay * rng.uniform(0.5, 2.0), duplicate=rng.uniform(0.0, 0.3))
+    channel = FaultChannel(loss, delay, delay * rng.uniform(0.5, 2.0), duplicate=rng.uniform(0.0, 0.3))
     net = SimNetwork(seed=seed, channel=channel)
     config = NodeConfig(heartbeat_period=0.2, seed=seed)
     agents = range(1, 6)
