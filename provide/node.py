@@ -416,7 +416,6 @@ class Node:
         old = var.put(proposal, self.sync_time(now))
         if proposal.agent == self.id:
             var.acknowledged.clear()
-            var.addressed.clear()
             self._supersede(var.name, proposal.lamport, now)
         if proposal.validity is not None:
             local = self._clock.local_at(proposal.validity)
@@ -494,7 +493,6 @@ class Node:
 
     def _start_command(self, task: CommandTask, now: float) -> None:
         self._commands[(task.name, task.dest)] = task
-        self._vars[task.name].addressed |= task.tx.pending
         self._transmit_command(task, now, awaiting=())
         if not task.tx.pending:
             self._finish_command(task, now)
@@ -517,10 +515,6 @@ class Node:
         for msg_id in task.tx.ids:
             self._command_ids.pop(msg_id, None)
         failed = task.tx.lost | (task.tx.pending if not superseded else set())
-        var = self._vars[task.name]
-        own = var.proposals.get(self.id)
-        if own is not None and own.lamport == task.proposal.lamport:
-            var.addressed -= failed
         self._event(Distributed(task.name, task.proposal.lamport, frozenset(task.tx.answered),
                                 frozenset(failed), task.tx.started, now, superseded))
 
@@ -561,10 +555,8 @@ class Node:
         own = var.proposals.get(self.id)
         if own is not None and not own.valid_at(self.sync_time(now)):
             own = None
-        if own is not None:
-            var.addressed.update(self._team.members if dest is None else (dest,))
-            if own.lamport == var.undistributed and dest is None and confirm and not awaiting:
-                var.undistributed = None         # this level-3 acknowledgement, awaited from all, carries it
+        if own is not None and own.lamport == var.undistributed and dest is None and confirm and not awaiting:
+            var.undistributed = None             # this level-3 acknowledgement, awaited from all, carries it
         self._emit(dest, Ack(self.id, msg_id, var.name, origin, acked_id, own, awaiting, confirm,
                              self.incarnation))
         return msg_id
@@ -602,9 +594,7 @@ class Node:
             return
         must_answer = p.distribution.acknowledged and (m.update or not m.awaiting or self.id in m.awaiting)
         if arrival is Arrival.NEW:
-            # the answer to a unicast engagement update reaches its sender only, so a level-3
-            # adoption it causes must still be distributed to the team
-            self._store_remote(var, p, now, sending=must_answer and not m.update)
+            self._store_remote(var, p, now, sending=must_answer)
         if must_answer:
             self._acknowledge(var, m.sender, m.msg_id, p.lamport, p.distribution, m.update, now)
 
@@ -707,12 +697,12 @@ class Node:
 
     def _engage(self, agent: int, now: float) -> None:
         """Restore consistency with a newly seen agent (7.5.4): unicast updates for every own
-        proposal meeting the inconsistency conditions 7.37-7.40. Conditions 7.38 and 7.39 guess
-        from the agent's own proposal (older, or of another value) whether it missed ours; the
-        guess is used only for agents a message carrying ours was sent to and not given up on.
-        An agent that was out of range when we distributed, or that our distribution gave up
-        on, is updated even if its proposal has our value: its unanimous decisions wait for our
-        replica. An agent that acknowledged ours is never updated again."""
+        proposal of level >= 2 (7.37) inside the node's scopes (7.40) whose value differs from
+        the agent's (7.39). Condition 7.38 (ours is the newer) is not applied: after restarts
+        Lamport times tie or cross (a restarted agent counts from zero), and two agents each
+        holding a stale replica of the other both skipped the update, so a unanimous decision
+        waited forever. The agent's acknowledgement carries its own proposal, so one exchange
+        renews both replicas."""
         sync = self.sync_time(now)
         for var in list(self._vars.values()):
             own = var.proposals.get(self.id)
@@ -720,12 +710,9 @@ class Node:
                 continue
             if not any(within(scope_of(var.name), s) for s in self._scopes):
                 continue
-            if agent in var.acknowledged:
-                continue                         # it confirmed having the current own proposal
             replica = var.proposals.get(agent)
-            if (agent in var.addressed and replica is not None
-                    and (replica.lamport >= own.lamport or replica.value == own.value)):
-                continue
+            if replica is not None and replica.value == own.value:
+                continue                         # 7.39
             if (var.name, agent) in self._commands:
                 continue
             broadcast = self._commands.get((var.name, None))

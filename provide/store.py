@@ -49,9 +49,6 @@ class Variable:
     agent_subscribers: dict[int, list[Subscriber]] = field(default_factory=dict)
     acknowledged: set[int] = field(default_factory=set)
     """Agents that acknowledged the current own proposal; emptied when it changes."""
-    addressed: set[int] = field(default_factory=set)
-    """Agents a message carrying the current own proposal was sent to, less those its
-    distribution gave up on (engagement, 7.5.4); emptied when it changes."""
     undistributed: int | None = None
     """Lamport time of an own proposal adopted at level 3 that no message has carried yet."""
     _seen: dict[int, _Seen] = field(default_factory=dict)
@@ -109,7 +106,6 @@ class Variable:
         old = self.proposals.pop(agent, None)
         self._seen.pop(agent, None)
         self.acknowledged.discard(agent)
-        self.addressed.discard(agent)
         if self._favourite is not None and self._favourite.agent == agent:
             self._favourite = None
         return old

@@ -6,7 +6,7 @@ from __future__ import annotations
 import pytest
 
 from provide import (Acceptance, AgentJoined, AgentLeft, Change, ChangeCause, Decision, Distribution,
-                     LeaveReason, LinkModel, MsgType, Node, NodeConfig, Proposal)
+                     LeaveReason, MsgType, Node, NodeConfig, Proposal)
 from provide.incarnation import Incarnations, Seen, at_start
 from provide.wire import Codec, Command, Heartbeat, Read
 
@@ -149,42 +149,28 @@ def test_bad_incarnations_are_refused():
         Node(1, CONFIG, incarnation=2.5)                             # type: ignore[arg-type]
 
 
-@pytest.mark.parametrize("how", ["given up on", "out of range"])
-def test_engagement_updates_an_agent_that_missed_our_proposal_even_if_its_value_agrees(how):
-    """Agent 3 missed agent 1's proposal — 1's distribution gave up on it, or 3 was out of
-    range when 1 distributed — and 3's own proposal has the same value, which conditions
-    7.38/7.39 take for consistency. On re-engagement 1 still sends it, so 3's unanimous
-    decision, which waits for 1's replica, completes."""
-    team = Team(3, config=NodeConfig(heartbeat_period=0.2, retries=2), seed=5)
-    team.declare_all(NAME, Distribution.MONOTONIC_UPDATES, Acceptance.COLLECTION, Decision.UNANIMOUS)
-    team.run(1.0)
-    team.propose(3, NAME, "v")
-    team.run(1.5)
-    channel = team.net.channel
-    channel.set_link(1, 3, LinkModel(1.0))                            # 1 and 3 hear nothing of each other
-    if how == "out of range":
-        team.run(3.0)
-        assert 3 not in team[1].team(team.now(1))
-    for a in (1, 2):
-        team.propose(a, NAME, "v")
-    team.run(team.net.now + 1.0)
-    assert 3 not in team[1]._vars[NAME].addressed
-    channel.set_link(1, 3, channel.default)
-    team.run(team.net.now + 2.0)
-    assert team.values(3, NAME)[1] == "v" and team.decide(3, NAME) == "v"
+def test_engagement_updates_an_agent_whose_proposal_differs_whatever_the_lamport_times():
+    """Condition 7.38 skipped an agent whose proposal was not older than ours. After restarts
+    Lamport times tie or cross (a restarted agent counts from zero), and two agents each holding
+    a stale replica of the other both skipped: a unanimous decision waited forever (11 of 300
+    election fault runs never converged). Only 7.39 decides now; the agent's acknowledgement
+    carries its own proposal, so the exchange renews both replicas."""
+    node = Node(1, CONFIG)
+    node.declare(NAME, Distribution.MONOTONIC_UPDATES, Acceptance.COLLECTION, Decision.UNANIMOUS)
+    node.propose(NAME, "a", 0.0)                                   # Lamport time 1
+    node.take_outgoing()
+    p = Proposal(5, "b", 1, 0.0, None, Distribution.MONOTONIC_UPDATES, Acceptance.COLLECTION)
+    node.receive(codec.encode(Command(5, codec.message_id(1, 5), NAME, p, (), False)), 0.1)
+    updates = [codec.decode(o.data) for o in node.take_outgoing() if o.kind is MsgType.COMMAND]
+    assert [(u.update, u.proposal.value) for u in updates] == [(True, "a")]
+    same = Proposal(6, "a", 9, 0.0, None, Distribution.MONOTONIC_UPDATES, Acceptance.COLLECTION)
+    node.receive(codec.encode(Command(6, codec.message_id(9, 6), NAME, same, (), False)), 0.2)
+    assert not [o for o in node.take_outgoing() if o.kind is MsgType.COMMAND]   # 7.39: same value
 
 
-def test_engagement_does_not_repeat_what_an_agent_acknowledged_or_was_sent(team_of):
-    team = team_of(2)
-    team.declare_all(NAME, Distribution.MONOTONIC_UPDATES)
-    team.run(1.0)
-    team.propose(2, NAME, "v")                                       # 1 answers with its own: none
-    team.propose(1, NAME, "v")
-    team.run(2.0)
-    before = team.net.counters[1].sent[MsgType.COMMAND]
-    team[1].forget(2, team.now(1))
-    team.run(3.0)                                                    # 2 re-joins: acknowledged "v"
-    assert 2 in team[1].team(team.now(1)) and team.net.counters[1].sent[MsgType.COMMAND] == before
+def test_an_election_with_restarts_converges_where_7_38_left_it_stuck():
+    from provide.faults import Faults, run
+    assert run("election", 2, Faults(max_loss=0.8)).live_after is not None
 
 
 def test_restart_changes_reach_subscribers_with_their_cause(team_of):
@@ -200,20 +186,3 @@ def test_restart_changes_reach_subscribers_with_their_cause(team_of):
     assert [c.cause for c in seen][:1] == [ChangeCause.RESTARTED]
     assert all(c.agent == 2 for c in seen)
 
-
-def test_an_adoption_caused_by_a_unicast_engagement_update_is_distributed_to_the_team():
-    """The acknowledgement of an engagement update goes to its sender only; when the update makes
-    the receiver adopt at level 3, the team must still learn the adopted proposal (else a peer
-    that holds an older replica of it waits for it forever)."""
-    node = Node(1, CONFIG)
-    node.declare(NAME, Distribution.MONOTONIC_ACCEPTS, Acceptance.HAPPENED_AFTER, Decision.UNANIMOUS)
-    node.receive(codec.encode(Heartbeat(6, 1, 0.2, 0.0, 0.0)), 0.0)      # a third agent in range
-    p = Proposal(5, "a", 50, 0.0, None, Distribution.MONOTONIC_ACCEPTS, Acceptance.HAPPENED_AFTER)
-    node.receive(codec.encode(Command(5, codec.message_id(51, 5), NAME, p, (), True)), 0.1)
-    assert node.own(NAME, 0.1) == "a"
-    first = node.take_outgoing()
-    assert [(o.kind, o.dest) for o in first if o.kind is not MsgType.HEARTBEAT] == [(MsgType.ACK, 5)]
-    node.wake(node.next_wakeup())
-    node.wake(0.5)
-    commands = [codec.decode(o.data) for o in node.take_outgoing() if o.kind is MsgType.COMMAND]
-    assert commands and commands[0].proposal.value == "a" and commands[0].update is False
