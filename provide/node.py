@@ -416,6 +416,7 @@ class Node:
         old = var.put(proposal, self.sync_time(now))
         if proposal.agent == self.id:
             var.acknowledged.clear()
+            var.carried.clear()
             self._supersede(var.name, proposal.lamport, now)
         if proposal.validity is not None:
             local = self._clock.local_at(proposal.validity)
@@ -491,6 +492,22 @@ class Node:
         pending = self._team.alive(now)
         self._start_command(CommandTask(name, proposal, None, Transmission(now, pending)), now)
 
+    def _distribute_adoption(self, var: Variable, own: Proposal, now: float) -> None:
+        """Distribute a level-3 adoption no acknowledgement awaited from all has carried (7.2.2):
+        to everyone, or, when answers to engagement updates carried it to some agents already,
+        by unicast updates to the others (an agent engaged by many adopts from the first update
+        and answers the rest with the adopted proposal; a broadcast would cost O(n^2) short
+        acknowledgements for the few that answered earlier)."""
+        alive = self._team.alive(now)
+        targets = alive - var.carried
+        if targets == alive:
+            self._distribute(var, own, now)
+            return
+        var.undistributed = None
+        for agent in sorted(targets):
+            if (var.name, agent) not in self._commands:
+                self._start_command(CommandTask(var.name, own, agent, Transmission(now, {agent})), now)
+
     def _start_command(self, task: CommandTask, now: float) -> None:
         self._commands[(task.name, task.dest)] = task
         self._transmit_command(task, now, awaiting=())
@@ -555,8 +572,11 @@ class Node:
         own = var.proposals.get(self.id)
         if own is not None and not own.valid_at(self.sync_time(now)):
             own = None
-        if own is not None and own.lamport == var.undistributed and dest is None and confirm and not awaiting:
-            var.undistributed = None             # this level-3 acknowledgement, awaited from all, carries it
+        if own is not None and own.lamport == var.undistributed and confirm:
+            if dest is None and not awaiting:
+                var.undistributed = None         # this level-3 acknowledgement, awaited from all, carries it
+            elif dest is not None:
+                var.carried.add(dest)            # this one carries it to one agent (an update's sender)
         self._emit(dest, Ack(self.id, msg_id, var.name, origin, acked_id, own, awaiting, confirm,
                              self.incarnation))
         return msg_id
@@ -594,7 +614,9 @@ class Node:
             return
         must_answer = p.distribution.acknowledged and (m.update or not m.awaiting or self.id in m.awaiting)
         if arrival is Arrival.NEW:
-            self._store_remote(var, p, now, sending=must_answer)
+            # the answer to a unicast engagement update reaches its sender only, so a level-3
+            # adoption it causes is distributed as one no answer carried (7.2.2)
+            self._store_remote(var, p, now, sending=must_answer and not m.update)
         if must_answer:
             self._acknowledge(var, m.sender, m.msg_id, p.lamport, p.distribution, m.update, now)
 
@@ -816,7 +838,7 @@ class Node:
             var = self._vars[key]
             own = var.proposals.get(self.id)
             if own is not None and own.lamport == var.undistributed:
-                self._distribute(var, own, now)
+                self._distribute_adoption(var, own, now)
             var.undistributed = None
         else:
             self._slot_at = None

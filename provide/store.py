@@ -51,6 +51,9 @@ class Variable:
     """Agents that acknowledged the current own proposal; emptied when it changes."""
     undistributed: int | None = None
     """Lamport time of an own proposal adopted at level 3 that no message has carried yet."""
+    carried: set[int] = field(default_factory=set)
+    """Agents a level-3 acknowledgement of an engagement update carried the current own proposal
+    to; emptied when it changes."""
     _seen: dict[int, _Seen] = field(default_factory=dict)
     _favourite: Proposal | None = None
 
@@ -106,6 +109,7 @@ class Variable:
         old = self.proposals.pop(agent, None)
         self._seen.pop(agent, None)
         self.acknowledged.discard(agent)
+        self.carried.discard(agent)
         if self._favourite is not None and self._favourite.agent == agent:
             self._favourite = None
         return old

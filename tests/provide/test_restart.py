@@ -186,3 +186,21 @@ def test_restart_changes_reach_subscribers_with_their_cause(team_of):
     assert [c.cause for c in seen][:1] == [ChangeCause.RESTARTED]
     assert all(c.agent == 2 for c in seen)
 
+
+
+def test_an_adoption_caused_by_an_engagement_update_reaches_the_agents_its_answer_did_not():
+    """The acknowledgement of an engagement update goes to its sender only. When the update makes
+    the receiver adopt at level 3, the other agents in range must learn the adopted proposal too
+    (else one holding an older replica of it waits for it forever: 3 of 300 election fault runs
+    with four crashes never converged); they get unicast updates, the sender nothing more."""
+    node = Node(1, CONFIG)
+    node.declare(NAME, Distribution.MONOTONIC_ACCEPTS, Acceptance.HAPPENED_AFTER, Decision.UNANIMOUS)
+    node.receive(codec.encode(Heartbeat(6, 1, 0.2, 0.0, 0.0)), 0.0)      # a third agent in range
+    p = Proposal(5, "a", 50, 0.0, None, Distribution.MONOTONIC_ACCEPTS, Acceptance.HAPPENED_AFTER)
+    node.receive(codec.encode(Command(5, codec.message_id(51, 5), NAME, p, (), True)), 0.1)
+    assert node.own(NAME, 0.1) == "a"
+    first = node.take_outgoing()
+    assert [(o.kind, o.dest) for o in first if o.kind is not MsgType.HEARTBEAT] == [(MsgType.ACK, 5)]
+    node.wake(0.5)
+    commands = [(o.dest, codec.decode(o.data)) for o in node.take_outgoing() if o.kind is MsgType.COMMAND]
+    assert [(dest, m.update, m.proposal.value) for dest, m in commands] == [(6, True, "a")]
