@@ -200,9 +200,11 @@ class Paxos:
             self._prepare()
 
     def poll(self, now: float) -> None:
-        """Retry a proposal that has not been chosen ``retry`` seconds after its last move."""
+        """Retry a proposal that has not been chosen ``retry`` seconds after its last move; an
+        agent that sees accepted values but no majority on one ballot (a learner that missed
+        the moment, for example after a restart) runs a round to learn the chosen value."""
         self._time(now)
-        if self._proposing and not self.chosen and now >= self._next_retry:
+        if not self.chosen and now >= self._next_retry and (self._proposing or self._accepted_seen()):
             self._prepare()
         elif not self._published:
             self._step(self.state)
@@ -222,6 +224,9 @@ class Paxos:
                     states[agent] = state
         states[self.node.id] = self.state
         return states
+
+    def _accepted_seen(self) -> bool:
+        return any(s.accepted_ballot > 0 for s in self._states().values())
 
     def _prepare(self) -> None:
         highest = max((max(s.promised, s.ballot) for s in self._states().values()), default=0)
@@ -273,6 +278,8 @@ class Paxos:
             promises = [t for t in states.values() if t.promised == s.ballot]
             if len(promises) >= self.majority:
                 prior = max(promises, key=lambda t: t.accepted_ballot)
+                if prior.accepted_ballot == 0 and not self._proposing:
+                    return replace(s, phase=0)              # only learning: nothing accepted yet
                 value = prior.accepted_value if prior.accepted_ballot > 0 else self._wanted
                 self._next_retry = self._now + self.retry * self._rng.uniform(0.5, 1.5)
                 return replace(s, phase=2, value=value)
@@ -290,6 +297,8 @@ class Paxos:
                 for listener in self._listeners:
                     listener(value)
                 return
+        if votes and self._next_retry == math.inf:        # accepted values, no majority yet
+            self._next_retry = self._now + self.retry * self._rng.uniform(0.5, 1.5)
 
 
 def _record(state: PaxosState) -> AcceptorRecord:

@@ -177,3 +177,17 @@ def test_file_store_round_trips_atomically_and_refuses_a_corrupt_record(tmp_path
     path.write_bytes(b"\x93garbage")
     with pytest.raises(ValueError, match="acceptor-3.state is not an acceptor record"):
         FileAcceptorStore(path).load()
+
+
+def test_a_learner_that_missed_the_majority_runs_a_round_to_learn():
+    """A restarted agent sees only the acceptors' current states; after later rounds re-accepted
+    the chosen value under different ballots, no ballot may have a majority any more, and it
+    never learned (fault seed 505 with four crashes). Polling, it now runs a round itself: the
+    promises carry the accepted value, which it re-proposes and learns."""
+    from provide.faults import Faults, run
+    outcome = run("paxos", 505, Faults(max_loss=0.8, restarts=4))
+    assert not outcome.violations and outcome.live_after is not None
+    node = Node(1, NodeConfig())
+    learner = Paxos(node, NAME, acceptors=[1, 2, 3])
+    learner.poll(1.0)
+    assert learner.state.phase == 0 and not learner.chosen    # nothing accepted: no round
