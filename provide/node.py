@@ -293,7 +293,7 @@ class Node:
         """The application knows ``agent`` is here (7.5.4): add it and restore consistency."""
         now = self._advance(now)
         if self._team.heard(agent, now, None, self._link(agent).missed_limit):
-            self._joined(agent, now)
+            self._joined(agent, now, None)
 
     def leave(self, now: float, withdraw: bool = False, copies: int = 1) -> None:
         """Announce disengagement to the team and stop (7.5.3).
@@ -373,9 +373,13 @@ class Node:
             return
         period = message.period if isinstance(message, Heartbeat) else None
         joined = self._team.heard(sender, now, period, self._link(sender).missed_limit)
+        # 7.39 trusts an agent's proposals to tell whether it holds ours; not a restarted agent's,
+        # except the one its first message brings as a command, since our answer carries ours
+        trusted = (frozenset({message.name} if isinstance(message, Command) else ())
+                   if seen is Seen.RESTARTED else None)
         self._handlers[type(message)](message, now)
         if joined:
-            self._joined(sender, now)
+            self._joined(sender, now, trusted)
 
     # ------------------------------------------------------------------ store and acceptance
 
@@ -712,35 +716,40 @@ class Node:
             link = self._links[peer] = Link(self.config)
         return link
 
-    def _joined(self, agent: int, now: float) -> None:
+    def _joined(self, agent: int, now: float, trusted: frozenset[str] | None) -> None:
         self._event(AgentJoined(agent, now))
-        self._engage(agent, now)
+        self._engage(agent, now, trusted)
         self._schedule_team_check(now)
 
-    def _engage(self, agent: int, now: float) -> None:
+    def _engage(self, agent: int, now: float, trusted: frozenset[str] | None) -> None:
         """Restore consistency with a newly seen agent (7.5.4): unicast updates for every own
         proposal of level >= 2 (7.37) inside the node's scopes (7.40) whose value differs from
         the agent's (7.39). Condition 7.38 (ours is the newer) is not applied: after restarts
         Lamport times tie or cross (a restarted agent counts from zero), and two agents each
         holding a stale replica of the other both skipped the update, so a unanimous decision
         waited forever. The agent's acknowledgement carries its own proposal, so one exchange
-        renews both replicas."""
-        sync = self.sync_time(now)
+        renews both replicas. For an agent that has just restarted, 7.39 applies only to the
+        variables in ``trusted`` (None: all): its proposals are new, and one that arrived in its
+        acknowledgement of someone else's command says nothing about whether it holds ours."""
         for var in list(self._vars.values()):
-            own = var.proposals.get(self.id)
-            if own is None or not own.valid_at(sync) or not own.distribution.acknowledged:
-                continue
-            if not any(within(scope_of(var.name), s) for s in self._scopes):
-                continue
-            replica = var.proposals.get(agent)
-            if replica is not None and replica.value == own.value:
-                continue                         # 7.39
-            if (var.name, agent) in self._commands:
-                continue
-            broadcast = self._commands.get((var.name, None))
-            if broadcast is not None and agent in broadcast.tx.pending:
-                continue
-            self._start_command(CommandTask(var.name, own, agent, Transmission(now, {agent})), now)
+            self._update(var, agent, now, trusted is None or var.name in trusted)
+
+    def _update(self, var: Variable, agent: int, now: float, trust: bool) -> None:
+        """The engagement update of ``var``'s own proposal for ``agent``, if it needs one."""
+        own = var.proposals.get(self.id)
+        if own is None or not own.valid_at(self.sync_time(now)) or not own.distribution.acknowledged:
+            return
+        if not any(within(scope_of(var.name), s) for s in self._scopes):
+            return
+        replica = var.proposals.get(agent)
+        if trust and replica is not None and replica.value == own.value:
+            return                               # 7.39
+        if (var.name, agent) in self._commands:
+            return
+        broadcast = self._commands.get((var.name, None))
+        if broadcast is not None and agent in broadcast.tx.pending:
+            return
+        self._start_command(CommandTask(var.name, own, agent, Transmission(now, {agent})), now)
 
     def _withdrawn(self, agent: int, now: float) -> None:
         """Replace every proposal of a departed agent by the empty proposal."""

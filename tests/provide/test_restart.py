@@ -8,7 +8,7 @@ import pytest
 from provide import (Acceptance, AgentJoined, AgentLeft, Change, ChangeCause, Decision, Distribution,
                      LeaveReason, MsgType, Node, NodeConfig, Proposal)
 from provide.incarnation import Incarnations, Seen, at_start
-from provide.wire import Codec, Command, Heartbeat, Read
+from provide.wire import Ack, Codec, Command, Heartbeat, Read
 
 from .conftest import Team
 
@@ -204,3 +204,31 @@ def test_an_adoption_caused_by_an_engagement_update_reaches_the_agents_its_answe
     node.wake(0.5)
     commands = [(o.dest, codec.decode(o.data)) for o in node.take_outgoing() if o.kind is MsgType.COMMAND]
     assert [(dest, m.update, m.proposal.value) for dest, m in commands] == [(6, True, "a")]
+
+
+def test_a_restarted_agent_first_heard_answering_another_is_engaged_even_if_its_value_agrees():
+    """A restarted agent first heard through its acknowledgement of someone else's command,
+    carrying our value, has not got our proposal: 7.39 must not skip it. Without the update its
+    unanimous decision waited for our replica forever (fault seed 527 with four crashes). An
+    agent heard for the first time is still judged by 7.39, as in the dissertation (vehicles
+    are first heard through their answers all the time)."""
+    node = Node(1, CONFIG)
+    node.declare(NAME, Distribution.MONOTONIC_ACCEPTS, Acceptance.HAPPENED_AFTER, Decision.UNANIMOUS)
+    node.propose(NAME, "a", 0.0)
+    node.take_outgoing()
+
+    def ack_from_5(incarnation: int, lamport: int) -> bytes:
+        p = Proposal(5, "a", lamport, 0.0, None, Distribution.MONOTONIC_ACCEPTS, Acceptance.HAPPENED_AFTER)
+        return codec.encode(Ack(5, codec.message_id(lamport + 1, 5), NAME, 7, codec.message_id(20, 7),
+                                p, (), True, incarnation))
+
+    node.receive(ack_from_5(1, 30), 0.1)                    # first heard: 7.39 skips it
+    assert not [o for o in node.take_outgoing() if o.kind is MsgType.COMMAND]
+    node.receive(ack_from_5(2, 3), 0.2)                     # restarted: it is engaged
+    updates = [(o.dest, codec.decode(o.data)) for o in node.take_outgoing() if o.kind is MsgType.COMMAND]
+    assert [(dest, m.update, m.proposal.value) for dest, m in updates] == [(5, True, "a")]
+
+
+def test_the_restarted_election_of_fault_seed_527_converges():
+    from provide.faults import Faults, run
+    assert run("election", 527, Faults(max_loss=0.8, restarts=4)).live_after is not None
