@@ -48,7 +48,7 @@ class Faults:
     mutex lease: longer separations are partitions the mutex does not claim to survive).
     """
 
-    max_loss: float = 0.4
+    max_loss: float = 0.8
     max_duplicate: float = 0.3
     partitions: int = 2
     cut: float = 0.9
