@@ -38,7 +38,7 @@ from .methods import Acceptance, Decision, Distribution
 from .node import Node
 from .proposal import Proposal
 from .sim import SimNetwork, UniformChannel
-from .wire import Codec, Command
+from .wire import VERSION, Codec, Command
 
 ROUNDS_NAME = "/team/round"
 #: (attack, packets, value bytes) of the floods, as in the issue.
@@ -53,7 +53,7 @@ def _reasons(node: Node) -> dict[str, int]:
 def poison_packet(lamport: int, sender: int = 9) -> bytes:
     """A command for ``/poison`` whose proposal carries logical time ``lamport`` (built by hand,
     so that any time can be sent; the message id is that of a sender at logical time 1)."""
-    return msgpack.packb([1, 2, sender, (1 << 16) | sender, "/poison",
+    return msgpack.packb([VERSION, 2, sender, 1, (1 << 16) | sender, "/poison",
                           [lamport, False, "poison", 0.0, None, int(Distribution.MONOTONIC_UPDATES),
                            0], [], False], use_bin_type=True)
 

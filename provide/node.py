@@ -26,6 +26,7 @@ from .config import Mode, NodeConfig
 from .decision import DecisionMethod, DecisionView, decide
 from .events import (AgentJoined, AgentLeft, Change, ChangeCause, Distributed, Event,
                      LeaveReason, RequestDone)
+from .incarnation import MAX_INCARNATION, Incarnations, Seen
 from .limits import PROPOSAL_COST, Holding, Ledger, StepFilter, footprint
 from .link import Link
 from .methods import Acceptance, Decision, Distribution
@@ -89,13 +90,20 @@ class NodeStats:
 class Node:
     """One agent's PROViDE instance. See the module docstring and docs/provide.md."""
 
-    def __init__(self, agent_id: int, config: NodeConfig | None = None, now: float = 0.0) -> None:
+    def __init__(self, agent_id: int, config: NodeConfig | None = None, now: float = 0.0,
+                 incarnation: int = 1) -> None:
+        """``incarnation`` names this run of the agent and must exceed every earlier run's
+        (:mod:`provide.incarnation`; a real agent takes :func:`provide.incarnation.at_start`)."""
         self.config = config or NodeConfig()
         self.codec = Codec(self.config.id_bits, self.config.max_packet, max_depth=self.config.max_depth)
         if not 1 <= agent_id <= self.codec.max_id:
             raise ValueError(f"agent id {agent_id} outside 1..{self.codec.max_id} "
                              f"(id_bits={self.config.id_bits})")
+        if type(incarnation) is not int or not 1 <= incarnation <= MAX_INCARNATION:
+            raise ValueError(f"incarnation {incarnation!r} outside 1..{MAX_INCARNATION}")
         self.id = agent_id
+        self.incarnation = incarnation
+        self._incarnations = Incarnations(self.config.persistence)
         self.stats = NodeStats()
         self.lamport = 0
         self.closed = False
@@ -308,7 +316,7 @@ class Node:
         """The application knows ``agent`` is here (7.5.4): add it and restore consistency."""
         now = self._advance(now)
         if self._team.heard(agent, now, None, self._link(agent).missed_limit):
-            self._joined(agent, now)
+            self._joined(agent, now, None)
 
     def leave(self, now: float, withdraw: bool = False, copies: int = 1) -> None:
         """Announce disengagement to the team and stop (7.5.3).
@@ -323,7 +331,7 @@ class Node:
         if self.closed:
             return
         for _ in range(max(copies, 1)):
-            self._emit(None, Bye(self.id, withdraw), force=True)
+            self._emit(None, Bye(self.id, withdraw, self.incarnation), force=True)
         for task in list(self._commands.values()):
             self._finish_command(task, now, superseded=True)
         self._acks.clear()
@@ -373,6 +381,13 @@ class Node:
         if message.sender == self.id:
             self.stats.filtered["own"] += 1
             return
+        sender = message.sender
+        seen = self._incarnations.classify(sender, message.incarnation, self._team.present(sender, now), now)
+        if seen is Seen.STALE or seen is Seen.PENDING:
+            self.stats.filtered["old-incarnation" if seen is Seen.STALE else "new-incarnation"] += 1
+            return
+        if seen is Seen.RESTARTED:
+            self._restarted(sender, now)
         refused = self._admit(message, len(data), now)
         if refused is not None:
             self.stats.dropped[refused] += 1
@@ -380,20 +395,23 @@ class Node:
         kind = _TYPES[type(message)]
         self.stats.received[kind] += 1
         self.stats.received_bytes[kind] += len(data)
-        sender = message.sender
         if isinstance(message, Bye):
             if message.withdraw:
                 self._withdrawn(sender, now)
             self._leave(sender, now, LeaveReason.ANNOUNCED)
             return
         period = message.period if isinstance(message, Heartbeat) else None
+        # 7.39 trusts an agent's proposals to tell whether it holds ours; not a restarted agent's,
+        # except the one its first message brings as a command, since our answer carries ours
+        trusted = (frozenset({message.name} if isinstance(message, Command) else ())
+                   if seen is Seen.RESTARTED else None)
         try:
             joined = self._team.heard(sender, now, period, self._link(sender).missed_limit)
             self._handlers[type(message)](message, now)
         finally:
             self._incoming = self._refused = None
         if joined:
-            self._joined(sender, now)
+            self._joined(sender, now, trusted)
 
     # ------------------------------------------------------------------ limits
 
@@ -551,6 +569,7 @@ class Node:
         old = var.put(proposal, self.sync_time(now))
         if proposal.agent == self.id:
             var.acknowledged.clear()
+            var.carried.clear()
             self._supersede(var.name, proposal.lamport, now)
         else:
             incoming = self._incoming
@@ -630,11 +649,27 @@ class Node:
         name = var.name
         var.undistributed = None
         if proposal.distribution is Distribution.FIRE_AND_FORGET:
-            self._emit(None, Command(self.id, self._new_id(), name, proposal, (), False))
+            self._emit(None, Command(self.id, self._new_id(), name, proposal, (), False, self.incarnation))
             self._event(Distributed(name, proposal.lamport, frozenset(), frozenset(), now, now))
             return
         pending = self._team.alive(now)
         self._start_command(CommandTask(name, proposal, None, Transmission(now, pending)), now)
+
+    def _distribute_adoption(self, var: Variable, own: Proposal, now: float) -> None:
+        """Distribute a level-3 adoption no acknowledgement awaited from all has carried (7.2.2):
+        to everyone, or, when answers to engagement updates carried it to some agents already,
+        by unicast updates to the others (an agent engaged by many adopts from the first update
+        and answers the rest with the adopted proposal; a broadcast would cost O(n^2) short
+        acknowledgements for the few that answered earlier)."""
+        alive = self._team.alive(now)
+        targets = alive - var.carried
+        if targets == alive:
+            self._distribute(var, own, now)
+            return
+        var.undistributed = None
+        for agent in sorted(targets):
+            if (var.name, agent) not in self._commands:
+                self._start_command(CommandTask(var.name, own, agent, Transmission(now, {agent})), now)
 
     def _start_command(self, task: CommandTask, now: float) -> None:
         self._commands[(task.name, task.dest)] = task
@@ -648,7 +683,8 @@ class Node:
         task.tx.ids[msg_id] = now
         self._command_ids[msg_id] = (task.name, task.dest)
         update = task.dest is not None
-        self._emit(task.dest, Command(self.id, msg_id, task.name, task.proposal, awaiting, update))
+        self._emit(task.dest, Command(self.id, msg_id, task.name, task.proposal, awaiting, update,
+                                      self.incarnation))
         task.tx.due = now + self._resend_time(task.tx.pending)
         self._schedule(task.tx.due, _Timer.COMMAND, (task.name, task.dest))
 
@@ -708,9 +744,13 @@ class Node:
         own = var.proposals.get(self.id)
         if own is not None and not own.valid_at(self.sync_time(now)):
             own = None
-        if own is not None and own.lamport == var.undistributed and dest is None and confirm and not awaiting:
-            var.undistributed = None             # this level-3 acknowledgement, awaited from all, carries it
-        self._emit(dest, Ack(self.id, msg_id, var.name, origin, acked_id, own, awaiting, confirm))
+        if own is not None and own.lamport == var.undistributed and confirm:
+            if dest is None and not awaiting:
+                var.undistributed = None         # this level-3 acknowledgement, awaited from all, carries it
+            elif dest is not None:
+                var.carried.add(dest)            # this one carries it to one agent (an update's sender)
+        self._emit(dest, Ack(self.id, msg_id, var.name, origin, acked_id, own, awaiting, confirm,
+                             self.incarnation))
         return msg_id
 
     def _drop_ack_task(self, task: AckTask) -> None:
@@ -779,7 +819,9 @@ class Node:
                 self._send_ack(var, m.sender, m.msg_id, m.sender if m.update else None, (), False, now)
             return
         if arrival is Arrival.NEW:
-            self._store_remote(var, p, now, sending=must_answer)
+            # the answer to a unicast engagement update reaches its sender only, so a level-3
+            # adoption it causes is distributed as one no answer carried (7.2.2)
+            self._store_remote(var, p, now, sending=must_answer and not m.update)
         if must_answer:
             self._acknowledge(var, m.sender, m.msg_id, p.lamport, p.distribution, m.update, now)
 
@@ -803,7 +845,7 @@ class Node:
                 if task.tx.answer(m.sender):
                     self._finish_command(task, now)
         if m.confirm and (not m.awaiting or self.id in m.awaiting):
-            self._emit(m.sender, ShortAck(self.id, m.sender, m.msg_id))
+            self._emit(m.sender, ShortAck(self.id, m.sender, m.msg_id, self.incarnation))
 
     def _on_short_ack(self, m: ShortAck, now: float) -> None:
         if m.acker != self.id:
@@ -830,7 +872,8 @@ class Node:
                 self._set_own(var, m.value, now, m.validity, ChangeCause.WRITTEN)
             answer = self._valid(var, now).get(self.id)
         self._served[m.sender] = m.request
-        self._emit(m.sender, Response(self.id, self._new_id(), m.request, m.name, answer))
+        self._emit(m.sender, Response(self.id, self._new_id(), m.request, m.name, answer,
+                                      self.incarnation))
 
     def _on_response(self, m: Response, now: float) -> None:
         task = self._requests.get(m.request)
@@ -861,9 +904,10 @@ class Node:
         msg_id = self._new_id()
         task.tx.ids[msg_id] = now
         if task.write:
-            message: Read | Write = Write(self.id, msg_id, task.request, task.name, task.value, task.validity)
+            message: Read | Write = Write(self.id, msg_id, task.request, task.name, task.value,
+                                           task.validity, self.incarnation)
         else:
-            message = Read(self.id, msg_id, task.request, task.name)
+            message = Read(self.id, msg_id, task.request, task.name, self.incarnation)
         self._emit(task.target, message)
         task.tx.due = now + self._resend_time([task.target])
         self._schedule(task.tx.due, _Timer.REQUEST, task.request)
@@ -876,37 +920,48 @@ class Node:
             link = self._links[peer] = Link(self.config)
         return link
 
-    def _joined(self, agent: int, now: float) -> None:
+    def _joined(self, agent: int, now: float, trusted: frozenset[str] | None) -> None:
         self._event(AgentJoined(agent, now))
-        self._engage(agent, now)
+        self._engage(agent, now, trusted)
         self._schedule_team_check(now)
 
-    def _engage(self, agent: int, now: float) -> None:
+    def _engage(self, agent: int, now: float, trusted: frozenset[str] | None) -> None:
         """Restore consistency with a newly seen agent (7.5.4): unicast updates for every own
-        proposal meeting the inconsistency conditions 7.37-7.40, in variables the application
-        declared (an own proposal elsewhere is only a copy adopted from packets; spreading it in
-        this agent's name would spread whatever packets brought). Beyond ``max_tasks`` running
-        tasks the engagement stops there (counted as ``task-limit``); the updates left out go
-        with the next change of those proposals."""
+        proposal of level >= 2 (7.37) in a variable the application declared, inside the node's
+        scopes (7.40), whose value differs from the agent's (7.39). An own proposal in an
+        undeclared variable is only a copy adopted from packets; spreading it in this agent's
+        name would spread whatever packets brought. Condition 7.38 (ours is the newer) is not
+        applied: after restarts Lamport times tie or cross (a restarted agent counts from zero),
+        and two agents each holding a stale replica of the other both skipped the update, so a
+        unanimous decision waited forever. The agent's acknowledgement carries its own proposal,
+        so one exchange renews both replicas. For an agent that has just restarted, 7.39 applies
+        only to the variables in ``trusted`` (None: all): its proposals are new, and one that
+        arrived in its acknowledgement of someone else's command says nothing about whether it
+        holds ours. Beyond ``max_tasks`` running tasks the engagement stops there (counted as
+        ``task-limit``); the updates left out go with the next change of those proposals."""
         sync = self.sync_time(now)
         for var in list(self._vars.values()):
             if self._tasks_full():
                 self.stats.filtered["task-limit"] += 1
                 return
-            own = var.proposals.get(self.id)
-            if own is None or not var.declared or not own.valid_at(sync) or not own.distribution.acknowledged:
-                continue
-            if not any(within(scope_of(var.name), s) for s in self._scopes):
-                continue
-            replica = var.proposals.get(agent)
-            if replica is not None and (replica.lamport >= own.lamport or replica.value == own.value):
-                continue
-            if (var.name, agent) in self._commands:
-                continue
-            broadcast = self._commands.get((var.name, None))
-            if broadcast is not None and agent in broadcast.tx.pending:
-                continue
-            self._start_command(CommandTask(var.name, own, agent, Transmission(now, {agent})), now)
+            self._update(var, agent, now, sync, trusted is None or var.name in trusted)
+
+    def _update(self, var: Variable, agent: int, now: float, sync: float, trust: bool) -> None:
+        """The engagement update of ``var``'s own proposal for ``agent``, if it needs one."""
+        own = var.proposals.get(self.id)
+        if own is None or not var.declared or not own.valid_at(sync) or not own.distribution.acknowledged:
+            return
+        if not any(within(scope_of(var.name), s) for s in self._scopes):
+            return
+        replica = var.proposals.get(agent)
+        if trust and replica is not None and replica.value == own.value:
+            return                               # 7.39
+        if (var.name, agent) in self._commands:
+            return
+        broadcast = self._commands.get((var.name, None))
+        if broadcast is not None and agent in broadcast.tx.pending:
+            return
+        self._start_command(CommandTask(var.name, own, agent, Transmission(now, {agent})), now)
 
     def _withdrawn(self, agent: int, now: float) -> None:
         """Replace every proposal of a departed agent by the empty proposal."""
@@ -917,6 +972,23 @@ class Node:
             void = Proposal(agent, EMPTY, proposal.lamport, proposal.decision_time, proposal.validity,
                             proposal.distribution, proposal.acceptance)
             self._store_remote(var, void, now, sending=False)
+
+    def _restarted(self, agent: int, now: float) -> None:
+        """``agent`` restarted and lost its memory: void everything its old run said and did here,
+        so that it counts as newly joined and is engaged (7.5.4) — its proposals (and with them
+        their support and acknowledgements), the tasks towards it, its team entry, its remote
+        requests, its heartbeat sequence and the spikes its old run showed."""
+        self._leave(agent, now, LeaveReason.RESTARTED)
+        self._served.pop(agent, None)
+        self._link(agent).resequence()
+        for steps in (self._lamport_steps, self._clock_steps, self._seq_steps):
+            steps.forget(agent)
+        for var in list(self._vars.values()):
+            old = var.forget(agent, restarted=True)
+            if (var.name, agent) in self._ledger.costs:
+                self._ledger.release(var.name, agent)
+            if old is not None:
+                self._notify(var, Change(var.name, agent, old, None, ChangeCause.RESTARTED))
 
     def _leave(self, agent: int, now: float, reason: LeaveReason) -> None:
         if not self._team.remove(agent):
@@ -1005,7 +1077,7 @@ class Node:
             var = self._vars[key]
             own = var.proposals.get(self.id)
             if own is not None and own.lamport == var.undistributed:
-                self._distribute(var, own, now)
+                self._distribute_adoption(var, own, now)
             var.undistributed = None
         else:
             self._slot_at = None
@@ -1026,7 +1098,7 @@ class Node:
         self._hb_seq += 1
         self._beats.append(now)
         self._emit(None, Heartbeat(self.id, self._hb_seq, self.config.heartbeat_period, now,
-                                   self._clock.target(now), tuple(peers), sent, hold))
+                                   self._clock.target(now), tuple(peers), sent, hold, self.incarnation))
         self._schedule(now + self.config.heartbeat_period, _Timer.HEARTBEAT, None)
 
     def _resend_command(self, task: CommandTask, now: float) -> None:

@@ -57,6 +57,9 @@ class Variable:
     """Agents that acknowledged the current own proposal; emptied when it changes."""
     undistributed: int | None = None
     """Lamport time of an own proposal adopted at level 3 that no message has carried yet."""
+    carried: set[int] = field(default_factory=set)
+    """Agents a level-3 acknowledgement of an engagement update carried the current own proposal
+    to; emptied when it changes."""
     _seen: dict[int, _Seen] = field(default_factory=dict)
     _favourite: Proposal | None = None
 
@@ -113,10 +116,18 @@ class Variable:
             del seen.ids[next(iter(seen.ids))]
         return Arrival.RETRANSMISSION
 
-    def forget(self, agent: int) -> None:
-        """Drop ``agent``'s proposal (its duplicate record stays, so copies of it stay filtered)."""
-        if self.proposals.pop(agent, None) is not None:
+    def forget(self, agent: int, *, restarted: bool = False) -> Proposal | None:
+        """Drop ``agent``'s proposal and return it. Its duplicate record stays, so copies of it
+        stay filtered, unless ``restarted``: its agent restarted and counts its messages afresh,
+        so its duplicate-filter state and acknowledgement go too."""
+        old = self.proposals.pop(agent, None)
+        if restarted:
+            self._seen.pop(agent, None)
+            self.acknowledged.discard(agent)
+            self.carried.discard(agent)
+        if self._favourite is not None and self._favourite.agent == agent:
             self._favourite = None
+        return old
 
     def lamport_of(self, agent: int) -> int:
         proposal = self.proposals.get(agent)

@@ -58,10 +58,11 @@ from enum import Enum
 from typing import Any
 
 from ..acceptance import Ordering
-from ..events import AgentLeft, Change, ChangeCause, Event, LeaveReason
+from ..events import AgentLeft, Change, Event, LeaveReason
 from ..methods import Decision, Distribution
 from ..node import Node
 from ..proposal import Proposal
+from .recent import RecentAgents
 
 FREE = -1
 #: The highest generation (and holder id) a lock state may carry: releases count generations up
@@ -145,7 +146,11 @@ class Mutex:
     agree. ``settle`` (default three heartbeat periods) delays the first claim after the
     handle's creation at local time ``now`` (or its first use, if ``now`` is not given), so that
     an agent that has just arrived first hears the team and the claims it must respect
-    (engagement, 7.5.4) instead of granting itself the lock alone.
+    (engagement, 7.5.4) instead of granting itself the lock alone. Pass ``restarted=True`` for
+    an agent that ran before and lost its memory in a crash: as long as it has heard nobody
+    since the handle's creation, it is granted the lock alone only after ``memory``, because
+    the others may still count on its old run's support or hold a lock granted while it was
+    down (a partition around the restart would otherwise let it take the lock at once).
 
     Non-blocking use (any transport, time as an argument)::
 
@@ -158,7 +163,7 @@ class Mutex:
 
     def __init__(self, node: Node, name: str, variant: MutexVariant = MutexVariant.STRICT,
                  lease: float = 2.0, guard: float = 0.02, settle: float | None = None,
-                 now: float | None = None, memory: float | None = None) -> None:
+                 now: float | None = None, memory: float | None = None, restarted: bool = False) -> None:
         if lease <= 0.0 or guard < 0.0 or guard >= lease:
             raise ValueError(f"mutex {name}: need lease > guard >= 0, got lease={lease}, guard={guard}")
         self.node = node
@@ -169,16 +174,17 @@ class Mutex:
         self.settle = 3.0 * node.config.heartbeat_period if settle is None else settle
         self.memory = lease if memory is None else memory
         self._settled_at: float | None = None if now is None else now + self.settle
+        self.restarted = restarted
         distribution, decision = MUTEX_METHODS[variant]
         node.declare(name, distribution, MUTEX_ORDER, decision)
         node.subscribe(name, self._on_change)
+        self._recent = RecentAgents(node, self.memory)   # before our listener: it sees departures first
         node.add_listener(self._on_event)
         self._requested: float | None = None       # sync time of the pending request (FCFS key)
         self._request_lease = lease
         self._claim: list[Any] | None = None       # the own claim value while requesting/holding
         self._granted = False
         self._supporters: frozenset[int] = frozenset()   # whose support the grant rests on
-        self._heard: dict[int, float] = {}          # agent -> sync time it was last in range
         self._generation = 0                        # highest generation seen
         self._now = -math.inf                       # latest local time given to this handle
         self._waiters: list[asyncio.Future[None]] = []
@@ -319,14 +325,7 @@ class Mutex:
             self._now = now
         if self._settled_at is None:
             self._settled_at = now + self.settle
-        self._listen()
-
-    def _listen(self) -> None:
-        """Remember when each agent was last in range (see :meth:`_recent`)."""
-        sync = self.node.sync_time(self._now)
-        for agent in self.node.team(self._now):
-            if agent != self.node.id:
-                self._heard[agent] = sync
+        self._recent.listen(self._now)
 
     def _propose(self, value: list[Any], lease: float) -> None:
         # Inside callbacks the node is at its own current time: calls with an earlier local
@@ -373,8 +372,11 @@ class Mutex:
         sync = self.node.sync_time(self._now)
         proposals = self.node.proposals(self.name, self._now)
         if self.variant is MutexVariant.STRICT and not all(
-                self._supports(p, sync) or self._gone(p, sync) for p in map(proposals.get, self._recent(sync))):
+                self._supports(p, sync) or self._gone(p, sync) for p in map(proposals.get, self._recent.agents(sync))):
             return                                   # someone heard lately has not agreed yet
+        if (self.variant is MutexVariant.STRICT and self.restarted and not self._recent.anyone
+                and self._settled_at is not None and self._now < self._settled_at - self.settle + self.memory):
+            return                                   # restarted and heard nobody: not alone yet
         self._latch(frozenset(a for a, p in proposals.items() if a != self.node.id and self._supports(p, sync)))
 
     def _latch(self, supporters: frozenset[int]) -> None:
@@ -388,14 +390,6 @@ class Mutex:
         if not view.granted:
             self._claim = LockView(view.generation, view.holder, view.requested, True).value()
             self._propose(self._claim, self._request_lease)
-
-    def _recent(self, sync: float) -> list[int]:
-        """The agents in range and those that dropped out of range (missed heartbeats, the
-        retry limit) or sent a proposal within ``memory``: an agent that loses everyone for a
-        while (their heartbeats lost, their proposals expired) must not grant itself the lock
-        alone while they may still hold it."""
-        recent = [a for a, t in self._heard.items() if sync - t < self.memory]
-        return sorted(set(recent) | (self.node.team(self._now) - {self.node.id}))
 
     def _try_claim(self) -> None:
         """Claim if a request is pending and the lock is free or empty in this agent's view."""
@@ -424,9 +418,7 @@ class Mutex:
         self._propose(claim, self._request_lease)
 
     def _on_change(self, change: Change) -> None:
-        self._listen()
-        if change.agent != self.node.id and change.cause is ChangeCause.REMOTE:
-            self._heard[change.agent] = self.node.sync_time(self._now)
+        self._recent.on_change(change)
         for proposal in (change.old, change.new):
             view = None if proposal is None else LockView.parse(proposal.value)
             if view is not None and view.generation > self._generation:
@@ -439,13 +431,10 @@ class Mutex:
 
     def _on_event(self, event: Event) -> None:
         if isinstance(event, AgentLeft):
-            if event.reason in (LeaveReason.TIMEOUT, LeaveReason.RETRIES):
-                self._heard[event.agent] = self.node.sync_time(self._now)
-            else:
-                # It said goodbye (or the application knows it left): it takes nothing over, so
-                # the holding no longer rests on its copy, not even once that copy's validity
-                # has passed.
-                self._heard.pop(event.agent, None)
+            if event.reason not in (LeaveReason.TIMEOUT, LeaveReason.RETRIES):
+                # It said goodbye, the application knows it left, or it restarted: it takes
+                # nothing over, so the holding no longer rests on its copy, not even once that
+                # copy's validity has passed (the recent agents have seen the departure already).
                 self._supporters -= {event.agent}
             self._check_grant()                      # a smaller team may complete agreement
             self._wake_waiters()

@@ -25,6 +25,19 @@ are at most :data:`MAX_BALLOT`; a state claiming a higher ballot is not a Paxos 
 ignored, and a proposer that would have to exceed it (only a forged state can push it there; an
 honest team needs 2**32 prepares) does not prepare.
 
+Restarts. An acceptor must never forget what it promised or accepted: one that restarted empty
+would promise and accept anew, and two majorities could choose different values. So an acceptor
+given an :class:`AcceptorStore` writes its record there *before* the promise or accept leaves
+(the subscription runs before the acknowledgement is sent, and the record is saved before the
+new state is proposed), and a restarted agent reads it back. Its own ballots stay unique too,
+because an agent always promises its own ballot, so the saved ``promised`` is at least the
+highest ballot it ever used. :class:`FileAcceptorStore` keeps the record in a small file replaced
+atomically (:func:`provide.durable.atomic_write`); :class:`MemoryAcceptorStore` is the same for
+the simulated medium, where the store object outlives the simulated crash. Without a store an
+acceptor's state is lost with its process: such an agent must not come back as an acceptor.
+The peers drop a restarted agent's old replicated state (docs/provide.md, "Agents that
+restart") and count it again once the restored state arrives.
+
 Differences from the printed listings 12.1/12.2, which are sketches: the acceptance method is
 collection, not the ordering of eq. 12.5, because adopting another agent's tuple as one's own
 would overwrite the acceptor's record of what it promised and accepted, which Paxos must never
@@ -40,8 +53,12 @@ import random
 from collections import Counter
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, replace
-from typing import Any
+from pathlib import Path
+from typing import Any, Protocol
 
+import msgpack
+
+from ..durable import atomic_write
 from ..events import Change
 from ..methods import Acceptance, Decision, Distribution
 from ..node import Node
@@ -77,22 +94,92 @@ class PaxosState:
         return PaxosState(promised, accepted_ballot, accepted_value, ballot, phase, proposed)
 
 
+@dataclass(frozen=True, slots=True)
+class AcceptorRecord:
+    """What an acceptor must keep across a restart: the highest ballot it promised and the
+    ballot and value it accepted last."""
+
+    promised: int = 0
+    accepted_ballot: int = 0
+    accepted_value: Any = None
+
+
+class AcceptorStore(Protocol):
+    """Durable storage of one acceptor's record; ``save`` returns once the record is durable."""
+
+    def load(self) -> AcceptorRecord | None: ...
+
+    def save(self, record: AcceptorRecord) -> None: ...
+
+
+class MemoryAcceptorStore:
+    """An :class:`AcceptorStore` in memory: on the simulated medium, hand the same object to the
+    agent that replaces a crashed one."""
+
+    def __init__(self) -> None:
+        self.record: AcceptorRecord | None = None
+        self.saves = 0
+
+    def load(self) -> AcceptorRecord | None:
+        return self.record
+
+    def save(self, record: AcceptorRecord) -> None:
+        self.record = record
+        self.saves += 1
+
+
+class FileAcceptorStore:
+    """An :class:`AcceptorStore` in one small msgpack file, replaced atomically on every save."""
+
+    _VERSION = 1
+
+    def __init__(self, path: str | Path) -> None:
+        self.path = Path(path)
+
+    def load(self) -> AcceptorRecord | None:
+        try:
+            data = self.path.read_bytes()
+        except FileNotFoundError:
+            return None
+        except OSError as error:
+            raise ValueError(f"paxos acceptor file {self.path}: {error.strerror}") from None
+        try:
+            raw = msgpack.unpackb(data, raw=False, strict_map_key=False)
+        except (ValueError, TypeError, msgpack.ExtraData):
+            raw = None
+        if (not isinstance(raw, list) or len(raw) != 4 or raw[0] != self._VERSION
+                or not all(type(v) is int and v >= 0 for v in raw[1:3])):
+            raise ValueError(f"paxos acceptor file {self.path} is not an acceptor record "
+                             f"(version {self._VERSION}); refusing to start without the promises it held")
+        return AcceptorRecord(raw[1], raw[2], raw[3])
+
+    def save(self, record: AcceptorRecord) -> None:
+        atomic_write(self.path, msgpack.packb([self._VERSION, record.promised, record.accepted_ballot,
+                                               record.accepted_value], use_bin_type=True))
+
+
 class Paxos:
     """Consensus on one value among the fixed set ``acceptors`` (majorities of it decide).
 
     ``propose(value, now)`` starts this agent as a proposer; ``learned`` is the chosen value once
     known (``chosen`` says whether it is). Call :meth:`poll` periodically (for example every
-    100 ms) so that a pre-empted or stalled proposer retries after ``retry`` seconds.
+    100 ms) so that a pre-empted or stalled proposer retries after ``retry`` seconds. ``store``
+    keeps the acceptor's record across restarts (see the module docstring).
     """
 
-    def __init__(self, node: Node, name: str, acceptors: Iterable[int], retry: float = 0.5) -> None:
+    def __init__(self, node: Node, name: str, acceptors: Iterable[int], retry: float = 0.5,
+                 store: AcceptorStore | None = None) -> None:
         self.node = node
         self.name = name
         self.acceptors = frozenset(acceptors)
         if node.id not in self.acceptors:
             raise ValueError(f"paxos {name}: agent {node.id} is not among the acceptors {sorted(self.acceptors)}")
         self.retry = retry
-        self.state = PaxosState()
+        self.store = store
+        record = None if store is None else store.load()
+        self.state = PaxosState() if record is None else PaxosState(
+            record.promised, record.accepted_ballot, record.accepted_value)
+        self._published = record is None          # a restored record is proposed at the first step
         self.chosen = False
         self.learned: Any = None
         self._wanted: Any = None
@@ -120,10 +207,14 @@ class Paxos:
             self._prepare()
 
     def poll(self, now: float) -> None:
-        """Retry a proposal that has not been chosen ``retry`` seconds after its last move."""
+        """Retry a proposal that has not been chosen ``retry`` seconds after its last move; an
+        agent that sees accepted values but no majority on one ballot (a learner that missed
+        the moment, for example after a restart) runs a round to learn the chosen value."""
         self._time(now)
-        if self._proposing and not self.chosen and now >= self._next_retry:
+        if not self.chosen and now >= self._next_retry and (self._proposing or self._accepted_seen()):
             self._prepare()
+        elif not self._published:
+            self._step(self.state)
 
     # ------------------------------------------------------------------ protocol
 
@@ -140,6 +231,9 @@ class Paxos:
                     states[agent] = state
         states[self.node.id] = self.state
         return states
+
+    def _accepted_seen(self) -> bool:
+        return any(s.accepted_ballot > 0 for s in self._states().values())
 
     def _prepare(self) -> None:
         highest = max((max(s.promised, s.ballot) for s in self._states().values()), default=0)
@@ -175,7 +269,11 @@ class Paxos:
                 others[self.node.id] = self.state
                 changed = True
         self._learn(others)
-        if self.state != before:
+        if self.state != before or not self._published:
+            record = _record(self.state)
+            if self.store is not None and record != _record(before):
+                self.store.save(record)            # durable before the promise or accept leaves
+            self._published = True
             self.node.propose(self.name, self.state.encode(), self._now)
 
     def _proposer(self, states: dict[int, PaxosState]) -> PaxosState:
@@ -189,6 +287,8 @@ class Paxos:
             promises = [t for t in states.values() if t.promised == s.ballot]
             if len(promises) >= self.majority:
                 prior = max(promises, key=lambda t: t.accepted_ballot)
+                if prior.accepted_ballot == 0 and not self._proposing:
+                    return replace(s, phase=0)              # only learning: nothing accepted yet
                 value = prior.accepted_value if prior.accepted_ballot > 0 else self._wanted
                 self._next_retry = self._now + self.retry * self._rng.uniform(0.5, 1.5)
                 return replace(s, phase=2, value=value)
@@ -206,6 +306,12 @@ class Paxos:
                 for listener in self._listeners:
                     listener(value)
                 return
+        if votes and self._next_retry == math.inf:        # accepted values, no majority yet
+            self._next_retry = self._now + self.retry * self._rng.uniform(0.5, 1.5)
+
+
+def _record(state: PaxosState) -> AcceptorRecord:
+    return AcceptorRecord(state.promised, state.accepted_ballot, state.accepted_value)
 
 
 def _acceptor(own: PaxosState, request: PaxosState) -> PaxosState:

@@ -64,6 +64,8 @@ def refused(capsys, argv) -> str:
     (["consistency", "--samples", "0"], "consistency: --samples: must be an integer >= 1, got '0'"),
     (["replication", "--seed", "-3"], "replication: --seed: must be an integer >= 0, got '-3'"),
     (["message-times", "--size", "10,20"], "--size: message-times takes one payload size, got 2"),
+    (["faults", "--duplicate", "2"], "faults: --duplicate: must be a number in [0, 1], got '2'"),
+    (["faults", "--restarts", "-1"], "faults: --restarts: must be an integer >= 0, got '-1'"),
     (["consistency", "--transport", "udp"],
      "--transport: consistency runs on the simulated medium only (no --transport udp)"),
 ])
@@ -93,3 +95,11 @@ def test_every_numeric_option_has_a_range():
                 with pytest.raises(argparse.ArgumentTypeError, match=r"^must be .*, got "):
                     action.type(text)
     assert checked >= 6 * 13
+
+
+def test_faults_reports_safety_and_liveness_per_prototype(capsys):
+    out = run(capsys, "faults", "--prototype", "paxos", "--trials", "3", "--loss", "0.5")
+    assert out["prototype"] == "paxos" and out["seeds"] == 3 and out["agents"] == 5
+    assert out["unsafe_seeds"] == 0 and out["violations"] == []
+    assert out["live_seeds"] == 3 and out["max_live_after_s"] <= out["bound_s"]
+    assert out["restarts"] >= 3 and out["partitions"] >= 3

@@ -209,8 +209,8 @@ def mutate(raw: list[Any], ops: list[tuple[int, int, int]], donors: list[bytes])
         elif kind == 5:                                       # another sender, id and all (or version)
             sender = SENDERS[what % len(SENDERS)] if what % 3 else 1 + what * 7919 % 65535
             raw[2 if what % 5 else 0] = sender
-            if len(raw) > 3 and raw[1] in (2, 3, 5, 6, 7) and type(raw[3]) is int and 0 < sender < 2**16:
-                raw[3] = (raw[3] >> 16 << 16) | sender
+            if len(raw) > 4 and raw[1] in (2, 3, 5, 6, 7) and type(raw[4]) is int and 0 < sender < 2**16:
+                raw[4] = (raw[4] >> 16 << 16) | sender
         elif kind == 6 and isinstance(container, list) and len(container) > 1:   # fields swapped
             other = what % len(container)
             container[key], container[other] = container[other], container[key]
@@ -228,8 +228,11 @@ def mutate(raw: list[Any], ops: list[tuple[int, int, int]], donors: list[bytes])
             donor = msgpack.unpackb(donors[what % len(donors)], raw=False, strict_map_key=False)
             container[key] = donor[where % len(donor)]
         elif kind == 10:                                      # a lamport time pushed ahead
-            if len(raw) > 3 and type(raw[3]) is int:
-                raw[3] = (raw[3] + (HUGE[what % len(HUGE)] << 16)) & (2**64 - 1)
+            if len(raw) > 4 and type(raw[4]) is int:
+                raw[4] = (raw[4] + (HUGE[what % len(HUGE)] << 16)) & (2**64 - 1)
+        elif kind == 11:                                      # another run of the sender
+            if len(raw) > 3:
+                raw[3] = what + 2 if what % 2 else HUGE[what % len(HUGE)]
     try:
         data = msgpack.packb(raw, use_bin_type=True)
     except (OverflowError, ValueError, TypeError):
@@ -263,7 +266,7 @@ HOSTILE = (2, 5, 8, 9, 10)
 def random_ops(rng: random.Random) -> list[tuple[int, int, int]]:
     if rng.random() < 0.4:
         return [(rng.choice(HOSTILE), rng.randrange(1000), rng.randrange(1000)) for _ in range(rng.randrange(1, 3))]
-    return [(rng.randrange(11), rng.randrange(1000), rng.randrange(1000)) for _ in range(rng.randrange(1, 4))]
+    return [(rng.randrange(12), rng.randrange(1000), rng.randrange(1000)) for _ in range(rng.randrange(1, 4))]
 
 
 def decoded(captured: list[bytes]) -> list[list[Any]]:
@@ -280,7 +283,8 @@ def spread(run: Run) -> float:
 
 def accounted(node: Node) -> int:
     s = node.stats
-    return sum(s.dropped.values()) + sum(s.received.values()) + s.filtered["own"] + s.filtered["closed"]
+    return (sum(s.dropped.values()) + sum(s.received.values())
+            + sum(s.filtered[k] for k in ("own", "closed", "old-incarnation", "new-incarnation")))
 
 
 def check_node(node: Node, now: float) -> None:
@@ -351,6 +355,7 @@ def test_mutated_packets_among_real_traffic_leave_every_prototype_working():
                    DropReason.UNKNOWN_TYPE, DropReason.VERSION, DropReason.TOO_DEEP,
                    DropReason.LAMPORT_JUMP, DropReason.LAMPORT_RANGE):
         assert dropped[reason] > 0, reason                    # the fuzz reached every check
+    assert all(run.nodes[a].stats.filtered["new-incarnation"] > 0 for a in AGENTS)   # forged restarts
     # memory: the nodes' state reached its limits early; the second half adds nothing per packet
     assert len(memory) == 4 and memory[3] - memory[1] < 256 * 1024
     assert not run.violations                                 # mutual exclusion held throughout
@@ -401,7 +406,7 @@ def lone_node() -> Node:
     return node
 
 
-mutation = st.tuples(st.integers(0, 10), st.integers(0, 999), st.integers(0, 999))
+mutation = st.tuples(st.integers(0, 11), st.integers(0, 999), st.integers(0, 999))
 packet = st.tuples(st.integers(0, 10**6), st.lists(mutation, min_size=1, max_size=3), st.booleans(),
                    st.integers(0, 2**32))
 

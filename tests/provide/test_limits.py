@@ -240,19 +240,19 @@ def test_a_heartbeat_period_above_the_limit_is_dropped():
 @pytest.mark.parametrize("depth, reason", [(33, DropReason.TOO_DEEP), (1000, DropReason.TOO_DEEP),
                                            (100_000, DropReason.OVERSIZED)])
 def test_values_nested_too_deep_are_dropped_never_raised(depth, reason):
-    packet = with_value([1, 2, 7, CODEC.message_id(3, 7), "/x", [3, False, "@value@", 0.0, None, 2, 0],
+    packet = with_value([2, 2, 7, 1, CODEC.message_id(3, 7), "/x", [3, False, "@value@", 0.0, None, 2, 0],
                          [], False], nested(depth))
     result = CODEC.decode(packet)
     assert isinstance(result, Dropped) and result.reason is reason
-    ok = with_value([1, 2, 7, CODEC.message_id(3, 7), "/x", [3, False, "@value@", 0.0, None, 2, 0],
+    ok = with_value([2, 2, 7, 1, CODEC.message_id(3, 7), "/x", [3, False, "@value@", 0.0, None, 2, 0],
                      [], False], nested(31))
     assert isinstance(CODEC.decode(ok), Command)           # 31 lists around an integer: depth 31
 
 
 @pytest.mark.parametrize("packet", [
-    [1, 2, 7, CODEC.message_id(3, 7), "/x", ["@value@", False, 1, 0.0, None, 2, 0], [], False],  # lamport
-    [1, 2, 7, CODEC.message_id(3, 7), "@value@", [3, False, 1, 0.0, None, 2, 0], [], False],  # name
-    ["@value@", 2, 7], [1, "@value@", 7], [1, 1, 7, "@value@", 0.5, 1.0, 1.0, [], [], []],
+    [2, 2, 7, 1, CODEC.message_id(3, 7), "/x", ["@value@", False, 1, 0.0, None, 2, 0], [], False],  # lamport
+    [2, 2, 7, 1, CODEC.message_id(3, 7), "@value@", [3, False, 1, 0.0, None, 2, 0], [], False],  # name
+    ["@value@", 2, 7, 1], [2, "@value@", 7, 1], [2, 2, 7, "@value@"], [2, 1, 7, 1, "@value@", 0.5, 1.0, 1.0, [], [], []],
 ])
 def test_deep_structures_in_any_field_are_dropped_with_a_short_detail(packet):
     result = CODEC.decode(with_value(packet, nested(1000)))
@@ -263,10 +263,10 @@ def test_deep_structures_in_any_field_are_dropped_with_a_short_detail(packet):
 def test_a_remote_write_nested_deep_is_dropped_and_writes_within_the_limit_are_answered(depth):
     node = Node(2, CONFIG)
     node.declare("/goal", Distribution.LOCAL)
-    deep = with_value([1, 6, 1, CODEC.message_id(5, 1), 1, "/goal", False, "@value@", None], nested(depth))
+    deep = with_value([2, 6, 1, 1, CODEC.message_id(5, 1), 1, "/goal", False, "@value@", None], nested(depth))
     node.receive(deep, 0.1)
     assert node.stats.dropped[DropReason.TOO_DEEP] == 1 and node.own("/goal", 0.1) is EMPTY
-    fits = with_value([1, 6, 1, CODEC.message_id(6, 1), 2, "/goal", False, "@value@", None], nested(31))
+    fits = with_value([2, 6, 1, 1, CODEC.message_id(6, 1), 2, "/goal", False, "@value@", None], nested(31))
     node.receive(fits, 0.2)
     responses = [CODEC.decode(o.data) for o in node.take_outgoing() if o.dest == 1]
     assert len(responses) == 1 and isinstance(responses[0], Response)

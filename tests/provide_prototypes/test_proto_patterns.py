@@ -5,9 +5,9 @@ from __future__ import annotations
 
 import pytest
 
-from provide import (EMPTY, Acceptance, Distribution, Node, NodeConfig, Proposal, SimNetwork,
-                     UniformChannel)
-from provide.prototypes import (Election, TaskList, Whiteboard, causally_after, decision_lamport,
+from provide import (EMPTY, Acceptance, AgentLeft, Distribution, LinkModel, Node, NodeConfig, Proposal,
+                     SimNetwork, UniformChannel)
+from provide.prototypes import (ELECTION_ORDER, Election, TaskList, Whiteboard, causally_after, decision_lamport,
                                 dependent_decision)
 from provide.prototypes.election import MAX_ROUND
 from provide.wire import Codec, Command
@@ -102,7 +102,7 @@ def test_forged_ballots_at_any_size_neither_win_nor_overflow_the_next_round():
     elections = {a: Election(team[a], "/task/leader") for a in team.nodes}
     team.run(1.0)
     codec = Codec()
-    for lamport, ballot in ((10, [2**64 - 1, 9]), (11, [MAX_ROUND, 9])):
+    for lamport, ballot in ((10, [2**64 - 1, 9, 1]), (11, [MAX_ROUND, 9, 1])):
         forged = Proposal(9, ballot, lamport, 0.0, None, Distribution.MONOTONIC_ACCEPTS, Acceptance.CUSTOM)
         team[1].receive(codec.encode(Command(9, codec.message_id(lamport, 9), "/task/leader", forged, (), False)),
                         team.now(1))
@@ -110,6 +110,85 @@ def test_forged_ballots_at_any_size_neither_win_nor_overflow_the_next_round():
             assert elections[1].round(team.now(1)) == 0          # not a ballot: ignored
     assert elections[1].round(team.now(1)) == MAX_ROUND
     assert elections[1].restart(team.now(1)) == MAX_ROUND       # cannot open another, does not overflow
+
+
+def test_the_election_ranks_candidacies_so_support_only_moves_up():
+    """A copy gets a new Lamport time when adopted; ranked by it (12.2 as printed), a late copy of
+    an older candidacy outranked a newer one and agents moved back and forth; ranked by the
+    candidacy it does not. Seed 197 of the fault runs named two winners at once that way (43 %
+    loss, no crash)."""
+    from provide.faults import Faults, run
+    older_copy = Proposal(4, [1, 2, 5], 20, 0.0, None, Distribution.MONOTONIC_ACCEPTS, Acceptance.CUSTOM)
+    newer = Proposal(3, [1, 3, 10], 10, 0.0, None, Distribution.MONOTONIC_ACCEPTS, Acceptance.CUSTOM)
+    next_round = Proposal(5, [2, 5, 1], 1, 0.0, None, Distribution.MONOTONIC_ACCEPTS, Acceptance.CUSTOM)
+    assert ELECTION_ORDER.favourite([older_copy, newer]) is newer
+    assert ELECTION_ORDER.favourite([older_copy, newer, next_round]) is next_round
+    assert not run("election", 197, Faults(max_loss=0.8, restarts=0, partitions=0)).violations
+
+
+def _restart(team: Team, agent: int, incarnation: int) -> Node:
+    clock = team.net.clocks[agent]
+    team.net.remove(agent)
+    node = Node(agent, team.config, now=clock.local(team.net.now), incarnation=incarnation)
+    team.net.add(node, clock=clock)
+    team.nodes[agent] = node
+    return node
+
+
+@pytest.mark.parametrize("who", ["another agent", "the winner"])
+def test_a_restarted_agent_that_stands_again_names_nobody_until_it_has_the_teams_winner(who):
+    team = Team(5, loss=0.2, seed=11, config=CONFIG)
+    elections = {a: Election(team[a], "/task/leader", now=0.0) for a in team.nodes}
+    team.run(1.0)
+    for a in team.nodes:
+        elections[a].start(team.now(a))
+    team.run(3.0)
+    (winner,) = {elections[a].winner(team.now(a)) for a in team.nodes}
+    assert winner is not None
+    victim = winner if who == "the winner" else 1 + winner % 5
+    node = _restart(team, victim, incarnation=2)
+    elections[victim] = Election(node, "/task/leader", now=team.now(victim))
+    elections[victim].start(team.now(victim))              # its application re-enters the plan
+    named: set[int | None] = set()
+    while team.net.now < 5.0:
+        team.run(team.net.now + 0.01)
+        named |= {elections[a].winner(team.now(a)) for a in team.nodes}
+    assert named <= {winner, None}                         # never itself, nor anyone else
+    assert {elections[a].winner(team.now(a)) for a in team.nodes} == {winner}
+
+
+def test_an_agent_that_hears_nobody_names_itself_only_after_its_memory():
+    team = Team(1, config=CONFIG)
+    election = Election(team[1], "/task/leader", now=0.0)
+    election.start(0.0)
+    team.run(1.9)                                          # settled (0.6 s), but heard nobody
+    assert election.winner(team.now(1)) is None
+    team.run(2.0)                                          # memory: ten heartbeat periods
+    assert election.winner(team.now(1)) == 1
+
+
+def test_an_agent_that_dropped_out_of_range_still_counts_for_its_memory():
+    """Agent 3 was heard, then nothing more of it: unanimity among the agents in range (1 and 2)
+    is not enough until 3 has been out of range for the memory (it may name someone else)."""
+    team = Team(3, seed=12, config=CONFIG)
+    elections = {a: Election(team[a], "/task/leader", now=0.0) for a in team.nodes}
+    left: list[float] = []
+    team[1].add_listener(lambda e: left.append(team.net.now) if isinstance(e, AgentLeft) else None)
+    team.run(1.0)
+    for b in (1, 2):
+        team.net.channel.set_link(3, b, LinkModel(1.0))
+    team.run(1.1)
+    for a in (1, 2):
+        elections[a].start(team.now(a))
+    team.run(2.5)
+    assert len(left) == 1 and 3 not in team[1].team(team.now(1))
+    decided = team[1].decide("/task/leader", team.now(1))
+    assert decided[:2] in ([1, 1], [1, 2])                # unanimous among 1 and 2 ...
+    memory = elections[1].memory
+    team.run(left[0] + memory - 0.05)
+    assert elections[1].winner(team.now(1)) is None       # ... but 3 counts for its memory
+    team.run(left[0] + memory + 0.05)
+    assert {elections[a].winner(team.now(a)) for a in (1, 2)} == {decided[1]}
 
 
 # ---------------------------------------------------------------------------------- task list
@@ -140,6 +219,34 @@ def test_task_lists_of_separated_groups_merge_when_they_meet():
     assert lists[3].consume(v2, t(3))
     net.run_until(9.0)
     assert all([x.id for x in lists[a].items(t(a))] == [v1] for a in nodes)
+
+
+@pytest.mark.parametrize("victim", [1, 2])                 # the producer, then the consumer
+def test_a_restart_neither_loses_nor_revives_tasks_and_new_ids_stay_distinct(victim):
+    """Agent 1 adds two tasks, agent 2 consumes the first; then ``victim`` crashes and restarts
+    with nothing. The others drop its old proposals and take over what they held, so at agent 3
+    the second task never disappears and the first never comes back; the restarted producer's
+    new tasks (numbered from one again) get ids of their own."""
+    team = Team(3, loss=0.2, seed=13, config=CONFIG)
+    lists = {a: TaskList(team[a], "/search/victims") for a in team.nodes}
+    team.run(1.0)
+    t1 = lists[1].add("north", team.now(1))
+    t2 = lists[1].add("south", team.now(1))
+    team.run(2.0)
+    assert lists[2].consume(t1, team.now(2))
+    team.run(3.0)
+    assert [x.id for x in lists[3].items(team.now(3))] == [t2]
+    node = _restart(team, victim, incarnation=2)
+    lists[victim] = TaskList(node, "/search/victims")
+    t3 = lists[victim].add("east", team.now(victim))
+    assert t3 == (victim, 2, 1) and t3 not in (t1, t2)
+    while team.net.now < 5.0:
+        team.run(team.net.now + 0.01)
+        seen = {x.id for x in lists[3].items(team.now(3))}
+        assert t2 in seen and t1 not in seen and t1 in lists[3].removed(team.now(3))
+    views = [[(x.id, x.payload) for x in lists[a].items(team.now(a))] for a in team.nodes]
+    assert views == [sorted([(t2, "south"), (t3, "east")])] * 3
+    assert all(lists[a].removed(team.now(a)) == {t1} for a in team.nodes)
 
 
 # ---------------------------------------------------------------------------------- causality
