@@ -569,7 +569,6 @@ class Node:
         old = var.put(proposal, self.sync_time(now))
         if proposal.agent == self.id:
             var.acknowledged.clear()
-            var.carried.clear()
             self._supersede(var.name, proposal.lamport, now)
         else:
             incoming = self._incoming
@@ -655,22 +654,6 @@ class Node:
         pending = self._team.alive(now)
         self._start_command(CommandTask(name, proposal, None, Transmission(now, pending)), now)
 
-    def _distribute_adoption(self, var: Variable, own: Proposal, now: float) -> None:
-        """Distribute a level-3 adoption no acknowledgement awaited from all has carried (7.2.2):
-        to everyone, or, when answers to engagement updates carried it to some agents already,
-        by unicast updates to the others (an agent engaged by many adopts from the first update
-        and answers the rest with the adopted proposal; a broadcast would cost O(n^2) short
-        acknowledgements for the few that answered earlier)."""
-        alive = self._team.alive(now)
-        targets = alive - var.carried
-        if targets == alive:
-            self._distribute(var, own, now)
-            return
-        var.undistributed = None
-        for agent in sorted(targets):
-            if (var.name, agent) not in self._commands:
-                self._start_command(CommandTask(var.name, own, agent, Transmission(now, {agent})), now)
-
     def _start_command(self, task: CommandTask, now: float) -> None:
         self._commands[(task.name, task.dest)] = task
         self._command_dests.setdefault(task.name, set()).add(task.dest)
@@ -744,11 +727,8 @@ class Node:
         own = var.proposals.get(self.id)
         if own is not None and not own.valid_at(self.sync_time(now)):
             own = None
-        if own is not None and own.lamport == var.undistributed and confirm:
-            if dest is None and not awaiting:
-                var.undistributed = None         # this level-3 acknowledgement, awaited from all, carries it
-            elif dest is not None:
-                var.carried.add(dest)            # this one carries it to one agent (an update's sender)
+        if own is not None and own.lamport == var.undistributed and dest is None and confirm and not awaiting:
+            var.undistributed = None             # this level-3 acknowledgement, awaited from all, carries it
         self._emit(dest, Ack(self.id, msg_id, var.name, origin, acked_id, own, awaiting, confirm,
                              self.incarnation))
         return msg_id
@@ -820,7 +800,9 @@ class Node:
             return
         if arrival is Arrival.NEW:
             # the answer to a unicast engagement update reaches its sender only, so a level-3
-            # adoption it causes is distributed as one no answer carried (7.2.2)
+            # adoption it causes is distributed to all as one no answer carried (7.2.2): else the
+            # agents in range keep the adopter's older proposal, and a unanimous decision waits
+            # (3 of 300 election fault runs with four crashes never converged)
             self._store_remote(var, p, now, sending=must_answer and not m.update)
         if must_answer:
             self._acknowledge(var, m.sender, m.msg_id, p.lamport, p.distribution, m.update, now)
@@ -930,15 +912,18 @@ class Node:
         proposal of level >= 2 (7.37) in a variable the application declared, inside the node's
         scopes (7.40), whose value differs from the agent's (7.39). An own proposal in an
         undeclared variable is only a copy adopted from packets; spreading it in this agent's
-        name would spread whatever packets brought. Condition 7.38 (ours is the newer) is not
-        applied: after restarts Lamport times tie or cross (a restarted agent counts from zero),
-        and two agents each holding a stale replica of the other both skipped the update, so a
-        unanimous decision waited forever. The agent's acknowledgement carries its own proposal,
-        so one exchange renews both replicas. For an agent that has just restarted, 7.39 applies
-        only to the variables in ``trusted`` (None: all): its proposals are new, and one that
-        arrived in its acknowledgement of someone else's command says nothing about whether it
-        holds ours. Beyond ``max_tasks`` running tasks the engagement stops there (counted as
-        ``task-limit``); the updates left out go with the next change of those proposals."""
+        name would spread whatever packets brought. Condition 7.38 (skip an agent whose proposal
+        is the newer) is not applied: a newer Lamport time does not mean the agent has seen ours,
+        and after restarts (a restarted agent counts from zero) two agents each holding a stale
+        replica of the other both skipped the update, so a unanimous decision waited forever.
+        The agent's acknowledgement carries its own proposal, so one exchange renews both
+        replicas. For an agent whose restart was just believed, ``trusted`` names the variables
+        in which 7.39 may judge it (None: all, it did not restart): only the one its first
+        believed message brings as a command, since our answer carries ours; its other
+        proposals are new, and one that arrived in its acknowledgement of someone else's command
+        says nothing about whether it holds ours. Beyond ``max_tasks`` running tasks the
+        engagement stops there (counted as ``task-limit``); the updates left out go with the
+        next change of those proposals."""
         sync = self.sync_time(now)
         for var in list(self._vars.values()):
             if self._tasks_full():
@@ -1077,7 +1062,7 @@ class Node:
             var = self._vars[key]
             own = var.proposals.get(self.id)
             if own is not None and own.lamport == var.undistributed:
-                self._distribute_adoption(var, own, now)
+                self._distribute(var, own, now)
             var.undistributed = None
         else:
             self._slot_at = None

@@ -57,9 +57,6 @@ class Variable:
     """Agents that acknowledged the current own proposal; emptied when it changes."""
     undistributed: int | None = None
     """Lamport time of an own proposal adopted at level 3 that no message has carried yet."""
-    carried: set[int] = field(default_factory=set)
-    """Agents a level-3 acknowledgement of an engagement update carried the current own proposal
-    to; emptied when it changes."""
     _seen: dict[int, _Seen] = field(default_factory=dict)
     _favourite: Proposal | None = None
 
@@ -124,7 +121,6 @@ class Variable:
         if restarted:
             self._seen.pop(agent, None)
             self.acknowledged.discard(agent)
-            self.carried.discard(agent)
         if self._favourite is not None and self._favourite.agent == agent:
             self._favourite = None
         return old

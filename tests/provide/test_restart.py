@@ -234,7 +234,9 @@ def test_an_adoption_caused_by_an_engagement_update_reaches_the_agents_its_answe
     """The acknowledgement of an engagement update goes to its sender only. When the update makes
     the receiver adopt at level 3, the other agents in range must learn the adopted proposal too
     (else one holding an older replica of it waits for it forever: 3 of 300 election fault runs
-    with four crashes never converged); they get unicast updates, the sender nothing more."""
+    with four crashes never converged): the adoption is distributed to all, as one no answer
+    carried. (Unicast updates to each agent instead stormed: every agent they made adopt sent
+    its own to all the others, 286,000 messages per vehicle on cross2 with provide-mutex.)"""
     node = Node(1, CONFIG)
     node.declare(NAME, Distribution.MONOTONIC_ACCEPTS, Acceptance.HAPPENED_AFTER, Decision.UNANIMOUS)
     node.receive(codec.encode(Heartbeat(6, 1, 0.2, 0.0, 0.0)), 0.0)      # a third agent in range
@@ -245,7 +247,7 @@ def test_an_adoption_caused_by_an_engagement_update_reaches_the_agents_its_answe
     assert [(o.kind, o.dest) for o in first if o.kind is not MsgType.HEARTBEAT] == [(MsgType.ACK, 5)]
     node.wake(0.5)
     commands = [(o.dest, codec.decode(o.data)) for o in node.take_outgoing() if o.kind is MsgType.COMMAND]
-    assert [(dest, m.update, m.proposal.value) for dest, m in commands] == [(6, True, "a")]
+    assert [(dest, m.update, m.proposal.value) for dest, m in commands] == [(None, False, "a")]
 
 
 def test_a_restarted_agent_first_heard_answering_another_is_engaged_even_if_its_value_agrees():
