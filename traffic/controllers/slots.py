@@ -377,7 +377,8 @@ class SlotStrategy:
         """The own slot conflicts with one it must respect, or is no longer reachable."""
         if b.local_now < b.memory.get("next_replan", -math.inf):
             return False
-        b.memory["next_replan"] = b.local_now + self.params.replan_s
+        waiting = b.approach.speed < MIN_ENTRY_SPEED
+        b.memory["next_replan"] = b.local_now + (self.params.waiting_replan_s if waiting else self.params.replan_s)
         respected = self._respected(b, slot)
         if respected is None:
             return False
@@ -437,6 +438,12 @@ class ProvideSlots(NegotiatedController):
         """Time in the zone before the first proposal, to hear the vehicles already there."""
         replan_s: float = 0.3
         """How often an uncommitted slot is checked against the plans it must respect."""
+        waiting_replan_s: float = 1.0
+        """The same for a vehicle standing at its line. It waits because its slot was not agreed
+        or a vehicle it cannot hear objects, and each new plan is a new proposal that must be
+        agreed afresh: at 90 % loss on ``cross2`` re-planning every 0.3 s cost a CNSMT query and
+        a distribution per waiting vehicle each time, most of a run's time and 10,000 messages
+        per vehicle, without crossing any sooner."""
         improve_s: float = 2.0
         """Re-plan an uncommitted slot that is this much later than the earliest reachable entry."""
         late_tolerance_s: float = 0.4
@@ -452,7 +459,8 @@ class ProvideSlots(NegotiatedController):
 
         def problems(self) -> dict[str, str]:
             return super().problems() | positive_problems(
-                self, "commit_m", "replan_s", "improve_s", "late_tolerance_s", "validity_margin_s"
+                self, "commit_m", "replan_s", "waiting_replan_s", "improve_s", "late_tolerance_s",
+                "validity_margin_s"
             ) | non_negative_problems(self, "gap_s", "listen_s", "stop_margin_m") | (
                 {} if self.work_budget > 0 else {"work_budget": f"must be > 0, got {self.work_budget}"})
 
