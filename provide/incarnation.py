@@ -56,6 +56,8 @@ class Seen(Enum):
 
     CURRENT = "current"      # the run the receiver knows (or the first it hears of)
     RESTARTED = "restarted"  # a new run, believed: whatever the old one said is void
+    SUSPECT = "suspect"      # the first packet of another run: the known run's word is void,
+                             # the packet is dropped
     PENDING = "pending"      # another run, not believed yet: the packet is dropped
     STALE = "stale"          # an older run: the packet is dropped
 
@@ -72,13 +74,17 @@ class Incarnations:
     Another incarnation than the known one is believed only once packets carrying it have kept
     coming, with no pause longer than ``persistence`` seconds and none of the known run's in
     between, for ``persistence`` seconds; until then they are dropped. One corrupted or forged
-    packet is a spike, like a Lamport time far ahead (provide/limits.py), and must not void a
-    live agent's state nor lock its real run out; a restarted agent sends on, its old run is
-    silent, and it is believed after that time. A lower incarnation while the known run is in
-    the team estimate is a late packet of an older run and is dropped at once; once the known
-    run has left the estimate (nothing heard from it for the team timeout), a lower one is a
-    candidate like a higher one, so a restarted agent whose clock went back is not locked out
-    for good.
+    packet is a spike, like a Lamport time far ahead (provide/limits.py), and must not lock the
+    agent's real run out; a restarted agent sends on, its old run is silent, and it is believed
+    after that time. But from the first packet of another run on, the known run's word must not
+    count any more (the agent may have restarted and forgotten it: an old vote or lock support
+    still counted while its new run acts is two winners, or two holders), so that packet is
+    :attr:`Seen.SUSPECT` and the node voids what the known run said; if the known run speaks
+    again, it is current again and is engaged like a newcomer. A lower incarnation while the
+    known run is in the team estimate is a late packet of an older run and is dropped at once;
+    once the known run has left the estimate (nothing heard from it for the team timeout), a
+    lower one is a candidate like a higher one, so a restarted agent whose clock went back is
+    not locked out for good.
     """
 
     def __init__(self, persistence: float) -> None:
@@ -107,13 +113,11 @@ class Incarnations:
         if incarnation < known.current and present:
             return Seen.STALE
         candidate = known.candidate
-        if candidate is None or candidate[0] != incarnation or now - candidate[2] > self.persistence:
-            candidate = (incarnation, now, now)
-        else:
-            candidate = (incarnation, candidate[1], now)
+        fresh = candidate is None or candidate[0] != incarnation or now - candidate[2] > self.persistence
+        candidate = (incarnation, now, now) if fresh else (incarnation, candidate[1], now)
         if now - candidate[1] < self.persistence:
             known.candidate = candidate
-            return Seen.PENDING
+            return Seen.SUSPECT if fresh else Seen.PENDING
         known.current = incarnation
         known.candidate = None
         return Seen.RESTARTED

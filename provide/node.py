@@ -383,11 +383,14 @@ class Node:
             return
         sender = message.sender
         seen = self._incarnations.classify(sender, message.incarnation, self._team.present(sender, now), now)
-        if seen is Seen.STALE or seen is Seen.PENDING:
-            self.stats.filtered["old-incarnation" if seen is Seen.STALE else "new-incarnation"] += 1
-            return
-        if seen is Seen.RESTARTED:
+        if seen is Seen.RESTARTED or seen is Seen.SUSPECT:
             self._restarted(sender, now)
+        if seen is Seen.STALE:
+            self.stats.filtered["old-incarnation"] += 1
+            return
+        if seen is Seen.SUSPECT or seen is Seen.PENDING:
+            self.stats.filtered["new-incarnation"] += 1
+            return
         refused = self._admit(message, len(data), now)
         if refused is not None:
             self.stats.dropped[refused] += 1
@@ -965,7 +968,9 @@ class Node:
         requests, its heartbeat sequence and the spikes its old run showed."""
         self._leave(agent, now, LeaveReason.RESTARTED)
         self._served.pop(agent, None)
-        self._link(agent).resequence()
+        link = self._links.get(agent)
+        if link is not None:
+            link.resequence()
         for steps in (self._lamport_steps, self._clock_steps, self._seq_steps):
             steps.forget(agent)
         for var in list(self._vars.values()):

@@ -5,8 +5,9 @@ heavy loss a peer's heartbeats can be missed often enough that it drops out of t
 moment while it is still there and still deciding. A strict mutex or an election that then
 agreed with the agents left in the estimate could grant a lock, or name a winner, that the absent
 agent contradicts. So they also count every agent they have had in range, or heard a proposal
-from, within ``memory`` seconds of synchronised time; an agent that said goodbye (or that the
-application reported gone) is forgotten at once.
+from, within ``memory`` seconds of synchronised time (a restarted one too: its new run acts before
+its peers believe it); an agent that said goodbye (or that the application reported gone) is
+forgotten at once.
 """
 
 from __future__ import annotations
@@ -57,7 +58,9 @@ class RecentAgents:
 
     def _on_event(self, event: Event) -> None:
         if isinstance(event, AgentLeft):
-            if event.reason in (LeaveReason.TIMEOUT, LeaveReason.RETRIES):
+            if event.reason in (LeaveReason.TIMEOUT, LeaveReason.RETRIES, LeaveReason.RESTARTED):
+                # still there (a restarted agent's new run is heard, but believed only once it
+                # persists, and acts meanwhile on what it hears): it counts for the memory
                 self._heard[event.agent] = self.node.sync_time(self._now)
-            else:                                    # said goodbye, the application knows, or
-                self._heard.pop(event.agent, None)   # restarted (and is heard again at once)
+            else:                                    # said goodbye, or the application knows
+                self._heard.pop(event.agent, None)

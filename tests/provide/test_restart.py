@@ -43,17 +43,20 @@ def test_a_restart_is_believed_once_it_persists_its_old_support_dropped_and_the_
     team[1].subscribe(NAME, changes.append, agent=3)
     restart(team, 3, incarnation=2)
     restarted = team.net.now
-    while not changes and team.net.now < 4.0:            # until node 1 believes the new run
+    while not changes and team.net.now < 3.0:            # the new run's first packet at node 1
         team.run(team.net.now + 0.0005)
-    assert PERSISTENCE <= team.net.now - restarted < PERSISTENCE + 2 * CONFIG.heartbeat_period
-    assert team[1].stats.filtered["new-incarnation"] >= 4          # its first heartbeats, held off
-    # agent 3's old support is void at once, and it rejoins (its old run may
-    # have timed out meanwhile: at no loss it misses few heartbeats before it is dropped)
-    assert [(type(e), e.agent) for e in events][-2:] == [(AgentLeft, 3), (AgentJoined, 3)]
+    voided = team.net.now
+    assert voided - restarted < 2 * CONFIG.heartbeat_period
+    # agent 3's old support is void at once, and 3 out of the team until its new run persists
+    assert [(type(e), e.agent, e.reason) for e in events] == [(AgentLeft, 3, LeaveReason.RESTARTED)]
     assert changes[0].cause is ChangeCause.RESTARTED and changes[0].new is None
     assert changes[0].old.value == "a"
-    # meanwhile the new run heard the team and adopted "a" itself: what 1 holds of 3 now is
-    # the new run's word, not the old support
+    assert 3 not in team[1].team(team.now(1)) and 3 not in team.values(1, NAME)
+    while len(events) < 2 and team.net.now < 4.0:        # until node 1 believes the new run
+        team.run(team.net.now + 0.0005)
+    assert PERSISTENCE <= team.net.now - voided < PERSISTENCE + 2 * CONFIG.heartbeat_period
+    assert (type(events[1]), events[1].agent) == (AgentJoined, 3)
+    assert team[1].stats.filtered["new-incarnation"] >= 4          # its first packets, held off
     team.run(team.net.now + 0.1)                          # engagement: 1 and 2 re-send to 3
     assert [team.decide(a, NAME) for a in (1, 2, 3)] == ["a"] * 3
     assert team.values(3, NAME) == {1: "a", 2: "a", 3: "a"}
@@ -84,7 +87,7 @@ def test_packets_of_an_older_run_are_dropped_and_counted():
     node.receive(command(7, 40, "old run"), 1.0)
     for t in (1.1, 1.5):                                  # restarted: its Lamport clock is low again
         node.receive(command(8, 2, "new run"), t)
-        assert node.proposals(NAME, t)[5].value == "old run"     # not believed yet
+        assert 5 not in node.proposals(NAME, t)           # the old run void, the new not believed
     node.receive(command(8, 2, "new run"), 1.15 + PERSISTENCE)
     assert node.proposals(NAME, 2.0)[5].value == "new run"
     node.receive(command(7, 41, "late packet of the old run"), 2.0)
@@ -148,8 +151,10 @@ def test_a_lower_incarnation_is_a_restart_only_once_the_old_run_has_left_the_tea
     for seq, t in enumerate((2.0, 2.4, 2.05 + PERSISTENCE), start=2):
         node.receive(heartbeat(seq, 999, t), t)
     assert node.team(2.8) == {1, 5} and joined == [5, 5]
-    node.receive(heartbeat(9, 1000, 2.9), 2.9)            # a very late packet of the old run
-    assert node.stats.filtered["new-incarnation"] == 3 and node.team(2.9) == {1, 5}
+    node.receive(heartbeat(9, 1000, 2.9), 2.9)            # a very late packet of the old run:
+    assert node.stats.filtered["new-incarnation"] == 3 and node.team(2.9) == {1}      # a suspect
+    node.receive(heartbeat(5, 999, 3.0), 3.0)             # that locks nobody out
+    assert node.team(3.0) == {1, 5} and joined == [5, 5, 5]
 
 
 def test_incarnations_classify_by_order_presence_and_persistence():
@@ -157,15 +162,15 @@ def test_incarnations_classify_by_order_presence_and_persistence():
     assert seen.classify(3, 10, present=False, now=0.0) is Seen.CURRENT and seen.of(3) == 10
     assert seen.classify(3, 10, present=True, now=0.1) is Seen.CURRENT
     assert seen.classify(3, 9, present=True, now=0.2) is Seen.STALE
-    assert seen.classify(3, 11, present=True, now=0.3) is Seen.PENDING
+    assert seen.classify(3, 11, present=True, now=0.3) is Seen.SUSPECT
     assert seen.classify(3, 11, present=True, now=1.2) is Seen.PENDING
     assert seen.classify(3, 11, present=True, now=1.3) is Seen.RESTARTED and seen.of(3) == 11
     assert seen.classify(3, 5, present=True, now=1.4) is Seen.STALE
-    assert seen.classify(3, 5, present=False, now=1.5) is Seen.PENDING     # clock went back
-    assert seen.classify(3, 5, present=False, now=2.6) is Seen.PENDING     # a pause: afresh
+    assert seen.classify(3, 5, present=False, now=1.5) is Seen.SUSPECT     # clock went back
+    assert seen.classify(3, 5, present=False, now=2.6) is Seen.SUSPECT     # a pause: afresh
     assert seen.classify(3, 11, present=False, now=2.7) is Seen.CURRENT    # the known run ends it
-    assert seen.classify(3, 5, present=False, now=2.8) is Seen.PENDING
-    assert seen.classify(3, 6, present=False, now=3.5) is Seen.PENDING     # another run: afresh
+    assert seen.classify(3, 5, present=False, now=2.8) is Seen.SUSPECT
+    assert seen.classify(3, 6, present=False, now=3.5) is Seen.SUSPECT     # another run: afresh
     assert seen.classify(3, 6, present=False, now=4.5) is Seen.RESTARTED and seen.of(3) == 6
     assert seen.of(4) is None
 
