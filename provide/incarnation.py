@@ -99,6 +99,12 @@ class Incarnations:
         known = self._agents.get(agent)
         return None if known is None else known.current
 
+    def pending(self, now: float) -> frozenset[int]:
+        """The agents whose other run was heard within ``persistence`` before ``now`` and is not
+        believed yet."""
+        return frozenset(a for a, known in self._agents.items()
+                         if known.candidate is not None and now - known.candidate[2] <= self.persistence)
+
     def classify(self, agent: int, incarnation: int, present: bool, now: float) -> Seen:
         """Classify a packet of ``agent``'s run ``incarnation`` received at local time ``now``,
         and record a restart once believed; ``present`` says whether the known run is still in

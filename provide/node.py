@@ -247,6 +247,11 @@ class Node:
         alive.add(self.id)
         return frozenset(alive)
 
+    def restarting(self, now: float) -> frozenset[int]:
+        """The agents with another run heard within the persistence time but not believed yet
+        (docs/provide.md, "Agents that restart"): in range, and their word unknown."""
+        return self._incarnations.pending(max(now, self._now))
+
     def sync_time(self, now: float) -> float:
         """The synchronised clock (7.3.6) at local time ``now``; never runs backwards."""
         return self._clock.now(max(now, self._now))

@@ -31,11 +31,12 @@ class RecentAgents:
         node.add_listener(self._on_event)
 
     def listen(self, now: float) -> None:
-        """Remember the agents in range at local time ``now``."""
+        """Remember the agents in range at local time ``now``, those whose restart the node has
+        heard but not believed yet included."""
         if now > self._now:
             self._now = now
         sync = self.node.sync_time(self._now)
-        for agent in self.node.team(self._now):
+        for agent in self.node.team(self._now) | self.node.restarting(self._now):
             if agent != self.node.id:
                 self._heard[agent] = sync
 

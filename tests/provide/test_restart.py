@@ -20,6 +20,12 @@ PERSISTENCE = CONFIG.persistence
 codec = Codec()
 
 
+def command_of_5(incarnation: int, lamport: int, value: str) -> bytes:
+    """A command of agent 5's run ``incarnation``."""
+    p = Proposal(5, value, lamport, 0.0, None, Distribution.MONOTONIC_UPDATES, Acceptance.HAPPENED_AFTER)
+    return codec.encode(Command(5, codec.message_id(lamport + 1, 5), NAME, p, (), False, incarnation))
+
+
 def restart(team: Team, agent: int, incarnation: int) -> Node:
     """Replace ``agent`` by a fresh node (same id, nothing remembered) with ``incarnation``."""
     clock = team.net.clocks[agent]
@@ -80,42 +86,35 @@ def test_packets_of_an_older_run_are_dropped_and_counted():
     node = Node(1, CONFIG)
     node.declare(NAME, Distribution.MONOTONIC_UPDATES)
 
-    def command(incarnation: int, lamport: int, value: str) -> bytes:
-        p = Proposal(5, value, lamport, 0.0, None, Distribution.MONOTONIC_UPDATES, Acceptance.HAPPENED_AFTER)
-        return codec.encode(Command(5, codec.message_id(lamport + 1, 5), NAME, p, (), False, incarnation))
-
-    node.receive(command(7, 40, "old run"), 1.0)
+    node.receive(command_of_5(7, 40, "old run"), 1.0)
     for t in (1.1, 1.5):                                  # restarted: its Lamport clock is low again
-        node.receive(command(8, 2, "new run"), t)
+        node.receive(command_of_5(8, 2, "new run"), t)
         assert 5 not in node.proposals(NAME, t)           # the old run void, the new not believed
-    node.receive(command(8, 2, "new run"), 1.15 + PERSISTENCE)
+    node.receive(command_of_5(8, 2, "new run"), 1.15 + PERSISTENCE)
     assert node.proposals(NAME, 2.0)[5].value == "new run"
-    node.receive(command(7, 41, "late packet of the old run"), 2.0)
+    node.receive(command_of_5(7, 41, "late packet of the old run"), 2.0)
     assert node.proposals(NAME, 2.0)[5].value == "new run"
     assert node.stats.filtered["old-incarnation"] == 1 and node.stats.filtered["new-incarnation"] == 2
     acks = [o for o in node.take_outgoing() if o.kind is MsgType.ACK]
     assert len(acks) == 2                                 # only packets of believed runs are answered
 
 
-def test_one_packet_of_another_run_neither_voids_the_agent_nor_locks_its_run_out():
-    """A corrupted or forged incarnation is a spike: the sender's state stays, its real run's
-    packets are taken as before, and the other run must persist afresh to be believed."""
+def test_one_packet_of_another_run_never_locks_the_real_run_out():
+    """A corrupted or forged incarnation is a spike: it voids the sender's word here until the
+    real run's next packet, which is taken as before and engaged like a newcomer's, and the
+    other run must persist afresh to be believed."""
     node = Node(1, CONFIG)
     node.declare(NAME, Distribution.MONOTONIC_UPDATES)
 
-    def command(incarnation: int, lamport: int, value: str) -> bytes:
-        p = Proposal(5, value, lamport, 0.0, None, Distribution.MONOTONIC_UPDATES, Acceptance.HAPPENED_AFTER)
-        return codec.encode(Command(5, codec.message_id(lamport + 1, 5), NAME, p, (), False, incarnation))
-
-    node.receive(command(7, 40, "real"), 1.0)
+    node.receive(command_of_5(7, 40, "real"), 1.0)
     for t, incarnation in ((1.1, 2**62), (1.3, 9), (1.7, 8)):
-        node.receive(command(incarnation, 1, "forged"), t)
-        node.receive(command(7, int(t * 100), "real"), t + 0.05)   # the real run goes on
+        node.receive(command_of_5(incarnation, 1, "forged"), t)
+        node.receive(command_of_5(7, int(t * 100), "real"), t + 0.05)   # the real run goes on
     assert node.proposals(NAME, 1.8)[5].value == "real"
     assert node.team(1.8) == {1, 5} and node.stats.filtered["new-incarnation"] == 3
     for t in (2.0, 2.5, 3.0):                              # one run, interrupted by the real one:
-        node.receive(command(9, 1, "forged"), t)           # every spike starts afresh
-        node.receive(command(7, int(t * 100), "real"), t + 0.05)
+        node.receive(command_of_5(9, 1, "forged"), t)           # every spike starts afresh
+        node.receive(command_of_5(7, int(t * 100), "real"), t + 0.05)
     assert node.proposals(NAME, 3.1)[5].value == "real"
     assert not [c for c in node.stats.filtered if c == "old-incarnation"]
 
@@ -282,3 +281,14 @@ def test_a_restarted_agent_first_heard_answering_another_is_engaged_even_if_its_
 def test_the_restarted_election_of_fault_seed_527_converges():
     from provide.faults import Faults, run
     assert run("election", 527, Faults(max_loss=0.8, restarts=4)).live_after is not None
+
+
+@pytest.mark.parametrize(("prototype", "seed"), [("mutex", 324), ("election", 386), ("election", 471)])
+def test_no_old_run_counts_while_its_restart_is_not_believed_yet(prototype, seed):
+    """Fault runs with four crashes that had two holders or two winners: peers counted a
+    restarted agent's old vote or lock support until its new run was believed (324, 386), or,
+    once they had voided it, stopped waiting for it when it dropped out of their memory while
+    its new run was still not believed (471). The first packet of a new run voids the old one,
+    and an agent whose new run is heard counts as recent."""
+    from provide.faults import Faults, run
+    assert not run(prototype, seed, Faults(max_loss=0.8, restarts=4)).violations
