@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
 from enum import Enum
 from pathlib import Path
 
@@ -62,12 +61,6 @@ class Seen(Enum):
     STALE = "stale"          # an older run: the packet is dropped
 
 
-@dataclass(slots=True)
-class _Agent:
-    current: int
-    candidate: tuple[int, float, float] | None = None    # (incarnation, since, last)
-
-
 class Incarnations:
     """The incarnation of every peer this node has heard, and the rule that classifies packets.
 
@@ -89,41 +82,50 @@ class Incarnations:
 
     def __init__(self, persistence: float) -> None:
         self.persistence = persistence
-        self._agents: dict[int, _Agent] = {}
+        self._current: dict[int, int] = {}
+        self._candidates: dict[int, tuple[int, float, float]] = {}   # agent -> (incarnation, since, last)
 
     def __contains__(self, agent: int) -> bool:
-        return agent in self._agents
+        return agent in self._current
 
     def of(self, agent: int) -> int | None:
         """The incarnation of ``agent`` this node believes, None before the first packet."""
-        known = self._agents.get(agent)
-        return None if known is None else known.current
+        return self._current.get(agent)
+
+    def forget(self, agent: int) -> None:
+        """Drop what is known of ``agent`` (the node forgets the peer): its next packet is a
+        first one."""
+        self._current.pop(agent, None)
+        self._candidates.pop(agent, None)
 
     def pending(self, now: float) -> frozenset[int]:
         """The agents whose other run was heard within ``persistence`` before ``now`` and is not
         believed yet."""
-        return frozenset(a for a, known in self._agents.items()
-                         if known.candidate is not None and now - known.candidate[2] <= self.persistence)
+        if not self._candidates:
+            return frozenset()
+        for agent in [a for a, c in self._candidates.items() if now - c[2] > self.persistence]:
+            del self._candidates[agent]         # paused: a next packet starts afresh anyway
+        return frozenset(self._candidates)
 
     def classify(self, agent: int, incarnation: int, present: bool, now: float) -> Seen:
         """Classify a packet of ``agent``'s run ``incarnation`` received at local time ``now``,
         and record a restart once believed; ``present`` says whether the known run is still in
         the team estimate."""
-        known = self._agents.get(agent)
-        if known is None:
-            self._agents[agent] = _Agent(incarnation)
+        current = self._current.get(agent)
+        if current is None:
+            self._current[agent] = incarnation
             return Seen.CURRENT
-        if incarnation == known.current:
-            known.candidate = None                       # the known run speaks: a spike ends
+        if incarnation == current:
+            self._candidates.pop(agent, None)       # the known run speaks: a spike ends
             return Seen.CURRENT
-        if incarnation < known.current and present:
+        if incarnation < current and present:
             return Seen.STALE
-        candidate = known.candidate
+        candidate = self._candidates.get(agent)
         fresh = candidate is None or candidate[0] != incarnation or now - candidate[2] > self.persistence
         candidate = (incarnation, now, now) if fresh else (incarnation, candidate[1], now)
         if now - candidate[1] < self.persistence:
-            known.candidate = candidate
+            self._candidates[agent] = candidate
             return Seen.SUSPECT if fresh else Seen.PENDING
-        known.current = incarnation
-        known.candidate = None
+        self._current[agent] = incarnation
+        self._candidates.pop(agent, None)
         return Seen.RESTARTED

@@ -526,13 +526,15 @@ class Node:
 
     def _forget_a_peer(self) -> bool:
         """Make room for a new peer: drop what is kept about the earliest-met agent that is no
-        longer in the team (its link estimate, its last served request, its clock spikes)."""
+        longer in the team (its link estimate, its last served request, its incarnation, its
+        clock spikes)."""
         if len(self._links) <= len(self._team.members):
             return False                 # every known agent is in the team (members have links)
         for agent in self._links:
             if agent not in self._team:
                 del self._links[agent]
                 self._served.pop(agent, None)
+                self._incarnations.forget(agent)
                 for steps in (self._lamport_steps, self._clock_steps, self._seq_steps):
                     steps.forget(agent)
                 return True
