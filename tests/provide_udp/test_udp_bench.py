@@ -24,16 +24,17 @@ def test_latency_reports_provide_beside_raw_udp_of_the_same_payload(capsys):
 
 
 def test_replication_and_bandwidth_over_the_relay_match_the_link(capsys):
-    common = ("--transport", "udp", "--network", "loopback", "--trials", "4", "--interval", "0.15",
-              "--heartbeat-ms", "50")
-    row = run(capsys, "replication", *common, "--loss", "0")
+    link = ("--transport", "udp", "--network", "loopback", "--interval", "0.15", "--heartbeat-ms", "50")
+    row = run(capsys, "replication", *link, "--trials", "4", "--loss", "0")
     assert row["network"] == "loopback" and row["success_rate"] == 1.0
     assert 20.0 <= row["median_agreement_ms"] < 40.0         # command and acks cross 10 ms links
-    row = run(capsys, "bandwidth", *common, "--loss", "0", "--distribution", "monotonic-updates",
-              "--p-resend", "0.99", "--agents", "2")
+    row = run(capsys, "bandwidth", *link, "--trials", "12", "--loss", "0", "--distribution",
+              "monotonic-updates", "--p-resend", "0.99", "--agents", "2")
     sizes = row["message_sizes"]
     assert row["bytes_formula"] == sizes["command"] + sizes["ack"]              # eq. 11.2, n = 2
-    assert row["bytes_measured"] == pytest.approx(row["bytes_formula"], rel=0.15)
+    # the formula counts no resend; over real sockets a late acknowledgement now and then draws
+    # one (a command and its answer again): twelve trials keep three of them within the bound
+    assert row["bytes_formula"] <= row["bytes_measured"] <= 1.25 * row["bytes_formula"]
     assert row["success_rate"] == 1.0
 
 
