@@ -85,9 +85,6 @@ class Incarnations:
         self._current: dict[int, int] = {}
         self._candidates: dict[int, tuple[int, float, float]] = {}   # agent -> (incarnation, since, last)
 
-    def __contains__(self, agent: int) -> bool:
-        return agent in self._current
-
     def of(self, agent: int) -> int | None:
         """The incarnation of ``agent`` this node believes, None before the first packet."""
         return self._current.get(agent)
