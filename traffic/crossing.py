@@ -82,6 +82,8 @@ class VehicleBeliefs:
     strategy: CrossingStrategy
     approach: Approach
     leader: Approach | None = None
+    followers: tuple[Approach, ...] = ()
+    """The vehicles behind it on its approach lane that its sensors see, nearest first."""
     sim_now: float = 0.0
     local_now: float = 0.0
     speed_wish: float | None = None
@@ -103,12 +105,13 @@ class VehicleBeliefs:
     failing) rests on its sensors alone, which must then clear every vehicle it sees."""
 
     def observe(self, sim_now: float, local_now: float, approach: Approach, leader: Approach | None,
-                view: View | None, heard: frozenset[str]) -> None:
+                followers: tuple[Approach, ...], view: View | None, heard: frozenset[str]) -> None:
         """Take in this step's sensing; the behaviours' last speed wish stands until they run."""
         self.sim_now = sim_now
         self.local_now = local_now
         self.approach = approach
         self.leader = leader
+        self.followers = followers
         self.view = view
         self.heard = heard
 

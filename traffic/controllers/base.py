@@ -116,6 +116,14 @@ class Traffic:
         """Vehicles that came (or come) from one approach lane, front first."""
         return self._lanes.get((junction, lane), [])
 
+    def followers(self, approach: Approach) -> list[Approach]:
+        """The vehicles behind on the same approach lane of the same junction, nearest first."""
+        queue = self._lanes.get((approach.junction, approach.lane), [])
+        for i, other in enumerate(queue):
+            if other.vehicle == approach.vehicle:
+                return queue[i + 1:]
+        return []
+
     def leader(self, approach: Approach) -> Approach | None:
         """The vehicle directly ahead on the same approach lane of the same junction, if any."""
         lane = approach.link.from_lane if approach.inside and approach.link else approach.lane

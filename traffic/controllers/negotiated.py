@@ -34,6 +34,7 @@ GNSS-disciplined clock), PROViDE synchronises them (7.3.6), and plans are in syn
 
 from __future__ import annotations
 
+import itertools
 import random
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -294,7 +295,8 @@ class NegotiatedController(Controller):
                 had_right = beliefs.has_right
                 local_now = medium.local_time(vehicle)
                 beliefs.observe(traffic.time, local_now, approach, traffic.leader(approach),
-                                sight.get(vehicle), medium.heard_by(vehicle, local_now))
+                                self._seen_behind(approach, traffic), sight.get(vehicle),
+                                medium.heard_by(vehicle, local_now))
                 agent.engine.tick(beliefs.local_now)
                 self._hold(beliefs)
                 if beliefs.has_right and not had_right and beliefs.asked_at is not None:
@@ -309,6 +311,13 @@ class NegotiatedController(Controller):
                 self.speeds.want(vehicle, self.strategy.envelope(beliefs))
         self.speeds.apply(traffic.states)
         self._set_lane_modes(lane_modes, traffic.states)
+
+    def _seen_behind(self, approach: Approach, traffic: Traffic) -> tuple[Approach, ...]:
+        """The followers on the vehicle's lane within its sensors' range (none once it is inside)."""
+        if approach.inside:
+            return ()
+        reach = approach.distance + self.context.perception.range_m
+        return tuple(itertools.takewhile(lambda f: f.distance <= reach, traffic.followers(approach)))
 
     def _hold(self, b: VehicleBeliefs) -> None:
         """Take the right back from a vehicle that can still stop, when it is on another link

@@ -14,9 +14,20 @@ of the vehicle ahead on its lane, and reachable from its current state. The answ
 with the exact occupancy model before it is proposed.
 
 **Order.** Conflicts between plans are resolved by one strict ordering every vehicle applies
-alike: a committed slot before an uncommitted one, then the earlier first proposal (its Lamport
-time), then the lower agent id. A vehicle plans around every plan ranked above its own and
-re-plans when one of them comes to conflict with its plan; it never displaces a committed one.
+alike: a committed slot before an uncommitted one, then the smaller order key, then the lower
+agent id. A vehicle plans around every plan ranked above its own and re-plans when one of them
+comes to conflict with its plan; it never displaces a committed one.
+
+**Platoons.** A vehicle's order key is the Lamport time of its first proposal, unless it belongs
+to a platoon: the vehicles close behind it on its lane that take the same link, which its
+sensors see, get a *tail* in its slot, windows reserving the time they need to follow it
+through, as far as the tail stays clear of every plan it must respect; and a follower for whom
+the vehicle ahead reserved takes that vehicle's key and may reserve for one follower fewer. So
+the crossing streams take turns by platoons instead of vehicle by vehicle (each turn costs the
+clearing time and ``gap_s``), and a platoon has at most ``platoon`` vehicles: a vehicle at the
+head of its lane waits, per conflicting lane, for at most the platoons whose heads proposed
+before it. A tail is a reservation, not a right: every follower still plans, agrees and commits
+its own slot.
 
 **Commitment.** A vehicle drives its slot only after weak agreement in the sense of 7.2.4: every
 vehicle in range has acknowledged its current plan, and no valid plan known to it conflicts
@@ -28,7 +39,9 @@ committed vehicle that falls behind its slot while it can still stop gives it up
 
 Safety argument (the one the tests and benchmarks check): if two conflicting slots were both
 committed, the later committer had acknowledged the earlier one's plan before that commit, so its
-store held that plan (committed slots never change) and its own decision saw the conflict.
+store held that plan (committed slots never change) and its own decision saw the conflict. The
+order, keys and tails included, decides only who plans around whom, never whether a vehicle may
+drive: that is the agreement's, so the argument does not depend on it.
 """
 
 from __future__ import annotations
@@ -67,14 +80,19 @@ class Slot:
     length: float
     committed: bool
     first: int | None
-    """Lamport time of the vehicle's first proposal here (None in that first proposal itself)."""
+    """The slot's place in the order: the Lamport time of the vehicle's first proposal here (None
+    in that first proposal itself), or of its platoon head's."""
     windows: tuple[Window, ...]
+    """The vehicle's own occupancy of each conflict area of its link."""
+    members: int = 0
+    """How many of the vehicles behind it on its lane and link it reserves for (its platoon's tail)."""
+    tail: tuple[Window, ...] = ()
+    """Per conflict area, from the first of those followers' entry to the last one's exit."""
 
     def value(self) -> dict[str, Any]:
         return {"id": self.vehicle, "l": self.link, "t": self.time, "v": self.speed,
                 "vc": self.cross_speed, "a": self.accel, "len": self.length, "c": self.committed,
-                "r": self.first,
-                "w": [[w.area, w.enter, w.exit] for w in self.windows]}
+                "r": self.first, "w": _encode(self.windows), "n": self.members, "tw": _encode(self.tail)}
 
     @staticmethod
     def parse(value: Any) -> Slot | None:
@@ -82,30 +100,46 @@ class Slot:
         if not isinstance(value, dict):
             return None
         try:
-            windows = tuple(Window(str(a), float(e), float(x)) for a, e, x in value["w"])
             first = value["r"]
             return Slot(str(value["id"]), str(value["l"]), float(value["t"]), float(value["v"]),
                         float(value["vc"]), float(value["a"]), float(value["len"]), bool(value["c"]),
-                        None if first is None else int(first), windows)
+                        None if first is None else int(first), _decode(value["w"]), int(value["n"]),
+                        _decode(value["tw"]))
         except (KeyError, TypeError, ValueError):
             return None
 
     def plan(self) -> EntryPlan:
         return EntryPlan(self.link, self.time, self.speed, self.cross_speed, self.accel)
 
+    @property
+    def occupied(self) -> tuple[Window, ...]:
+        """Every window the slot claims: the vehicle's own and its platoon tail's."""
+        return self.windows + self.tail
+
     def conflicts(self, other: Slot, gap: float) -> bool:
-        """Whether two slots of different links come closer than ``gap`` on a shared area."""
-        return other.link != self.link and _clash(self.windows, other.windows, gap)
+        """Whether two slots of different links (tails included) come closer than ``gap`` on a
+        shared area."""
+        return other.link != self.link and _clash(self.occupied, other.occupied, gap)
 
     @property
     def clears(self) -> float:
-        return max((w.exit for w in self.windows), default=self.time)
+        return max((w.exit for w in self.occupied), default=self.time)
+
+
+def _encode(windows: tuple[Window, ...]) -> list[list[Any]]:
+    return [[w.area, w.enter, w.exit] for w in windows]
+
+
+def _decode(value: Any) -> tuple[Window, ...]:
+    return tuple(Window(str(a), float(e), float(x)) for a, e, x in value)
 
 
 def _clash(windows: Iterable[Window], others: Iterable[Window], gap: float) -> bool:
     """Whether one of ``others`` comes closer than ``gap`` to one of ``windows`` on its area."""
-    mine = {w.area: w for w in windows}
-    return any(w.area in mine and not mine[w.area].separated(w, gap) for w in others)
+    mine: dict[str, list[Window]] = {}
+    for w in windows:
+        mine.setdefault(w.area, []).append(w)
+    return any(not m.separated(w, gap) for w in others for m in mine.get(w.area, ()))
 
 
 def rank(slot: Slot, lamport: int, agent: int) -> tuple[bool, int, int]:
@@ -152,6 +186,22 @@ class _Query:
     """Windows of the plans to respect, relative to now, on areas of this vehicle's link."""
     follow: float
     """Earliest entry (relative to now) behind the vehicle ahead."""
+
+
+@dataclass(frozen=True)
+class _Standing:
+    """What a vehicle plans around, and with which place in the order it proposes."""
+
+    leader: Slot | None
+    """The slot of the vehicle ahead on its lane."""
+    blocking: list[Window]
+    """Windows (tails included) on areas of its link of every slot of another link that is
+    committed or ranked above its own."""
+    key: int | None
+    """The order key it proposes with: its platoon head's while the vehicle ahead reserved for
+    it, else its own first proposal's (None before that one)."""
+    members: int
+    """How many of its followers it may still reserve for (the platoon bound)."""
 
 
 class SlotStrategy:
@@ -297,10 +347,10 @@ class SlotStrategy:
         dt_min, v_max = earliest_entry(a.distance, a.speed, kin, lane_speed, link_speed)
         now = b.sync_now
         spans = {s.area: s for s in self.context.geometry.spans(link.id)}
-        others = self._respected(b, old)
-        if others is None:
+        standing = self._standing(b, old)
+        if standing is None:
             return old                                 # the vehicle ahead has no slot yet
-        leader_slot, blocking = others
+        leader_slot, blocking = standing.leader, standing.blocking
         follow = 0.0
         if leader_slot is not None:
             follow = leader_slot.plan().time_at(leader_slot.length + kin.min_gap + v_max * kin.tau) - now
@@ -320,15 +370,17 @@ class SlotStrategy:
         if not result.sat:
             return old
         slot = self._checked(b, now + result.value("dt"), result.value("v"), link, spans, blocking,
-                             dt_min, follow, old)
+                             dt_min, follow, standing.key)
         if slot is None:
             return old
+        slot = self._with_tail(b, slot, spans, blocking, standing.members)
         b.node.propose(self._variable(b), slot.value(), b.local_now, self._validity(slot))
+        b.memory.setdefault("first", b.node.proposals(self._variable(b), b.local_now)[b.node.id].lamport)
         return slot
 
     def _checked(self, b: VehicleBeliefs, time: float, speed: float, link: Any,
                  spans: Mapping[str, ConflictSpan], blocking: list[Window], dt_min: float,
-                 follow: float, old: Slot | None) -> Slot | None:
+                 follow: float, first: int | None) -> Slot | None:
         """The solver's answer as a slot, if the exact occupancy model agrees it is safe."""
         kin = b.kinematics
         now = b.sync_now
@@ -342,36 +394,71 @@ class SlotStrategy:
         windows = plan.windows(spans.values(), kin.length)
         if _clash(windows, blocking, self.params.gap_s):
             return None
-        first = None if old is None else self._first(b, old)
         return Slot(b.vehicle, link.id, plan.time, plan.speed, plan.cross_speed, plan.accel,
                     kin.length, False, first, windows)
 
-    def _respected(self, b: VehicleBeliefs, mine: Slot | None) -> tuple[Slot | None, list[Window]] | None:
-        """The slot of the vehicle ahead, and the windows of every slot this vehicle must plan
-        around: committed ones and those ranked above its own. None while the vehicle ahead has
-        no slot (first come, first served along a lane)."""
+    def _standing(self, b: VehicleBeliefs, mine: Slot | None) -> _Standing | None:
+        """Where the vehicle stands among the slots it knows (see :class:`_Standing`); None while
+        the vehicle ahead has no slot (first come, first served along a lane)."""
         me = b.node.id
-        proposals = b.node.proposals(self._variable(b), b.local_now)
-        own = proposals.get(me)
-        my_rank = (False, -math.inf, -me) if mine is None or own is None else rank(mine, own.lamport, me)
         leader = b.leader.vehicle if b.leader is not None else None
-        leader_slot = None
-        blocking: list[Window] = []
         link = b.approach.link.id
-        areas = {s.area for s in self.context.geometry.spans(link)}
-        for agent, proposal in proposals.items():
-            if agent == me:
-                continue
-            slot = Slot.parse(proposal.value)
-            if slot is None:
-                continue
-            if slot.vehicle == leader:
-                leader_slot = slot
-            if slot.link != link and (slot.committed or rank(slot, proposal.lamport, agent) > my_rank):
-                blocking += [w for w in slot.windows if w.area in areas]
-        if leader is not None and leader_slot is None:
+        slots = [(agent, slot, proposal.lamport)
+                 for agent, proposal in b.node.proposals(self._variable(b), b.local_now).items()
+                 if agent != me and (slot := Slot.parse(proposal.value)) is not None]
+        ahead = next(((slot, lamport) for _, slot, lamport in slots if slot.vehicle == leader), None)
+        if leader is not None and ahead is None:
             return None
-        return leader_slot, blocking
+        leader_slot = None if ahead is None else ahead[0]
+        key, members = b.memory.get("first"), self.params.platoon - 1
+        if leader_slot is not None and leader_slot.link == link and leader_slot.members > 0:
+            key = ahead[1] if leader_slot.first is None else leader_slot.first   # type: ignore[index]
+            members = leader_slot.members - 1
+        committed = mine is not None and mine.committed
+        my_rank = (committed, -math.inf if key is None else -key, -me)
+        areas = {s.area for s in self.context.geometry.spans(link)}
+        blocking = [w for agent, slot, lamport in slots
+                    if slot.link != link and (slot.committed or rank(slot, lamport, agent) > my_rank)
+                    for w in slot.occupied if w.area in areas]
+        return _Standing(leader_slot, blocking, key, members)
+
+    def _with_tail(self, b: VehicleBeliefs, slot: Slot, spans: Mapping[str, ConflictSpan],
+                   blocking: list[Window], members: int) -> Slot:
+        """The slot with its platoon tail: windows for up to ``members`` of the vehicles its
+        sensors see behind it on its lane, in order, that take the same link and can follow it
+        closely (each within ``platoon_gap_s`` of a car-following headway behind the one ahead),
+        as long as their passages stay ``gap_s`` clear of every window it must respect. Those
+        followers plan their own slots in that time and rank as this vehicle does, so the
+        crossing streams do not interleave vehicle by vehicle."""
+        kin = b.kinematics
+        plan = slot.plan()
+        headway = plan.time_at(kin.length + kin.min_gap + slot.speed * kin.tau) - plan.time
+        now = b.sync_now
+        lane_speeds = self.context.geometry.lane_speeds
+        entry = slot.time
+        enter: dict[str, float] = {}
+        exit_: dict[str, float] = {}
+        count = 0
+        for follower in b.followers[:max(members, 0)]:
+            if follower.link is None or follower.link.id != slot.link:
+                break
+            fkin = self.context.kinematics(follower.vehicle)
+            earliest = now + earliest_entry(follower.distance, follower.speed, fkin,
+                                            fkin.limit(lane_speeds[follower.lane]),
+                                            fkin.limit(follower.link.speed_limit))[0]
+            if earliest > entry + headway + self.params.platoon_gap_s:
+                break
+            entry = max(entry + headway, earliest)
+            windows = EntryPlan(slot.link, entry, slot.speed, slot.cross_speed, slot.accel).windows(
+                spans.values(), fkin.length)
+            if _clash(windows, blocking, self.params.gap_s):
+                break
+            for w in windows:
+                enter.setdefault(w.area, w.enter)
+                exit_[w.area] = max(exit_.get(w.area, w.exit), w.exit)
+            count += 1
+        tail = tuple(Window(area, enter[area], exit_[area]) for area in enter)
+        return dataclasses.replace(slot, members=count, tail=tail)
 
     def _must_replan(self, b: VehicleBeliefs, slot: Slot) -> bool:
         """The own slot conflicts with one it must respect, or is no longer reachable."""
@@ -379,12 +466,14 @@ class SlotStrategy:
             return False
         waiting = b.approach.speed < MIN_ENTRY_SPEED
         b.memory["next_replan"] = b.local_now + (self.params.waiting_replan_s if waiting else self.params.replan_s)
-        respected = self._respected(b, slot)
-        if respected is None:
+        standing = self._standing(b, slot)
+        if standing is None:
             return False
-        _, blocking = respected
-        if _clash(slot.windows, blocking, self.params.gap_s):
+        if _clash(slot.occupied, standing.blocking, self.params.gap_s):
             return True
+        spans = {s.area: s for s in self.context.geometry.spans(slot.link)}
+        if self._with_tail(b, slot, spans, standing.blocking, standing.members).members > slot.members:
+            return True                                # more followers can join its platoon
         a = b.approach
         kin = b.kinematics
         dt_min, _ = earliest_entry(a.distance, a.speed, kin, kin.limit(self.context.geometry.lane_speeds[a.lane]),
@@ -399,9 +488,7 @@ class SlotStrategy:
         return None if proposal is None else Slot.parse(proposal.value)
 
     def _first(self, b: VehicleBeliefs, slot: Slot) -> int:
-        if slot.first is not None:
-            return slot.first
-        return b.node.proposals(self._variable(b), b.local_now)[b.node.id].lamport
+        return b.memory["first"] if slot.first is None else slot.first
 
     def _validity(self, slot: Slot) -> float:
         return slot.clears + self.params.validity_margin_s
@@ -449,6 +536,14 @@ class ProvideSlots(NegotiatedController):
         late_tolerance_s: float = 0.4
         """How far a committed vehicle may fall behind its slot before it gives it up."""
         stop_margin_m: float = 1.0
+        platoon: int = 8
+        """At most this many consecutive vehicles of one lane and link cross as a platoon: the
+        first reserves for the others behind it (its tail) and they rank as it does. A vehicle
+        at the head of its lane therefore waits, for each conflicting lane, for at most one
+        platoon whose head proposed before it (docs/traffic.md, "Platoons")."""
+        platoon_gap_s: float = 1.0
+        """A follower joins the platoon if it can enter within this of a car-following headway
+        behind the vehicle ahead; one further back starts its own."""
         validity_margin_s: float = 10.0
         """A slot stays valid this long after its planned clearing (against vanished vehicles)."""
         work_budget: int = 60
@@ -461,8 +556,9 @@ class ProvideSlots(NegotiatedController):
             return super().problems() | positive_problems(
                 self, "commit_m", "replan_s", "waiting_replan_s", "improve_s", "late_tolerance_s",
                 "validity_margin_s"
-            ) | non_negative_problems(self, "gap_s", "listen_s", "stop_margin_m") | (
-                {} if self.work_budget > 0 else {"work_budget": f"must be > 0, got {self.work_budget}"})
+            ) | non_negative_problems(self, "gap_s", "listen_s", "stop_margin_m", "platoon_gap_s") | (
+                {} if self.work_budget > 0 else {"work_budget": f"must be > 0, got {self.work_budget}"}) | (
+                {} if self.platoon >= 1 else {"platoon": f"must be >= 1, got {self.platoon}"})
 
     def make_strategy(self) -> SlotStrategy:
         return SlotStrategy(self.params, self.context)

@@ -1,0 +1,159 @@
+"""Platoons of ``provide-slots`` without SUMO: a slot's tail reserves for the followers its
+sensors see, followers rank as their head does, and no platoon grows past its bound."""
+
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass
+from typing import Any
+
+import pytest
+
+from networks import network
+from traffic.controllers.base import ControlContext
+from traffic.controllers.slots import ProvideSlots, Slot, SlotStrategy
+from traffic.crossing import VehicleBeliefs
+from traffic.geometry import NetworkGeometry
+from traffic.occupancy import EntryPlan, Kinematics, Window
+from traffic.scenario import RadioConfig
+from traffic.session import VehicleInfo
+from traffic.zones import Approach
+
+CAR = Kinematics(accel=2.6, decel=4.5, emergency_decel=9.0, max_speed=50.0, length=5.0, min_gap=2.5)
+CROSS = NetworkGeometry.from_net_file(network("cross").net_file())
+NS, WE = CROSS.links["C:1"], CROSS.links["C:10"]        # north to south, west to east: they cross
+NW = CROSS.links["C:0"]                                  # north, turning right
+VAR = "/junction/C/slots"
+
+
+@dataclass
+class Proposal:
+    value: Any
+    lamport: int
+
+
+class Node:
+    """The part of a PROViDE node the strategy reads: its id, the clock, the replicated slots."""
+
+    def __init__(self, agent: int, proposals: dict[int, Proposal]) -> None:
+        self.id = agent
+        self._proposals = proposals
+
+    def proposals(self, name: str, now: float) -> dict[int, Proposal]:
+        assert name == VAR
+        return self._proposals
+
+    def sync_time(self, now: float) -> float:
+        return now
+
+
+def strategy(vehicles: list[str], **params: Any) -> SlotStrategy:
+    infos = {v: VehicleInfo(v, ("N2C", "C2S"), "car", 0.0, CAR) for v in vehicles}
+    context = ControlContext(CROSS, None, None, random.Random(0), 0.1, 150.0, RadioConfig(), infos)  # type: ignore[arg-type]
+    return SlotStrategy(ProvideSlots.Params(**params), context)
+
+
+def on(link: Any, vehicle: str, distance: float, speed: float = 0.0) -> Approach:
+    return Approach(vehicle, "C", link.from_lane, link, distance, speed)
+
+
+def beliefs(s: SlotStrategy, me: Approach, node: Node, leader: Approach | None = None,
+            followers: tuple[Approach, ...] = ()) -> VehicleBeliefs:
+    b = VehicleBeliefs(vehicle=me.vehicle, junction="C", node=node, kinematics=CAR, geometry=CROSS,  # type: ignore[arg-type]
+                       step=0.1, strategy=s, approach=me, leader=leader, followers=followers)
+    b.local_now = 0.0
+    return b
+
+
+def slot(vehicle: str, link: Any, time: float, speed: float = 2.0, *, first: int | None = None,
+         committed: bool = False, members: int = 0, tail: tuple[Window, ...] = ()) -> Slot:
+    plan = EntryPlan(link.id, time, speed, 13.89, CAR.accel)
+    return Slot(vehicle, link.id, time, speed, 13.89, CAR.accel, CAR.length, committed, first,
+                plan.windows(CROSS.spans(link.id), CAR.length), members, tail)
+
+
+def queue(link: Any, prefix: str, n: int, start: float = 7.5) -> tuple[Approach, ...]:
+    """``n`` vehicles standing bumper to bumper behind a vehicle at the line."""
+    return tuple(on(link, f"{prefix}{i}", start + 7.5 * (i - 1)) for i in range(1, n + 1))
+
+
+def test_a_slot_travels_with_its_tail_and_conflicts_through_it() -> None:
+    tail = (Window("C:1x10", 20.0, 24.0),)
+    mine = slot("n0", NS, 5.0, members=3, tail=tail)
+    assert Slot.parse(mine.value()) == mine
+    assert Slot.parse({**mine.value(), "tw": [["C:1x10", "late", 1.0]]}) is None
+    crossing = slot("w0", WE, 21.0)
+    assert not _windows_clash(mine.windows, crossing.windows)  # clear of the head itself ...
+    assert mine.conflicts(crossing, 1.25) and crossing.conflicts(mine, 1.25)  # ... not of its tail
+    assert mine.clears == 24.0
+
+
+def _windows_clash(a: tuple[Window, ...], b: tuple[Window, ...]) -> bool:
+    return any(x.area == y.area and not x.separated(y, 1.25) for x in a for y in b)
+
+
+def test_the_tail_covers_close_followers_on_the_same_link_up_to_the_bound() -> None:
+    s = strategy([f"n{i}" for i in range(12)], platoon=4)
+    followers = queue(NS, "n", 10)
+    head = slot("n0", NS, 1.0)
+    b = beliefs(s, on(NS, "n0", 0.5), Node(1, {}), followers=followers)
+    spans = {sp.area: sp for sp in CROSS.spans(NS.id)}
+    full = s._with_tail(b, head, spans, [], members=3)
+    assert full.members == 3                                  # the bound, not the ten in the queue
+    # per area, from the first follower's entry to the last one's exit, each follower at least a
+    # car-following headway behind the one ahead
+    headway = head.plan().time_at(CAR.length + CAR.min_gap + head.speed * CAR.tau) - head.time
+    assert headway > 1.0
+    own = {w.area: w for w in head.windows}
+    assert {w.area for w in full.tail} == set(own)
+    for w in full.tail:
+        assert w.enter >= own[w.area].enter + headway - 1e-6
+        assert w.exit >= own[w.area].exit + 3 * headway - 1e-6
+    # a follower turning elsewhere ends the platoon there
+    turning = (followers[0], on(NW, "x", followers[1].distance), *followers[2:])
+    assert s._with_tail(beliefs(s, on(NS, "n0", 0.5), Node(1, {}), followers=turning), head, spans, [], 3).members == 1
+    # so does one too far behind to follow closely
+    far = (followers[0], on(NS, "n2", 80.0, 0.0))
+    assert s._with_tail(beliefs(s, on(NS, "n0", 0.5), Node(1, {}), followers=far), head, spans, [], 3).members == 1
+    # and a window it must respect stops the tail before the follower that would touch it
+    last = max(s._with_tail(b, head, spans, [], members=2).tail, key=lambda w: w.exit)
+    cut = s._with_tail(b, head, spans, [Window(last.area, last.exit - 0.5, last.exit + 0.5)], members=3)
+    assert cut.members == 1
+
+
+def test_followers_rank_as_their_head_and_the_platoon_stops_at_its_bound() -> None:
+    """A chain of followers each behind the last: the head reserves ``platoon - 1``, each
+    follower one fewer and with the head's order key; the first vehicle past the bound proposes
+    with its own key, behind a vehicle of the crossing stream that came before it."""
+    bound = 3
+    s = strategy([f"n{i}" for i in range(8)] + ["w0"], platoon=bound)
+    head_key = 10
+    crossing = slot("w0", WE, 30.0, first=12)             # came after the head, before the others
+    proposals = {100: Proposal(crossing.value(), 12)}
+    spans = {sp.area: sp for sp in CROSS.spans(NS.id)}
+    approaches = queue(NS, "n", 6, start=0.5)
+    ahead = slot(approaches[0].vehicle, NS, 1.0, first=head_key)
+    ahead = s._with_tail(beliefs(s, approaches[0], Node(1, proposals), followers=approaches[1:]),
+                         ahead, spans, [], bound - 1)
+    assert ahead.members == bound - 1
+    proposals[1] = Proposal(ahead.value(), head_key)
+    standings = []
+    for i in range(1, 5):          # vehicle i's own first proposal has Lamport time 20 + i
+        b = beliefs(s, approaches[i], Node(i + 1, proposals), leader=approaches[i - 1], followers=approaches[i + 1:])
+        b.memory["first"] = 20 + i
+        standing = s._standing(b, None)
+        assert standing is not None and standing.leader == ahead
+        standings.append((standing.key, standing.members))
+        # the crossing vehicle's slot is respected exactly by those that rank below it
+        respected = {w for w in crossing.windows if w.area in spans} <= set(standing.blocking)
+        assert respected == (standing.key > crossing.first)
+        mine = slot(approaches[i].vehicle, NS, ahead.time + 2.0, first=standing.key)
+        ahead = s._with_tail(b, mine, spans, standing.blocking, standing.members)
+        proposals[i + 1] = Proposal(ahead.value(), 20 + i)
+    # the head and two followers; then a new platoon, whose head took its own key
+    assert standings == [(head_key, 1), (head_key, 0), (23, bound - 1), (23, bound - 2)]
+
+
+@pytest.mark.parametrize("value", [0, -1])
+def test_a_platoon_bound_below_one_is_refused(value: int) -> None:
+    assert "platoon" in ProvideSlots.Params(platoon=value).problems()
