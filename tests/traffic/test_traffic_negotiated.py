@@ -126,3 +126,17 @@ def test_same_seed_same_summary(tmp_path: Path) -> None:
 
     assert stable(a) == stable(b)
     assert stable(a) != stable(c)
+
+
+def test_at_twice_the_design_demand_platoons_serve_more_than_static_lights(tmp_path: Path) -> None:
+    """Over capacity (4 000 vehicles an hour on single-lane arms), queues form on every arm.
+    Served by platoons, the junction carries at least what static lights do, and no vehicle
+    waits longer than the lights' red phases make one wait. Taking turns vehicle by vehicle
+    (``platoon = 1``) it served 2 085 vehicles an hour against the lights' 2 940 (240 s)."""
+    slots, details = run(tmp_path, "provide-slots", scale=2.0, duration=150.0)
+    lights, _ = run(tmp_path, "sumo-tls-static", scale=2.0, duration=150.0)
+    assert_safe_and_complete(slots, details, min_vehicles=150)
+    assert slots["throughput_veh_h"] >= lights["throughput_veh_h"]
+    assert slots["mean_time_loss_s"] < lights["mean_time_loss_s"]
+    assert details["max_time_loss_s"] <= json.loads((tmp_path / "cross-sumo-tls-static-1-0.0" / "details.json")
+                                                    .read_text())["max_time_loss_s"]
