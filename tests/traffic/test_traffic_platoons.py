@@ -3,10 +3,12 @@ sensors see, followers rank as their head does, and no platoon grows past its bo
 
 from __future__ import annotations
 
+import dataclasses
 import random
 from dataclasses import dataclass
 from typing import Any
 
+import msgpack
 import pytest
 
 from networks import network
@@ -77,11 +79,30 @@ def queue(link: Any, prefix: str, n: int, start: float = 7.5) -> tuple[Approach,
     return tuple(on(link, f"{prefix}{i}", start + 7.5 * (i - 1)) for i in range(1, n + 1))
 
 
-def test_a_slot_travels_with_its_tail_and_conflicts_through_it() -> None:
+def test_a_slot_travels_compactly_to_the_millisecond_windows_rounded_outwards() -> None:
+    s = strategy([])
+    head = slot("ns.12", NS, 1234.5678912, speed=5.4321)
+    mine = dataclasses.replace(head, members=3, tail=tuple(Window(w.area, w.enter + 2.0001, w.exit + 6.0004)
+                                                            for w in head.windows))
+    read = Slot.parse(mine.value(), s.areas)
+    assert read is not None and read.value() == mine.value() and read.quantised() == read
+    assert (read.vehicle, read.link, read.time, read.members) == ("ns.12", NS.id, mine.time, 3)
+    assert read.speed == pytest.approx(5.4321, abs=5e-4)
+    for before, after in zip(mine.occupied, read.occupied, strict=True):
+        assert after.area == before.area
+        assert before.enter - 1e-3 < after.enter <= before.enter + 1e-9
+        assert before.exit - 1e-9 <= after.exit < before.exit + 1e-3
+    assert len(msgpack.packb(mine.value())) < 140            # 396 bytes with area names and floats
+    broken = mine.value()
+    broken[-1] = broken[-1][:-2]                              # a window short
+    assert Slot.parse(broken, s.areas) is None
+    assert Slot.parse([*mine.value()[:1], "nowhere", *mine.value()[2:]], s.areas) is None
+    assert Slot.parse({"id": "ns.12"}, s.areas) is None
+
+
+def test_a_slot_conflicts_through_its_tail() -> None:
     tail = (Window("C:1x10", 20.0, 24.0),)
     mine = slot("n0", NS, 5.0, members=3, tail=tail)
-    assert Slot.parse(mine.value()) == mine
-    assert Slot.parse({**mine.value(), "tw": [["C:1x10", "late", 1.0]]}) is None
     crossing = slot("w0", WE, 21.0)
     assert not _windows_clash(mine.windows, crossing.windows)  # clear of the head itself ...
     assert mine.conflicts(crossing, 1.25) and crossing.conflicts(mine, 1.25)  # ... not of its tail
@@ -142,10 +163,10 @@ def test_followers_rank_as_their_head_and_the_platoon_stops_at_its_bound() -> No
         b = beliefs(s, approaches[i], Node(i + 1, proposals), leader=approaches[i - 1], followers=approaches[i + 1:])
         b.memory["first"] = 20 + i
         standing = s._standing(b, None)
-        assert standing is not None and standing.leader == ahead
+        assert standing is not None and standing.leader == ahead.quantised()
         standings.append((standing.key, standing.members))
         # the crossing vehicle's slot is respected exactly by those that rank below it
-        respected = {w for w in crossing.windows if w.area in spans} <= set(standing.blocking)
+        respected = {w for w in crossing.quantised().windows if w.area in spans} <= set(standing.blocking)
         assert respected == (standing.key > crossing.first)
         mine = slot(approaches[i].vehicle, NS, ahead.time + 2.0, first=standing.key)
         ahead = s._with_tail(b, mine, spans, standing.blocking, standing.members)

@@ -61,6 +61,12 @@ CLOCK_OFFSET_S = 1e-3
 CLOCK_DRIFT = 2e-6
 #: How long a vehicle that left a zone may stay on its medium to finish its last distributions.
 LINGER_S = 2.0
+#: Peers' heartbeats echoed in each heartbeat, the ones waiting longest first (a peer measures
+#: its round trip to this vehicle from the echo). Echoing every peer in every heartbeat made a
+#: heartbeat grow with the team and heartbeats the largest share of a vehicle's traffic (21 of
+#: 38 kB per crossing at the design demand); two a beat still give each of ten peers a round
+#: trip every half second.
+ECHOES_PER_HEARTBEAT = 2
 #: ALICA plan trees every half second: the vehicles share one plan and one task, so the team
 #: observer needs little, and the radio carries heartbeats at the beacon rate anyway.
 PLAN_TREE_PERIOD_S = 0.5
@@ -202,10 +208,11 @@ class NegotiatedController(Controller):
 
     def node_config_for(self, context: ControlContext) -> NodeConfig:
         """PROViDE settings: heartbeats at the radio's beacon rate, ids wide enough for long runs,
-        the vehicle's junction scope only."""
+        the vehicle's junction scope only, and ``ECHOES_PER_HEARTBEAT`` echoes per heartbeat."""
         return NodeConfig(heartbeat_period=1.0 / context.radio.beacon_hz, id_bits=20,
                           prior_delay=context.radio.delay_mean_s,
-                          prior_diversity=context.radio.delay_diversity_s, scopes=("/junction",))
+                          prior_diversity=context.radio.delay_diversity_s, scopes=("/junction",),
+                          max_echoes=ECHOES_PER_HEARTBEAT)
 
     # ------------------------------------------------------------------ hooks
 

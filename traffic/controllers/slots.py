@@ -48,7 +48,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -89,24 +89,36 @@ class Slot:
     tail: tuple[Window, ...] = ()
     """Per conflict area, from the first of those followers' entry to the last one's exit."""
 
-    def value(self) -> dict[str, Any]:
-        return {"id": self.vehicle, "l": self.link, "t": self.time, "v": self.speed,
-                "vc": self.cross_speed, "a": self.accel, "len": self.length, "c": self.committed,
-                "r": self.first, "w": _encode(self.windows), "n": self.members, "tw": _encode(self.tail)}
+    def value(self) -> list[Any]:
+        """The slot as it travels: a list, not a map, its windows in the order of its link's
+        conflict areas (which every vehicle knows from the map) as millisecond offsets from
+        ``time``, each rounded outwards, and its speeds, acceleration and length in thousandths.
+        A slot is in most of a vehicle's messages; with the area names and 64-bit floats it took
+        244 bytes (396 with a tail) instead of about 90 (120)."""
+        return [self.vehicle, self.link, self.time, _milli(self.speed), _milli(self.cross_speed),
+                _milli(self.accel), _milli(self.length), self.committed, self.first, self.members,
+                _offsets(self.windows, self.time), _offsets(self.tail, self.time)]
 
     @staticmethod
-    def parse(value: Any) -> Slot | None:
-        """The slot a proposal value encodes, or None for anything else (empty, foreign)."""
-        if not isinstance(value, dict):
+    def parse(value: Any, areas: Callable[[str], tuple[str, ...]]) -> Slot | None:
+        """The slot a proposal value encodes, or None for anything else (empty, foreign, or with
+        windows that do not match its link's ``areas``)."""
+        if not isinstance(value, list) or len(value) != 12:
             return None
+        vehicle, link, time, speed, cross, accel, length, committed, first, members, own, tail = value
         try:
-            first = value["r"]
-            return Slot(str(value["id"]), str(value["l"]), float(value["t"]), float(value["v"]),
-                        float(value["vc"]), float(value["a"]), float(value["len"]), bool(value["c"]),
-                        None if first is None else int(first), _decode(value["w"]), int(value["n"]),
-                        _decode(value["tw"]))
+            names = areas(str(link))
+            time = float(time)
+            return Slot(str(vehicle), str(link), time, int(speed) / 1000, int(cross) / 1000,
+                        int(accel) / 1000, int(length) / 1000, bool(committed),
+                        None if first is None else int(first), _windows(own, names, time, False),
+                        int(members), _windows(tail, names, time, True))
         except (KeyError, TypeError, ValueError):
             return None
+
+    def quantised(self) -> Slot:
+        """The slot as the others will read it (to the millisecond, windows rounded outwards)."""
+        return Slot.parse(self.value(), lambda _: tuple(w.area for w in self.windows))  # type: ignore[return-value]
 
     def plan(self) -> EntryPlan:
         return EntryPlan(self.link, self.time, self.speed, self.cross_speed, self.accel)
@@ -126,12 +138,31 @@ class Slot:
         return max((w.exit for w in self.occupied), default=self.time)
 
 
-def _encode(windows: tuple[Window, ...]) -> list[list[Any]]:
-    return [[w.area, w.enter, w.exit] for w in windows]
+#: The resolution of a slot's windows on the air. Each is rounded outwards by up to this, so
+#: vehicles plan ``gap_s`` plus twice this apart: a plan at the gap's edge must still keep the
+#: gap once both windows are read back (else it would conflict with what it was planned around).
+MILLISECOND = 1e-3
 
 
-def _decode(value: Any) -> tuple[Window, ...]:
-    return tuple(Window(str(a), float(e), float(x)) for a, e, x in value)
+def _milli(x: float) -> int:
+    return round(x * 1000.0)
+
+
+def _offsets(windows: tuple[Window, ...], origin: float) -> list[int]:
+    """Enter and exit of each window in milliseconds after ``origin``: enters rounded down,
+    exits up (so a window never shrinks), each within a nanosecond so that a slot read back
+    encodes to the same numbers."""
+    out = []
+    for w in windows:
+        out += [math.floor((w.enter - origin) * 1000.0 + 1e-6), math.ceil((w.exit - origin) * 1000.0 - 1e-6)]
+    return out
+
+
+def _windows(offsets: Any, areas: tuple[str, ...], origin: float, optional: bool) -> tuple[Window, ...]:
+    if not isinstance(offsets, list) or (len(offsets) != 2 * len(areas) and not (optional and not offsets)):
+        raise ValueError(f"{len(offsets) if isinstance(offsets, list) else offsets!r} offsets for {len(areas)} areas")
+    return tuple(Window(area, origin + int(offsets[2 * i]) / 1000, origin + int(offsets[2 * i + 1]) / 1000)
+                 for i, area in enumerate(areas) if offsets)
 
 
 def _clash(windows: Iterable[Window], others: Iterable[Window], gap: float) -> bool:
@@ -148,17 +179,18 @@ def rank(slot: Slot, lamport: int, agent: int) -> tuple[bool, int, int]:
     return (slot.committed, -first, -agent)
 
 
-def slot_agreement(gap: float):
+def slot_agreement(gap: float, areas: Callable[[str], tuple[str, ...]]):
     """Weak agreement for slots (7.2.4): the own slot, once every agent in range acknowledged it
-    and no valid slot known conflicts with it; else EMPTY."""
+    and no valid slot known conflicts with it; else EMPTY. ``areas`` names the conflict areas of
+    a link, in the order its slots list their windows."""
 
     def decide(view: DecisionView) -> Any:
         own = view.own
-        mine = None if own is None else Slot.parse(own.value)
+        mine = None if own is None else Slot.parse(own.value, areas)
         if mine is None or not (view.team - {view.agent}) <= view.acknowledged:
             return EMPTY
         for agent, proposal in view.proposals.items():
-            other = Slot.parse(proposal.value) if agent != view.agent else None
+            other = Slot.parse(proposal.value, areas) if agent != view.agent else None
             if other is not None and mine.conflicts(other, gap):
                 return EMPTY
         return own.value  # type: ignore[union-attr]
@@ -210,7 +242,12 @@ class SlotStrategy:
     def __init__(self, params: ProvideSlots.Params, context: ControlContext) -> None:
         self.params = params
         self.context = context
-        self.decision = slot_agreement(params.gap_s)
+        self.decision = slot_agreement(params.gap_s, self.areas)
+        self._planning_gap = params.gap_s + 2 * MILLISECOND
+
+    def areas(self, link: str) -> tuple[str, ...]:
+        """The conflict areas of a link, in the order of its spans (and of a slot's windows)."""
+        return tuple(span.area for span in self.context.geometry.spans(link))
 
     def _variable(self, b: VehicleBeliefs) -> str:
         return f"/junction/{b.junction}/slots"
@@ -242,7 +279,7 @@ class SlotStrategy:
             return
         b.speed_wish = self._speed(b, slot)
         if b.approach.distance <= self.params.commit_m and \
-                Slot.parse(b.node.decide(self._variable(b), b.local_now)) == slot:
+                Slot.parse(b.node.decide(self._variable(b), b.local_now), self.areas) == slot:
             if b.objection(b.approach.link, lambda: self._clearance(b, slot)) is not None:
                 self.context.recorder.yielded_to_unheard(b.vehicle, b.junction)
                 return
@@ -324,7 +361,7 @@ class SlotStrategy:
         def reach(s: float) -> Any:                    # time from the line to arc length s
             return (sqrt(v * v + 2.0 * acc * min_(s, ramp)) - v) / acc + max_(0.0, s - ramp) / vc
 
-        gap = self.params.gap_s
+        gap = self._planning_gap
         c0, k, cap = q.brake_delay
         parts = [dt >= max(q.dt_min, q.follow), v <= q.v_max,
                  dt >= c0 + k * (cap - v) * (cap - v),   # braking to a slow entry takes time
@@ -373,7 +410,7 @@ class SlotStrategy:
                              dt_min, follow, standing.key)
         if slot is None:
             return old
-        slot = self._with_tail(b, slot, spans, blocking, standing.members)
+        slot = self._with_tail(b, slot, spans, blocking, standing.members).quantised()
         b.node.propose(self._variable(b), slot.value(), b.local_now, self._validity(slot))
         b.memory.setdefault("first", b.node.proposals(self._variable(b), b.local_now)[b.node.id].lamport)
         return slot
@@ -392,7 +429,7 @@ class SlotStrategy:
             return None                                # not reachable: too fast for that entry
         plan = EntryPlan(link.id, time, speed, max(kin.limit(link.speed_limit), speed), kin.accel)
         windows = plan.windows(spans.values(), kin.length)
-        if _clash(windows, blocking, self.params.gap_s):
+        if _clash(windows, blocking, self._planning_gap):
             return None
         return Slot(b.vehicle, link.id, plan.time, plan.speed, plan.cross_speed, plan.accel,
                     kin.length, False, first, windows)
@@ -405,7 +442,7 @@ class SlotStrategy:
         link = b.approach.link.id
         slots = [(agent, slot, proposal.lamport)
                  for agent, proposal in b.node.proposals(self._variable(b), b.local_now).items()
-                 if agent != me and (slot := Slot.parse(proposal.value)) is not None]
+                 if agent != me and (slot := Slot.parse(proposal.value, self.areas)) is not None]
         ahead = next(((slot, lamport) for _, slot, lamport in slots if slot.vehicle == leader), None)
         if leader is not None and ahead is None:
             return None
@@ -451,7 +488,7 @@ class SlotStrategy:
             entry = max(entry + headway, earliest)
             windows = EntryPlan(slot.link, entry, slot.speed, slot.cross_speed, slot.accel).windows(
                 spans.values(), fkin.length)
-            if _clash(windows, blocking, self.params.gap_s):
+            if _clash(windows, blocking, self._planning_gap):
                 break
             for w in windows:
                 enter.setdefault(w.area, w.enter)
@@ -485,7 +522,7 @@ class SlotStrategy:
 
     def _own(self, b: VehicleBeliefs) -> Slot | None:
         proposal = b.node.proposals(self._variable(b), b.local_now).get(b.node.id)
-        return None if proposal is None else Slot.parse(proposal.value)
+        return None if proposal is None else Slot.parse(proposal.value, self.areas)
 
     def _first(self, b: VehicleBeliefs, slot: Slot) -> int:
         return b.memory["first"] if slot.first is None else slot.first
