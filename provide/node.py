@@ -40,7 +40,7 @@ from .wire import (Ack, Bye, Codec, Command, DropReason, Dropped, Heartbeat, Mes
 
 #: Timers due within this margin of the wake-up time fire in it (float round trips of drivers).
 _EPSILON = 1e-9
-#: Own heartbeat send times remembered to check the echoes peers send back.
+#: Own heartbeats (number to local send time) remembered to check the echoes peers send back.
 _ECHOED_BEATS = 16
 
 _TYPES: dict[type, MsgType] = {Heartbeat: MsgType.HEARTBEAT, Command: MsgType.COMMAND,
@@ -114,7 +114,8 @@ class Node:
         self._vars: dict[str, Variable] = {}
         self._team = Team(self.config)
         self._links: dict[int, Link] = {}
-        self._echoes: dict[int, tuple[float, float]] = {}
+        self._echoes: dict[int, tuple[int, float]] = {}
+        """Per peer, the number of its last heartbeat and when it came, until echoed."""
         self._clock_diffs: dict[int, float] = {}
         self._hb_seq = 0
         self._commands: dict[tuple[str, int | None], CommandTask] = {}
@@ -127,7 +128,7 @@ class Node:
         self._timers: list[tuple[float, int, _Timer, Any]] = []
         self._timer_seq = 0
         self._timers_compact = 256
-        self._beats: deque[float] = deque(maxlen=_ECHOED_BEATS)
+        self._beats: dict[int, float] = {}
         self._lamport_steps = StepFilter(self.config.max_lamport_step, self.config.persistence)
         self._clock_steps = StepFilter(self.config.max_clock_step, self.config.persistence)
         self._seq_steps = StepFilter(self.config.max_missed, self.config.persistence)
@@ -774,11 +775,12 @@ class Node:
                 link.resequence()
         link.heartbeat(now, m.seq)
         echo = m.echo_for(self.id)
-        if echo is not None and echo[0] in self._beats:      # it echoes a heartbeat of ours
-            rtt = now - echo[0] - echo[1]
+        sent = None if echo is None else self._beats.get(echo[0])
+        if sent is not None:                                  # it echoes a heartbeat of ours
+            rtt = now - sent - echo[1]                        # type: ignore[index]
             if rtt >= 0.0:
                 link.round_trip(now, rtt)
-        self._echoes[m.sender] = (m.local_time, now)
+        self._echoes[m.sender] = (m.seq, now)
         diff = m.sync_time + link.mean_delay - self._clock.target(now)
         if self._clock_steps.admit(m.sender, diff, now):
             self._clock_diffs[m.sender] = diff
@@ -1088,14 +1090,16 @@ class Node:
             self._clock.adjust(now, self.config.clock_gain * sum(diffs) / (len(diffs) + 1))
             self._clock_diffs.clear()
         peers = list(self._echoes)[: self.config.max_echoes]
-        sent = tuple(self._echoes[p][0] for p in peers)
+        seqs = tuple(self._echoes[p][0] for p in peers)
         hold = tuple(max(now - self._echoes[p][1], 0.0) for p in peers)
         for peer in peers:
             del self._echoes[peer]
         self._hb_seq += 1
-        self._beats.append(now)
+        self._beats[self._hb_seq] = now
+        if len(self._beats) > _ECHOED_BEATS:
+            del self._beats[next(iter(self._beats))]
         self._emit(None, Heartbeat(self.id, self._hb_seq, self.config.heartbeat_period, now,
-                                   self._clock.target(now), tuple(peers), sent, hold, self.incarnation))
+                                   self._clock.target(now), tuple(peers), seqs, hold, self.incarnation))
         self._schedule(now + self.config.heartbeat_period, _Timer.HEARTBEAT, None)
 
     def _resend_command(self, task: CommandTask, now: float) -> None:

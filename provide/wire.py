@@ -27,13 +27,14 @@ from .methods import Acceptance, Distribution
 from .names import check_name
 from .proposal import EMPTY, Proposal, shape
 
-VERSION = 2
+VERSION = 3
 MAX_INT = 2**63 - 1
 #: Bytes of a packet that are not the value, at most: header, identifiers, a name of 255
 #: four-byte characters, the proposal's other fields (an agent list that does not fit is left out).
 VALUE_OVERHEAD = 1200
+#: An echo's hold time travels in whole microseconds.
+PER_SECOND = 1_000_000
 _INT = {int}
-_FLOAT = {float}
 
 
 class MsgType(IntEnum):
@@ -68,8 +69,11 @@ class DropReason(Enum):
 
 @dataclass(frozen=True, slots=True)
 class Heartbeat:
-    """Presence, clock data, and echoes: peer ``echo_peers[i]``'s last heartbeat, sent at its
-    local time ``echo_sent[i]``, was held ``echo_hold[i]`` seconds before this one went out."""
+    """Presence, clock data, and echoes: peer ``echo_peers[i]``'s heartbeat number
+    ``echo_seqs[i]`` was held ``echo_hold[i]`` seconds before this one went out.
+
+    An echo names the heartbeat by its number, not its send time, and the hold travels in whole
+    microseconds: three bytes each where two 64-bit floats took eighteen."""
 
     sender: int
     seq: int
@@ -77,17 +81,17 @@ class Heartbeat:
     local_time: float
     sync_time: float
     echo_peers: tuple[int, ...] = ()
-    echo_sent: tuple[float, ...] = ()
+    echo_seqs: tuple[int, ...] = ()
     echo_hold: tuple[float, ...] = ()
     incarnation: int = 1
 
-    def echo_for(self, agent: int) -> tuple[float, float] | None:
-        """(sent, hold) of the echo addressed to ``agent``, if any."""
+    def echo_for(self, agent: int) -> tuple[int, float] | None:
+        """(heartbeat number, hold) of the echo addressed to ``agent``, if any."""
         try:
             i = self.echo_peers.index(agent)
         except ValueError:
             return None
-        return self.echo_sent[i], self.echo_hold[i]
+        return self.echo_seqs[i], self.echo_hold[i]
 
 
 @dataclass(frozen=True, slots=True)
@@ -284,8 +288,8 @@ class Codec:
     def encode(self, m: Message) -> bytes:
         if isinstance(m, Heartbeat):
             body: list[Any] = [m.seq, float(m.period), float(m.local_time), float(m.sync_time),
-                               list(m.echo_peers), [float(x) for x in m.echo_sent],
-                               [float(x) for x in m.echo_hold]]
+                               list(m.echo_peers), list(m.echo_seqs),
+                               [round(x * PER_SECOND) for x in m.echo_hold]]
             kind = MsgType.HEARTBEAT
         elif isinstance(m, Command):
             body = [m.msg_id, m.name, self._proposal(m.proposal), list(m.awaiting), m.update]
@@ -392,14 +396,13 @@ class Codec:
             raise _Invalid(f"bad agent list {_brief(items)}")
         return tuple(items)
 
-    def _times(self, value: Any, length: int, nonnegative: bool) -> tuple[float, ...]:
+    def _counts(self, value: Any, length: int) -> tuple[int, ...]:
+        """A list of ``length`` integers in [0, MAX_INT], checked with C-level passes."""
         items = _list(value, length)
         if not items:
             return ()
-        if set(map(type, items)) != _FLOAT or not all(map(math.isfinite, items)):
-            raise _Invalid(f"bad time list {_brief(items)}")
-        if nonnegative and min(items) < 0.0:
-            raise _Invalid(f"negative duration in {_brief(items)}")
+        if set(map(type, items)) != _INT or min(items) < 0 or max(items) > MAX_INT:
+            raise _Invalid(f"bad count list {_brief(items)}")
         return tuple(items)
 
     def _value(self, value: Any, big: bool) -> Any:
@@ -443,7 +446,8 @@ class Codec:
                 raise _Invalid("heartbeat period is zero")
             peers = self._agents(f[4])
             return Heartbeat(sender, _int(f[0]), period, _time(f[2]), _time(f[3]), peers,
-                             self._times(f[5], len(peers), False), self._times(f[6], len(peers), True), inc)
+                             self._counts(f[5], len(peers)),
+                             tuple(x / PER_SECOND for x in self._counts(f[6], len(peers))), inc)
         if kind is MsgType.COMMAND:
             _list(f, 5)
             proposal = self._decode_proposal(f[2], sender, big)

@@ -41,12 +41,13 @@ def with_value(packet: list, value_bytes: bytes) -> bytes:
 _SEQ = itertools.count(1)
 
 
-def heartbeat(sender: int, sync_time: float, period: float = 0.2, echo: tuple[int, float] | None = None,
+def heartbeat(sender: int, sync_time: float, period: float = 0.2, echo: tuple[int, int] | None = None,
               seq: int | None = None) -> bytes:
-    """A heartbeat of ``sender``, newer than every one built before (unless ``seq`` is given)."""
-    peers, sent, hold = ((echo[0],), (echo[1],), (0.0,)) if echo else ((), (), ())
+    """A heartbeat of ``sender``, newer than every one built before (unless ``seq`` is given),
+    echoing heartbeat ``echo[1]`` of agent ``echo[0]``."""
+    peers, seqs, hold = ((echo[0],), (echo[1],), (0.0,)) if echo else ((), (), ())
     return CODEC.encode(Heartbeat(sender, next(_SEQ) if seq is None else seq, period, sync_time, sync_time,
-                                  peers, sent, hold))
+                                  peers, seqs, hold))
 
 
 def drive(node: Node, packets, start: float = 0.0, step: float = 1e-3) -> float:
@@ -179,11 +180,10 @@ def test_a_team_whose_clocks_start_a_minute_apart_still_synchronises(team_of):
 def test_an_echo_of_a_heartbeat_never_sent_gives_no_round_trip_sample():
     node = Node(1, CONFIG)
     node.wake(0.5)                                    # its first heartbeat goes out
-    node.receive(heartbeat(9, 0.5, echo=(1, -1000.0)), 0.6)
+    beat = CODEC.decode(node.take_outgoing()[0].data)
+    node.receive(heartbeat(9, 0.5, echo=(1, beat.seq + 1)), 0.6)
     assert node.link(9).delay.samples == 0
-    sent = node.take_outgoing()[0]
-    beat = CODEC.decode(sent.data)
-    node.receive(heartbeat(9, 0.6, echo=(1, beat.local_time)), 0.7)
+    node.receive(heartbeat(9, 0.6, echo=(1, beat.seq)), 0.7)
     assert node.link(9).delay.samples == 1
 
 
@@ -240,19 +240,19 @@ def test_a_heartbeat_period_above_the_limit_is_dropped():
 @pytest.mark.parametrize("depth, reason", [(33, DropReason.TOO_DEEP), (1000, DropReason.TOO_DEEP),
                                            (100_000, DropReason.OVERSIZED)])
 def test_values_nested_too_deep_are_dropped_never_raised(depth, reason):
-    packet = with_value([2, 2, 7, 1, CODEC.message_id(3, 7), "/x", [3, False, "@value@", 0.0, None, 2, 0],
+    packet = with_value([3, 2, 7, 1, CODEC.message_id(3, 7), "/x", [3, False, "@value@", 0.0, None, 2, 0],
                          [], False], nested(depth))
     result = CODEC.decode(packet)
     assert isinstance(result, Dropped) and result.reason is reason
-    ok = with_value([2, 2, 7, 1, CODEC.message_id(3, 7), "/x", [3, False, "@value@", 0.0, None, 2, 0],
+    ok = with_value([3, 2, 7, 1, CODEC.message_id(3, 7), "/x", [3, False, "@value@", 0.0, None, 2, 0],
                      [], False], nested(31))
     assert isinstance(CODEC.decode(ok), Command)           # 31 lists around an integer: depth 31
 
 
 @pytest.mark.parametrize("packet", [
-    [2, 2, 7, 1, CODEC.message_id(3, 7), "/x", ["@value@", False, 1, 0.0, None, 2, 0], [], False],  # lamport
-    [2, 2, 7, 1, CODEC.message_id(3, 7), "@value@", [3, False, 1, 0.0, None, 2, 0], [], False],  # name
-    ["@value@", 2, 7, 1], [2, "@value@", 7, 1], [2, 2, 7, "@value@"], [2, 1, 7, 1, "@value@", 0.5, 1.0, 1.0, [], [], []],
+    [3, 2, 7, 1, CODEC.message_id(3, 7), "/x", ["@value@", False, 1, 0.0, None, 2, 0], [], False],  # lamport
+    [3, 2, 7, 1, CODEC.message_id(3, 7), "@value@", [3, False, 1, 0.0, None, 2, 0], [], False],  # name
+    ["@value@", 2, 7, 1], [3, "@value@", 7, 1], [3, 2, 7, "@value@"], [3, 1, 7, 1, "@value@", 0.5, 1.0, 1.0, [], [], []],
 ])
 def test_deep_structures_in_any_field_are_dropped_with_a_short_detail(packet):
     result = CODEC.decode(with_value(packet, nested(1000)))
@@ -263,10 +263,10 @@ def test_deep_structures_in_any_field_are_dropped_with_a_short_detail(packet):
 def test_a_remote_write_nested_deep_is_dropped_and_writes_within_the_limit_are_answered(depth):
     node = Node(2, CONFIG)
     node.declare("/goal", Distribution.LOCAL)
-    deep = with_value([2, 6, 1, 1, CODEC.message_id(5, 1), 1, "/goal", False, "@value@", None], nested(depth))
+    deep = with_value([3, 6, 1, 1, CODEC.message_id(5, 1), 1, "/goal", False, "@value@", None], nested(depth))
     node.receive(deep, 0.1)
     assert node.stats.dropped[DropReason.TOO_DEEP] == 1 and node.own("/goal", 0.1) is EMPTY
-    fits = with_value([2, 6, 1, 1, CODEC.message_id(6, 1), 2, "/goal", False, "@value@", None], nested(31))
+    fits = with_value([3, 6, 1, 1, CODEC.message_id(6, 1), 2, "/goal", False, "@value@", None], nested(31))
     node.receive(fits, 0.2)
     responses = [CODEC.decode(o.data) for o in node.take_outgoing() if o.dest == 1]
     assert len(responses) == 1 and isinstance(responses[0], Response)

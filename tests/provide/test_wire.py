@@ -13,7 +13,7 @@ E = Proposal(7, EMPTY, 13, 3.5, None, Distribution.MONOTONIC_UPDATES, Acceptance
 MID = codec.message_id(40, 7)
 
 MESSAGES = [
-    Heartbeat(7, 3, 0.5, 12.0, 12.5, (2, 9), (1.0, 1.5), (0.1, 0.0)),
+    Heartbeat(7, 3, 0.5, 12.0, 12.5, (2, 9), (41, 2**40), (0.1, 0.0)),
     Heartbeat(7, 1, 0.5, 12.0, 12.5),
     Command(7, MID, "/a/b", P, (), False),
     Command(7, MID, "/a/b", E, (2, 3), True),
@@ -44,24 +44,27 @@ def raw(*fields):
 @pytest.mark.parametrize("data, reason", [
     (b"\xc1", DropReason.MALFORMED),
     (b"\x93\x02", DropReason.TRUNCATED),
-    (raw(2, 8, 7, 1, False) + b"\x00", DropReason.MALFORMED),
+    (raw(3, 8, 7, 1, False) + b"\x00", DropReason.MALFORMED),
     (raw(1, 8, 7, False), DropReason.VERSION),                  # version 1: no incarnation
-    (raw(3, 8, 7, 1, False), DropReason.VERSION),
+    (raw(2, 8, 7, 1, False), DropReason.VERSION),              # version 2: echoes by send time
+    (raw(4, 8, 7, 1, False), DropReason.VERSION),
     (raw(True, 8, 7, 1, False), DropReason.VERSION),
-    (raw(2, 99, 7, 1, False), DropReason.UNKNOWN_TYPE),
-    (raw(2, 8, 0, 1, False), DropReason.INVALID_FIELD),        # agent id 0
-    (raw(2, 8, 7, 0, False), DropReason.INVALID_FIELD),        # incarnation 0
-    (raw(2, 8, 7, "1", False), DropReason.INVALID_FIELD),
-    (raw(2, 8, 7), DropReason.INVALID_FIELD),                  # no incarnation
-    (raw(2, 8, 7, 1, False, "extra"), DropReason.INVALID_FIELD),
-    (raw(2, 5, 7, 1, codec.message_id(3, 8), 3, "/x"), DropReason.INVALID_FIELD),   # id of another sender
-    (raw(2, 5, 7, 1, MID, 3, "no-slash"), DropReason.INVALID_FIELD),
-    (raw(2, 1, 7, 1, 1, 0.5, 1.0, 1.0, [2], [1.0], [-0.1]), DropReason.INVALID_FIELD),  # negative hold
-    (raw(2, 1, 7, 1, 1, 0.5, 1.0, float("nan"), [], [], []), DropReason.INVALID_FIELD),
-    (raw(2, 2, 7, 1, MID, "/x", [1, False, 0, 0.0, None, 9, 0], [], False), DropReason.INVALID_FIELD),
+    (raw(3, 99, 7, 1, False), DropReason.UNKNOWN_TYPE),
+    (raw(3, 8, 0, 1, False), DropReason.INVALID_FIELD),        # agent id 0
+    (raw(3, 8, 7, 0, False), DropReason.INVALID_FIELD),        # incarnation 0
+    (raw(3, 8, 7, "1", False), DropReason.INVALID_FIELD),
+    (raw(3, 8, 7), DropReason.INVALID_FIELD),                  # no incarnation
+    (raw(3, 8, 7, 1, False, "extra"), DropReason.INVALID_FIELD),
+    (raw(3, 5, 7, 1, codec.message_id(3, 8), 3, "/x"), DropReason.INVALID_FIELD),   # id of another sender
+    (raw(3, 5, 7, 1, MID, 3, "no-slash"), DropReason.INVALID_FIELD),
+    (raw(3, 1, 7, 1, 1, 0.5, 1.0, 1.0, [2], [1], [-1]), DropReason.INVALID_FIELD),     # negative hold
+    (raw(3, 1, 7, 1, 1, 0.5, 1.0, 1.0, [2], [1.0], [1]), DropReason.INVALID_FIELD),    # a number as a time
+    (raw(3, 1, 7, 1, 1, 0.5, 1.0, 1.0, [2, 3], [1], [1]), DropReason.INVALID_FIELD),   # an echo short
+    (raw(3, 1, 7, 1, 1, 0.5, 1.0, float("nan"), [], [], []), DropReason.INVALID_FIELD),
+    (raw(3, 2, 7, 1, MID, "/x", [1, False, 0, 0.0, None, 9, 0], [], False), DropReason.INVALID_FIELD),
     (b"\x00" * 70000, DropReason.OVERSIZED),
-    (raw(2, 2, 7, 1, MID, "/x", [1, False, 0, 0.0, None, 2, 0], [[1]], False), DropReason.INVALID_FIELD),
-    (raw(2, 8, [1], 1), DropReason.INVALID_FIELD),
+    (raw(3, 2, 7, 1, MID, "/x", [1, False, 0, 0.0, None, 2, 0], [[1]], False), DropReason.INVALID_FIELD),
+    (raw(3, 8, [1], 1), DropReason.INVALID_FIELD),
 ])
 def test_invalid_packets_are_dropped_with_a_reason(data, reason):
     result = codec.decode(data)

@@ -6,6 +6,7 @@ hundreds of seeds is ``python -m provide.bench faults`` (docs/benchmarks.md, "Re
 
 from __future__ import annotations
 
+import dataclasses
 import os
 
 import pytest
@@ -34,8 +35,12 @@ def test_prototypes_stay_safe_and_recover_under_crash_restart_and_network_faults
 
 
 def test_the_paxos_check_finds_acceptors_that_forget_on_restart():
-    """The same runs with volatile acceptors (no store) do break agreement: the check is real."""
+    """Runs with volatile acceptors (no store) do break agreement, and the same runs with the
+    store do not: the check is real. Four restarts a run, because with two only about one seed
+    in two hundred happens to crash an acceptor between its promise and the next round."""
+    faults = dataclasses.replace(FAULTS, restarts=4)
+    config = lambda seed: NodeConfig(heartbeat_period=0.2, seed=seed)   # noqa: E731
     unsafe = next((seed for seed in range(100)
-                   if PaxosRun(seed, FAULTS, NodeConfig(heartbeat_period=0.2, seed=seed),
-                                durable=False).execute().violations), None)
+                   if PaxosRun(seed, faults, config(seed), durable=False).execute().violations), None)
     assert unsafe is not None
+    assert not PaxosRun(unsafe, faults, config(unsafe), durable=True).execute().violations

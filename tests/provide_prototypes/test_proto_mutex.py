@@ -117,6 +117,7 @@ def test_a_holder_cut_off_at_its_grant_loses_the_lock_with_its_supporters_copies
     team[1].subscribe(NAME, cut_off_at_grant)
     team.run(1.0)
     mx[1].request(team.now(1))
+    team.run(1.002)                                     # agent 2 asks second, not in a tie
     mx[2].request(team.now(2))
     lost_at = None
     while team.net.now < 4.0:
