@@ -107,6 +107,11 @@ NETWORKS: dict[str, NetworkSpec] = {
             "2x2 grid of 4-arm junctions 200 m apart, single-lane streets",
             ("A", "B", "C", "D"),
         ),
+        NetworkSpec(
+            "city",
+            "4x4 grid of 4-arm junctions 200 m apart, two-lane arterials, one-lane side streets, turns",
+            tuple(f"{column}{row}" for row in "1234" for column in "ABCD"),
+        ),
     )
 }
 
