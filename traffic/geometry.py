@@ -24,6 +24,7 @@ from pathlib import Path
 
 import numpy as np
 import sumolib
+from scipy.spatial import cKDTree
 
 __all__ = [
     "ConflictArea",
@@ -334,6 +335,23 @@ def _distances(points: np.ndarray, polyline: np.ndarray) -> np.ndarray:
     return np.sqrt(((points[:, None, :] - nearest) ** 2).sum(axis=2)).min(axis=1)
 
 
+def _near(points: np.ndarray, polyline: np.ndarray, width: float) -> np.ndarray:
+    """Which points are closer than ``width`` to the polyline through ``polyline``'s samples.
+
+    The same as ``_distances(points, polyline) < width``, measured against every segment only
+    where the nearest sample leaves it open: a point's distance to the polyline is at most its
+    distance to the nearest sample and at least that less half the longest segment. (Measuring
+    every point against every segment made the 16 junctions of ``city`` take 11 s to read.)
+    """
+    to_sample, _ = cKDTree(polyline).query(points)
+    half = 0.5 * float(np.hypot(*np.diff(polyline, axis=0).T).max())
+    near = to_sample < width
+    unsure = ~near & (to_sample - half < width)
+    if unsure.any():
+        near[unsure] = _distances(points[unsure], polyline) < width
+    return near
+
+
 def _conflict(
     node: sumolib.net.node.Node,
     a: Link,
@@ -344,8 +362,8 @@ def _conflict(
     resolution: float,
 ) -> ConflictArea | None:
     (xy_a, s_a), (xy_b, s_b) = sa, sb
-    near_a = _distances(xy_a, xy_b) < width
-    near_b = _distances(xy_b, xy_a) < width
+    near_a = _near(xy_a, xy_b, width)
+    near_b = _near(xy_b, xy_a, width)
     if not near_a.any() or not near_b.any():
         return None
     kind = ConflictKind.MERGING if a.to_lane == b.to_lane else ConflictKind.CROSSING

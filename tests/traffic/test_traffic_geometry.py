@@ -5,11 +5,13 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+import numpy as np
 import pytest
 import sumolib
+from scipy.spatial import cKDTree
 
 from networks import NETWORKS, network
-from traffic.geometry import ConflictKind, NetworkGeometry
+from traffic.geometry import ConflictKind, NetworkGeometry, _distances, _near
 
 
 def skewed_crossing(
@@ -83,6 +85,20 @@ def test_crossing_area_matches_closed_form(tmp_path: Path, angle: float) -> None
         assert span.enter == pytest.approx(radius - half, abs=2 * resolution)
         assert span.exit == pytest.approx(radius + half, abs=2 * resolution)
     assert area.centre == pytest.approx((0.0, 0.0), abs=0.1)
+
+
+def test_near_is_the_distance_to_every_segment_below_the_width() -> None:
+    """The sample tree only decides what the segments would: random polylines with segments
+    longer than the width put many points in the band where the nearest sample is not enough."""
+    rng = np.random.default_rng(3)
+    unsure = 0
+    for _ in range(60):
+        polyline = np.cumsum(rng.normal(scale=2.0, size=(int(rng.integers(2, 30)), 2)), axis=0)
+        points = rng.uniform(polyline.min(axis=0) - 3.0, polyline.max(axis=0) + 3.0, size=(300, 2))
+        exact = _distances(points, polyline) < 1.5
+        assert (_near(points, polyline, 1.5) == exact).all()
+        unsure += int((exact & (cKDTree(polyline).query(points)[0] >= 1.5)).sum())
+    assert unsure > 100          # near the polyline but not near any sample: the band was tested
 
 
 def test_parallel_roads_do_not_conflict(tmp_path: Path) -> None:
