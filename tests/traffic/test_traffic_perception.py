@@ -60,7 +60,7 @@ def test_can_stop_is_what_braking_after_one_step_achieves(speed: float) -> None:
     assert not can_stop(Approach("v", "C", "l", None, -0.1, 0.0), CAR, STEP)  # past the line
 
 
-@pytest.mark.parametrize("name", ["cross", "cross2", "tee", "grid"])
+@pytest.mark.parametrize("name", ["cross", "cross2", "tee", "grid", "city"])
 def test_precedence_is_a_total_order_with_the_major_road_first(name: str) -> None:
     geometry = NetworkGeometry.from_net_file(network(name).net_file())
     for junction in geometry.junctions.values():

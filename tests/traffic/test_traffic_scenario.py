@@ -33,7 +33,7 @@ def write(tmp_path: Path, text: str, name: str = "s.toml") -> Path:
 
 def test_every_bundled_scenario_loads_and_names_a_bundled_network() -> None:
     names = bundled_scenarios()
-    assert {"demo", "cross", "cross2", "tee", "grid"} <= set(names)
+    assert {"demo", "cross", "cross2", "tee", "grid", "city"} <= set(names)
     for name in names:
         scenario = load_scenario(name)
         assert scenario.network in networks.NETWORKS
