@@ -34,7 +34,8 @@ def test_no_coordination_collides_and_both_checks_count_it(tmp_path: Path) -> No
     assert summary["messages_per_vehicle"] == 0.0 and summary["bytes_per_vehicle"] == 0.0
 
 
-@pytest.mark.parametrize(("name", "seed"), [("cross", 1), ("cross", 2), ("cross2", 1), ("tee", 1), ("grid", 1)])
+@pytest.mark.parametrize(("name", "seed"), [("cross", 1), ("cross", 2), ("cross2", 1), ("tee", 1), ("grid", 1),
+                                           ("city", 1)])
 def test_reservation_is_collision_free_and_everyone_finishes(tmp_path: Path, name: str, seed: int) -> None:
     summary, details, out = run(tmp_path, name, "reservation", seed=seed, duration=60)
     assert summary["collisions"] == 0
