@@ -72,6 +72,10 @@ def test_queued_vehicles_join_the_team_as_those_ahead_cross(tmp_path: Path) -> N
 
 
 NETWORKS = ["cross", "cross2", "tee", "grid"]
+"""Every bundled network but ``city``: one 30 s run of ``provide-slots`` there takes 36 s of wall
+time (48 vehicles crossing four to seven junctions each, real-time factor 4.4), so its five runs
+here would add minutes to the suite; ``traffic run city --controller provide-slots`` is its check
+until the controllers are fast enough for a timed test."""
 
 
 @pytest.mark.parametrize("name", NETWORKS)
