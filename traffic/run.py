@@ -131,6 +131,7 @@ def _run(scenario: Scenario, out: Path, progress: bool) -> dict[str, Any]:
             log_file=out / "sumo.log",
             time_to_teleport=scenario.time_to_teleport,
             scale=scenario.demand.scale,
+            collision_action=cls.collision_action,
         )
     )
     recorder = ControlRecorder()

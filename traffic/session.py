@@ -4,7 +4,8 @@ libsumo runs one simulation per process (DESIGN.md 6.1), so a session is the onl
 process; parallel runs are separate processes (``traffic compare``). Junction collisions are
 checked (``--collision.check-junctions``) and only reported (``--collision.action warn``), so the
 vehicles stay and every collision can be counted; the tripinfo file is written for every vehicle,
-unfinished ones included.
+unfinished ones included. The free-flow bound alone runs with ``--collision.action none``
+(:class:`CollisionAction`).
 
 Per step the session makes a fixed, small number of libsumo calls: one simulation step, one
 read of the departed/arrived lists (a subscription), one read of every vehicle's subscribed
@@ -16,13 +17,14 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from enum import StrEnum
 from pathlib import Path
 
 import libsumo
 
 from traffic.occupancy import Kinematics
 
-__all__ = ["LANE_CHANGE_MODE_LOCKED", "LANE_CHANGE_MODE_STRATEGIC", "LANE_CHANGE_MODE_SUMO",
+__all__ = ["CollisionAction", "LANE_CHANGE_MODE_LOCKED", "LANE_CHANGE_MODE_STRATEGIC", "LANE_CHANGE_MODE_SUMO",
            "SUMO_VEHICLE_VARIABLES", "SessionConfig", "SumoSession", "VehicleInfo", "VehicleState"]
 
 SPEED_MODE_SUMO = 31
@@ -37,6 +39,20 @@ LANE_CHANGE_MODE_STRATEGIC = 513
 changes respect the gaps of others."""
 LANE_CHANGE_MODE_LOCKED = 512
 """No lane change of the vehicle's own (a right to cross is for one link)."""
+
+
+
+class CollisionAction(StrEnum):
+    """SUMO's ``--collision.action``: what SUMO does when it detects a collision."""
+
+    WARN = "warn"
+    """Report it (``libsumo.simulation.getCollisions``) and leave both vehicles driving: every
+    controller's runs, so each collision is counted."""
+    NONE = "none"
+    """No collision detection at all, so nothing about a collision can ever stop a vehicle: the
+    free-flow bound (``traffic.controllers.uncoordinated.FreeFlow``), whose overlaps only the
+    occupancy check sees."""
+
 
 SUMO_VEHICLE_VARIABLES = (
     libsumo.VAR_LANE_ID,
@@ -88,6 +104,7 @@ class SessionConfig:
     log_file: Path
     time_to_teleport: float = -1.0
     scale: float = 1.0
+    collision_action: CollisionAction = CollisionAction.WARN
 
 
 class SumoSession:
@@ -113,7 +130,7 @@ class SumoSession:
             "--seed", str(c.seed),
             "--scale", repr(c.scale),
             "--collision.check-junctions", "true",
-            "--collision.action", "warn",
+            "--collision.action", c.collision_action.value,
             "--time-to-teleport", repr(c.time_to_teleport),
             "--tripinfo-output", str(c.tripinfo_file),
             "--tripinfo-output.write-unfinished", "true",

@@ -34,6 +34,19 @@ def test_no_coordination_collides_and_both_checks_count_it(tmp_path: Path) -> No
     assert summary["messages_per_vehicle"] == 0.0 and summary["bytes_per_vehicle"] == 0.0
 
 
+def test_free_flow_drives_as_none_with_sumo_collision_handling_off(tmp_path: Path) -> None:
+    """The free-flow bound: the same trips as ``none`` (SUMO's ``warn`` stops nobody either),
+    but SUMO runs with ``--collision.action none`` and so reports nothing; the occupancy check
+    still sees every overlap."""
+    none, none_details, none_out = run(tmp_path, "cross", "none", duration=60)
+    free, free_details, free_out = run(tmp_path, "cross", "free-flow", duration=60)
+    assert none_details["sumo_collisions"] and free_details["sumo_collisions"] == []
+    assert free_details["area_overlaps"] == none_details["area_overlaps"] != []
+    assert free["collisions"] == len(free_details["area_overlaps"])
+    assert read_tripinfo(free_out / "tripinfo.xml") == read_tripinfo(none_out / "tripinfo.xml")
+    assert free["mean_time_loss_s"] == none["mean_time_loss_s"] < 1.0
+
+
 @pytest.mark.parametrize(("name", "seed"), [("cross", 1), ("cross", 2), ("cross2", 1), ("tee", 1), ("grid", 1)])
 def test_reservation_is_collision_free_and_everyone_finishes(tmp_path: Path, name: str, seed: int) -> None:
     summary, details, out = run(tmp_path, name, "reservation", seed=seed, duration=60)

@@ -11,12 +11,12 @@ from traffic.controllers.mutex import ProvideMutex
 from traffic.controllers.reservation import Reservation
 from traffic.controllers.slots import ProvideSlots
 from traffic.controllers.sumo import SumoPriority, SumoTlsActuated, SumoTlsStatic
-from traffic.controllers.uncoordinated import Uncoordinated
+from traffic.controllers.uncoordinated import FreeFlow, Uncoordinated
 
 __all__ = ["CONTROLLERS", "Controller"]
 
 CONTROLLERS: dict[str, type[Controller]] = {
     cls.name: cls
     for cls in (SumoPriority, SumoTlsStatic, SumoTlsActuated, Reservation, Uncoordinated,
-                ProvideMutex, ProvideSlots)
+                FreeFlow, ProvideMutex, ProvideSlots)
 }

@@ -25,7 +25,7 @@ from traffic.geometry import Link, NetworkGeometry
 from traffic.metrics import ControlRecorder
 from traffic.occupancy import Kinematics
 from traffic.scenario import PerceptionConfig, RadioConfig
-from traffic.session import SPEED_MODE_SUMO, VehicleInfo, VehicleState
+from traffic.session import SPEED_MODE_SUMO, CollisionAction, VehicleInfo, VehicleState
 from traffic.zones import Approach
 
 __all__ = ["ControlContext", "Controller", "RouteCrossing", "Traffic", "VehicleCommands"]
@@ -136,6 +136,9 @@ class Controller:
     """Set on every vehicle at departure (31: SUMO's right of way; 55: ours)."""
     variant: ClassVar[Variant] = Variant.PRIORITY
     """Which variant of a bundled network the controller runs on."""
+    collision_action: ClassVar[CollisionAction] = CollisionAction.WARN
+    """What SUMO does on a collision: report it and let the vehicles drive on, for every
+    controller but the free-flow bound."""
     uses_radio: ClassVar[bool] = False
     """Whether results depend on the radio (``traffic compare`` runs others once per seed)."""
     uses_perception: ClassVar[bool] = False
