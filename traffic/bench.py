@@ -6,6 +6,8 @@
     python -m traffic.bench safety [--networks cross,cross2,tee,grid]
         [--controllers provide-slots,provide-mutex] [--loss 0.9,0.95,1] [--seeds 3] [--duration 60]
         [--jobs 2] [--json]
+    python -m traffic.bench saturation [--networks ...] [--scales 1,1.5,2] [--losses 0,0.1,0.3,0.5]
+        [--seeds 5] [--controllers ...] [--duration T] [--jobs 2] [--out DIR] [--quick] [--json]
 
 ``baseline`` reproduces DESIGN.md 6.1 on the single 4-arm junction (the bundled ``cross``
 scenario: 600 veh/h per direction N-S, 400 veh/h per direction E-W, 600 s): SUMO's static and
@@ -296,7 +298,16 @@ def saturation_report(grids: Sequence[GridResult]) -> dict[str, Any]:
 def saturation(grid: SaturationGrid, controllers: list[str], jobs: int, out: Path) -> dict[str, Any]:
     """Every controller on every network at every demand (``scale`` times the network's default)
     and base loss, with the free-flow bound at the same demand in the same grid; each network's
-    bundled scenario, its seed and the next ones, its own duration unless the grid gives one."""
+    bundled scenario, its seed and the next ones, its own duration unless the grid gives one.
+
+    How long: the default grid is 65 runs per network and demand (two negotiating controllers x
+    4 losses x 5 seeds, four baselines and the bound x 5 seeds). Measured on ``cross`` (600 s,
+    seed 1, loss 0, --jobs 2 on the shared 2-core machine, docs/benchmarks.md) a run of
+    provide-slots takes 198 s of wall time at demand 1 and 360 s at 2, provide-mutex 322 s and
+    371 s, the bound 5 s; so about 5.5 hours per network of cross's size at --jobs 2, a day or
+    more for the default networks (the multi-junction ones are not measured and cost more).
+    ``--quick`` took 9.4 minutes there. Use --out: an interrupted grid resumes.
+    """
     start = time.perf_counter()
     grids = []
     for network in grid.networks:
