@@ -15,6 +15,9 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
+from cnsmt import Param
+from cnsmt.terms import finite_number
+
 from alica.running_plan import RunningPlan
 
 if TYPE_CHECKING:
@@ -98,16 +101,33 @@ class ConstraintContext:
 
     ``var(name)`` gives a plan variable (a solver variable, or a tuple of them for a vector);
     ``agent_vars(name)`` gives an agent variable as a mapping from agent id (ascending) to the
-    agent's instance, over the agents currently assigned to the variable's entry point.
+    agent's instance, over the agents currently assigned to the variable's entry point;
+    ``param(name, value)`` a number that changes from query to query, as a solver parameter.
     """
 
-    __slots__ = ("context", "_plan_vars", "_agent_vars")
+    __slots__ = ("context", "_plan_vars", "_agent_vars", "values")
 
     def __init__(self, context: Context, plan_vars: Mapping[str, Any],
                  agent_vars: Mapping[str, Mapping[int, Any]]) -> None:
         self.context = context
         self._plan_vars = plan_vars
         self._agent_vars = agent_vars
+        self.values: dict[str, float] = {}
+        """The parameters' values of this query, by name."""
+
+    def param(self, name: str, value: float) -> Param:
+        """``value`` as the CNSMT parameter ``name`` (docs/cnsmt.md, "Problems with parameters").
+
+        A constraint written with parameters in place of the numbers that change between queries
+        (positions, times, other agents' plans) has the same terms at every query of the same
+        shape, so the solver lowers and compiles it once and only binds the numbers afterwards;
+        written with the numbers themselves, every query is a new problem. A name means one
+        value within a query."""
+        number = finite_number(value, f"parameter {name!r}")
+        if self.values.setdefault(name, number) != number:
+            raise ValueError(f"parameter {name!r} given two values in one query: "
+                             f"{self.values[name]} and {number}")
+        return Param(name)
 
     @property
     def world(self) -> Any:

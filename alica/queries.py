@@ -147,6 +147,8 @@ def build_problem(ctx: Context, variables: Sequence[str]) -> BuiltProblem:
         terms.append(term)
     constraint = terms[0] if len(terms) == 1 else And(*terms) if terms else True
     built.problem = Problem(constraint, sum_(utilities) if utilities else None, variables=solver_vars)
+    if cctx.values:                     # the parameters the constraints made and kept
+        built.problem = built.problem.bind({n: cctx.values[n] for n in built.problem.parameter_names})
     built.constraints = len(terms)
     return built
 

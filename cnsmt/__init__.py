@@ -41,12 +41,13 @@ from .terms import (
 _LAZY = {
     "CNSMT": "smt", "GSolver": "gsolver", "Z3Solver": "z3solver", "UnsupportedByZ3": "z3solver",
     "Problem": "problem", "Result": "problem", "Solver": "problem", "Status": "problem",
-    "RpropConfig": "localsearch",
+    "RpropConfig": "localsearch", "LoweringCache": "lowering",
 }
 
 if TYPE_CHECKING:
     from .gsolver import GSolver
     from .localsearch import RpropConfig
+    from .lowering import LoweringCache
     from .problem import Problem, Result, Solver, Status
     from .smt import CNSMT
     from .z3solver import UnsupportedByZ3, Z3Solver
@@ -61,6 +62,7 @@ def __getattr__(name: str):
 
 __all__ = [
     "CNSMT", "GSolver", "Z3Solver", "UnsupportedByZ3", "Problem", "Result", "Solver", "Status", "RpropConfig",
+    "LoweringCache",
     "Var", "Param", "Term", "Formula", "Atom", "And", "Or", "Not", "Implies", "const",
     "sqrt", "sin", "cos", "tan", "exp", "log", "abs_", "min_", "max_", "sum_",
 ]

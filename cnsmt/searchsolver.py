@@ -39,7 +39,7 @@ class SearchSolver:
     name = ""
 
     def __init__(self, seed: int, n_seeds: int, rprop: RpropConfig, eq_tolerance: float, cache: bool,
-                 utility_steps: int, default_work_budget: int) -> None:
+                 utility_steps: int, default_work_budget: int, lowerings: LoweringCache | None = None) -> None:
         if n_seeds < 1 or utility_steps < 0 or default_work_budget < 1:
             raise ValueError(f"{type(self).__name__} needs n_seeds >= 1, utility_steps >= 0 and a positive "
                              f"default_work_budget, got {n_seeds}, {utility_steps}, {default_work_budget}")
@@ -52,7 +52,7 @@ class SearchSolver:
         self.cache = cache
         self.utility_steps = utility_steps
         self.default_work_budget = default_work_budget
-        self._lowerings = LoweringCache()
+        self._lowerings = LoweringCache() if lowerings is None else lowerings
         self._solutions: dict[tuple[str, ...], dict[str, float]] = {}
 
     def _begin(self, problem: Problem, time_budget: float | None, seeds: Sequence[Mapping[str, float]],

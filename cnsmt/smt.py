@@ -47,6 +47,7 @@ import numpy as np
 
 from .compiled import distinct
 from .localsearch import RpropConfig, SearchResult, ascend_utility, rprop
+from .lowering import LoweringCache
 from .membership import Conjunction, ConjunctionWithClauses, Literal, LiteralBlock
 from .problem import DEFAULT_EQ_TOLERANCE, Problem, Result, Status, verified
 from .refine import CANDIDATES, climb
@@ -67,6 +68,8 @@ class CNSMT(SearchSolver):
     """The CNSMT solver (chapter 6). ``interval_propagation=False`` is the dissertation's
     "CNSMT-no IP". ``cache`` keeps the last solution of each variable set as a seed for the next
     call (6.5.4); with it off, a call's result depends only on its arguments and the seed.
+    ``lowerings`` shares lowered problems with other solvers (one :class:`LoweringCache` for many
+    agents asking queries of the same shape: each solver's own holds only its last few).
     ``guard_seeds`` and ``guard_steps`` size a decision's guarded clause search
     (:meth:`_Search._guarded_search`); ``guard_seeds=0`` leaves it out, so that each clause search
     keeps only the asserted literals."""
@@ -78,8 +81,8 @@ class CNSMT(SearchSolver):
                  eq_tolerance: float = DEFAULT_EQ_TOLERANCE, cache: bool = True,
                  utility_steps: int = 40, default_work_budget: int = DEFAULT_WORK_BUDGET,
                  probe_seeds: int = 64, utility_tolerance: float = 1e-3, refine_rounds: int = 12,
-                 guard_seeds: int = 16, guard_steps: int = 20) -> None:
-        super().__init__(seed, n_seeds, rprop, eq_tolerance, cache, utility_steps, default_work_budget)
+                 guard_seeds: int = 16, guard_steps: int = 20, lowerings: LoweringCache | None = None) -> None:
+        super().__init__(seed, n_seeds, rprop, eq_tolerance, cache, utility_steps, default_work_budget, lowerings)
         if restarts < 0 or clause_seeds < 1 or probe_seeds < 0 or guard_seeds < 0 or guard_steps < 1:
             raise ValueError(f"CNSMT needs restarts, probe_seeds and guard_seeds >= 0 and clause_seeds and "
                              f"guard_steps >= 1, got {restarts}, {probe_seeds}, {guard_seeds}, {clause_seeds}, "

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from cnsmt import CNSMT, Status
+from cnsmt import CNSMT, And, Status
 from provide import Node, NodeConfig, SimNetwork, UniformChannel
 
 from alica import (Condition, Engine, EntryPoint, Negotiation, Plan, Program, Role, State, Task,
@@ -168,3 +168,55 @@ def test_provide_query_returns_only_the_negotiated_value() -> None:
     key = "/alica/negotiation/Top/Run/Slots/slots"
     proposals = engines[1].port.proposals(key, net.local_time(1))
     assert sorted(proposals) == [1, 2, 3]
+
+
+def _near_target(c):
+    """z within 0.5 of the world's target, preferring it high; written with a parameter, or with
+    the number in place when the world says so (the same problem, but a new one every time)."""
+    target = c.world.target if c.world.flag("inline") else c.param("target", c.world.target)
+    z = c.var("z")
+    return And((z - target) * (z - target) < 0.25, z > 0.5 * c.param("half", 2.0)), z
+
+
+def _twice(c):
+    return c.var("z") > c.param("target", c.world.target) + c.param("target", c.world.target + 1.0)
+
+
+def _param_program(condition) -> Program:
+    plan = Plan("P", (State("S"),), (EntryPoint("t", Task("t"), "S", 1, None),),
+                runtime_condition=Condition(None, condition, ("z",)), variables=(Variable("z", 0, 10),))
+    return Program(Plan("Top", (State("Run", (plan,)),), (EntryPoint("top", Task("top"), "Run", 1, None),)),
+                   (Role("R"),))
+
+
+def test_parameters_give_the_answer_of_the_numbers_and_keep_the_terms_from_query_to_query() -> None:
+    hub = MemoryHub()
+    world = World()
+    engine = Engine(_param_program(_near_target), 1, "R", hub.port(1), world=world, solver=CNSMT(seed=3, cache=False))
+    run([engine], hub, 0.0, 0.3)
+    ctx = Context(engine, engine.node("Top/Run/P"), 0.3)
+    answers, terms = [], set()
+    for target in (3.0, 7.0):
+        world.target = target                                  # type: ignore[attr-defined]
+        built = build_problem(ctx, ["z"])
+        assert built.problem.values == {"target": target, "half": 2.0}
+        terms.add(id(built.problem.constraint))
+        answers.append(engine.query(ctx, ["z"], work_budget=20).value("z"))
+    assert len(terms) == 1                                     # one template, two bindings
+    world.flags["inline"] = True
+    inline = []
+    for target in (3.0, 7.0):
+        world.target = target                                  # type: ignore[attr-defined]
+        inline.append(engine.query(ctx, ["z"], work_budget=20).value("z"))
+        assert build_problem(ctx, ["z"]).problem.parameter_names == ("half",)
+    assert answers == pytest.approx(inline, abs=1e-6) and answers[1] == pytest.approx(7.5, abs=1e-2)
+
+
+def test_a_parameter_means_one_value_in_a_query() -> None:
+    hub = MemoryHub()
+    world = World()
+    world.target = 1.0                                         # type: ignore[attr-defined]
+    engine = Engine(_param_program(_twice), 1, "R", hub.port(1), world=world, solver=CNSMT(seed=3))
+    run([engine], hub, 0.0, 0.3)
+    with pytest.raises(ValueError, match="parameter 'target' given two values in one query: 1.0 and 2.0"):
+        build_problem(Context(engine, engine.node("Top/Run/P"), 0.3), ["z"])

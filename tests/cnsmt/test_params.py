@@ -157,3 +157,20 @@ def test_z3_solves_a_binding():
     r = Z3Solver().solve(Problem(And(x * x < Param("r"), x > Param("s"))).bind(r=4.0, s=1.0, bounds={"x": (0, 3)}),
                          time_budget=5)
     assert r.status is Status.SAT and 1.0 < r.assignment["x"] < 2.0
+
+
+def test_solvers_sharing_a_lowering_cache_lower_a_rebuilt_template_once(monkeypatch):
+    """Agents that each rebuild the same template and solve it with their own solver: with one
+    shared LoweringCache the template is lowered once for all of them, and every answer is the
+    one a solver of its own gives."""
+    lowered = []
+    real = cnsmt.lowering.lower
+    monkeypatch.setattr(cnsmt.lowering, "lower", lambda *args: lowered.append(args) or real(*args))
+    shared = cnsmt.LoweringCache(size=4)
+    for i, (va, vb, vc) in enumerate(BINDINGS):
+        problem = Problem(*template_terms(a, b, c)).bind(a=va, b=vb, c=vc)   # rebuilt by each agent
+        answer = CNSMT(seed=i, lowerings=shared, cache=False).solve(problem, work_budget=20)
+        alone = CNSMT(seed=i, cache=False).solve(Problem(*template_terms(a, b, c)).bind(a=va, b=vb, c=vc),
+                                                 work_budget=20)
+        assert (answer.status, answer.assignment, answer.utility) == (alone.status, alone.assignment, alone.utility)
+    assert len(lowered) == 1 + len(BINDINGS)                   # once shared, once per lone solver

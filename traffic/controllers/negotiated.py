@@ -40,7 +40,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 from alica import Engine, EngineConfig, ProvidePort
-from cnsmt import CNSMT
+from cnsmt import CNSMT, LoweringCache
 from provide import LocalClock, Node, NodeConfig, SimNetwork
 from traffic.controllers.base import ControlContext, Controller, Traffic
 from traffic.controllers.speeds import SpeedCommander
@@ -67,6 +67,10 @@ LINGER_S = 2.0
 #: 38 kB per crossing at the design demand); two a beat still give each of ten peers a round
 #: trip every half second.
 ECHOES_PER_HEARTBEAT = 2
+#: Lowered planning problems the vehicles' solvers share: every vehicle asks queries of the same
+#: few shapes (a slot query's shape is the number of windows it must respect), and one vehicle
+#: asks too few for a cache of its own to pay.
+LOWERED_PROBLEMS = 64
 #: ALICA plan trees every half second: the vehicles share one plan and one task, so the team
 #: observer needs little, and the radio carries heartbeats at the beacon rate anyway.
 PLAN_TREE_PERIOD_S = 0.5
@@ -196,6 +200,7 @@ class NegotiatedController(Controller):
         self.program = crossing_program()
         self.engine_config = EngineConfig(plan_tree_period=PLAN_TREE_PERIOD_S)
         self._solver_seed = seeds.randrange(2**31)
+        self._lowerings = LoweringCache(size=LOWERED_PROBLEMS)
         self._arrivals: list[Approach] = []
         self.sensors = Sensors(context.perception.range_m, context.geometry, context.kinematics, self._moves)
         self._move_links: dict[tuple[str, str], tuple[Link, ...]] = {}
@@ -231,7 +236,8 @@ class NegotiatedController(Controller):
         beliefs.local_now = junction.medium.local_time(approach.vehicle)
         self.strategy.joined(beliefs)
         engine = Engine(self.program, node.id, "vehicle", ProvidePort(node), world=beliefs,
-                        config=self.engine_config, solver=CNSMT(seed=self._solver_seed))
+                        config=self.engine_config,
+                        solver=CNSMT(seed=self._solver_seed, lowerings=self._lowerings))
         junction.agents[approach.vehicle] = CrossingAgent(beliefs, node, engine)
 
     def on_zone_leave(self, time: float, vehicle: str, junction: str) -> None:

@@ -215,7 +215,9 @@ class _Query:
     length: float
     spans: Mapping[str, ConflictSpan]
     blocking: tuple[Window, ...]
-    """Windows of the plans to respect, relative to now, on areas of this vehicle's link."""
+    """Windows of the plans to respect, relative to now, on areas of this vehicle's link; not
+    those that end ``gap`` before the earliest entry (no entry can come near them: they would
+    only make the problem bigger)."""
     follow: float
     """Earliest entry (relative to now) behind the vehicle ahead."""
 
@@ -351,25 +353,28 @@ class SlotStrategy:
     # ------------------------------------------------------------------ planning
 
     def constraint(self, cctx: ConstraintContext) -> Any:
-        """The slot problem of the prepared query, over ``dt`` and ``v`` (see the module doc)."""
+        """The slot problem of the prepared query, over ``dt`` and ``v`` (see the module doc).
+        Its numbers are parameters (``cctx.param``): every query with as many windows to respect
+        has the same terms, which CNSMT lowers and compiles once."""
         b: VehicleBeliefs = cctx.world
         q: _Query = b.memory["query"]
         dt, v = cctx.var("dt"), cctx.var("v")
-        acc, vc = q.accel, q.cross_speed
+        p = cctx.param
+        acc, vc, length = p("acc", q.accel), p("vc", q.cross_speed), p("length", q.length)
         ramp = (vc * vc - v * v) / (2.0 * acc)
 
-        def reach(s: float) -> Any:                    # time from the line to arc length s
+        def reach(s: Any) -> Any:                      # time from the line to arc length s
             return (sqrt(v * v + 2.0 * acc * min_(s, ramp)) - v) / acc + max_(0.0, s - ramp) / vc
 
-        gap = self._planning_gap
-        c0, k, cap = q.brake_delay
-        parts = [dt >= max(q.dt_min, q.follow), v <= q.v_max,
+        gap = p("gap", self._planning_gap)
+        c0, k, cap = (p(name, x) for name, x in zip(("c0", "k", "cap"), q.brake_delay))
+        parts = [dt >= p("dt_min", max(q.dt_min, q.follow)), v <= p("v_max", q.v_max),
                  dt >= c0 + k * (cap - v) * (cap - v),   # braking to a slow entry takes time
-                 Or(v <= q.v_late, dt * v <= q.d)]     # late and fast needs room to speed up
-        for w in q.blocking:
+                 Or(v <= p("v_late", q.v_late), dt * v <= p("d", q.d))]   # late and fast needs room
+        for i, w in enumerate(q.blocking):
             span = q.spans[w.area]
-            parts.append(Or(dt + reach(span.exit + q.length) + gap <= w.enter,
-                            w.exit + gap <= dt + reach(span.enter)))
+            parts.append(Or(dt + reach(p(f"out{i}", span.exit) + length) + gap <= p(f"enter{i}", w.enter),
+                            p(f"exit{i}", w.exit) + gap <= dt + reach(p(f"in{i}", span.enter))))
         return And(*parts), -dt + 0.01 * v
 
     def _replan(self, b: VehicleBeliefs, ctx: Context, old: Slot | None) -> Slot | None:
@@ -402,7 +407,9 @@ class SlotStrategy:
             v_late=max(math.sqrt(2.0 * kin.accel * max(a.distance - self.params.stop_margin_m, 0.0)),
                        MIN_ENTRY_SPEED),
             accel=kin.accel, cross_speed=max(link_speed, v_max), length=kin.length, spans=spans,
-            blocking=tuple(Window(w.area, w.enter - now, w.exit - now) for w in blocking), follow=follow)
+            blocking=tuple(Window(w.area, w.enter - now, w.exit - now) for w in blocking
+                           if w.exit - now + self._planning_gap > max(dt_min, follow)),
+            follow=follow)
         result = ctx.query(["dt", "v"], work_budget=self.params.work_budget)
         if not result.sat:
             return old
