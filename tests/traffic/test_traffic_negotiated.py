@@ -79,7 +79,7 @@ until the controllers are fast enough for a timed test."""
 
 
 @pytest.mark.parametrize("name", NETWORKS)
-@pytest.mark.parametrize("loss", [0.0, 0.3])
+@pytest.mark.parametrize("loss", [0.0, 0.5])
 def test_slots_are_safe_on_every_network(tmp_path: Path, name: str, loss: float) -> None:
     """``cross2`` at seed 1 without loss collided at 20.5 s before lane changes were locked
     from commitment on (a vehicle crossed on a slot planned for the other lane's link)."""
@@ -142,5 +142,8 @@ def test_at_twice_the_design_demand_platoons_serve_more_than_static_lights(tmp_p
     assert_safe_and_complete(slots, details, min_vehicles=150)
     assert slots["throughput_veh_h"] >= lights["throughput_veh_h"]
     assert slots["mean_time_loss_s"] < lights["mean_time_loss_s"]
+    # a vehicle's traffic does not grow with the queues: heartbeats of a fixed size (two echoes),
+    # compact slots (38 kB per crossing at the design demand before either, 49 kB here)
+    assert slots["bytes_per_vehicle"] < 20_000
     assert details["max_time_loss_s"] <= json.loads((tmp_path / "cross-sumo-tls-static-1-0.0" / "details.json")
                                                     .read_text())["max_time_loss_s"]
