@@ -24,8 +24,8 @@ import csv
 import json
 import math
 import xml.etree.ElementTree as ET
-from collections import defaultdict
-from collections.abc import Iterable
+from collections import Counter, defaultdict
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -72,6 +72,9 @@ class ControlRecorder:
     fallbacks: set[tuple[str, str]] = field(default_factory=set)
     """(vehicle, junction) pairs where the vehicle took its right without the negotiation's
     agreement, its radio failing, on what its sensors saw."""
+    plan_rules: Counter[str] = field(default_factory=Counter)
+    """How often each ALICA rule fired, summed over the agents of ``plan_agents`` crossings."""
+    plan_agents: int = 0
 
     def message(self, sender: str, nbytes: int) -> None:
         """One message put on the medium by ``sender`` (a vehicle id, or infrastructure)."""
@@ -93,6 +96,11 @@ class ControlRecorder:
 
     def fell_back(self, vehicle: str, junction: str) -> None:
         self.fallbacks.add((vehicle, junction))
+
+    def plan_ran(self, rules: Mapping[str, int]) -> None:
+        """One vehicle's ALICA agent at one junction is done: what its rules did there."""
+        self.plan_rules.update(rules)
+        self.plan_agents += 1
 
 
 @dataclass(frozen=True, slots=True)
@@ -338,6 +346,7 @@ def summarise(run: RunRecord) -> tuple[dict[str, Any], dict[str, Any]]:
         "entered_without_right": sorted(map(list, run.recorder.unauthorised)),
         "yielded_to_unheard": len(run.recorder.yielded),
         "fell_back": len(run.recorder.fallbacks),
+        "alica_rules": {"agents": run.recorder.plan_agents, "fired": dict(sorted(run.recorder.plan_rules.items()))},
         "messages": messages,
         "bytes": nbytes,
         "finished": len(finished),

@@ -34,6 +34,10 @@ def assert_safe_and_complete(summary: dict, details: dict, min_vehicles: int = 1
     assert summary["vehicles"] >= min_vehicles and summary["unfinished"] == 0
     assert details["decisions"] >= summary["vehicles"]   # every vehicle obtained a right to cross
     assert summary["messages_per_vehicle"] > 10.0        # they negotiated over the radio
+    plans = details["alica_rules"]                       # every crossing's plan, counted when done:
+    assert plans["agents"] >= summary["vehicles"]        # its transitions Approach -> Negotiate ->
+    assert plans["fired"]["transition"] >= 2 * plans["agents"]   # Cross, its task allocated
+    assert plans["fired"]["allocation"] >= plans["agents"]
 
 
 @pytest.mark.parametrize(("seed", "loss"), [(1, 0.0), (2, 0.0), (1, 0.5), (3, 0.5)])

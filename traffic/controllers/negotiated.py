@@ -249,6 +249,16 @@ class NegotiatedController(Controller):
             return
         self.strategy.left(agent.beliefs)
         agents.medium.depart(vehicle, time)
+        self._count_rules(agent)
+
+    def close(self) -> None:
+        for junction in self.junctions.values():
+            for agent in junction.agents.values():
+                self._count_rules(agent)
+
+    def _count_rules(self, agent: CrossingAgent) -> None:
+        """What the vehicle's plan did at the junction, for ``details.json``'s ``alica_rules``."""
+        self.context.recorder.plan_ran({rule.value: n for rule, n in agent.engine.stats.rules.items() if n})
 
     def on_arrive(self, time: float, vehicle: str) -> None:
         self._lane_modes.pop(vehicle, None)
