@@ -10,6 +10,7 @@ import struct
 import time
 from collections.abc import Callable
 
+import msgpack
 import pytest
 
 from provide import (EMPTY, Acceptance, AgentLeft, Decision, Distribution, DropReason,
@@ -18,7 +19,7 @@ from provide import auth
 from provide.auth import TeamKey
 from provide.prototypes import Mutex
 from provide.udp import UdpConfig, UdpTransport, parse_address, peek_sender, start
-from provide.wire import Codec, Command
+from provide.wire import VERSION, Codec, Command
 
 from .conftest import free_port
 
@@ -177,7 +178,7 @@ def test_without_a_key_sealed_and_malformed_packets_are_the_nodes_to_drop(group)
         (t,) = await team(group, 1)
         sender = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         try:
-            for packet in (TeamKey(KEY, 5).seal(b"\x90"), b"\xc1garbage", b"\x94\x02\x63\x05\x01"):
+            for packet in (TeamKey(KEY, 5).seal(b"\x90"), b"\xc1garbage", msgpack.packb([VERSION, 99, 5, 1])):
                 sender.sendto(packet, t.address)
             await wait_until(lambda: sum(t.node.stats.dropped.values()) == 3)
             assert t.node.stats.dropped[DropReason.MALFORMED] == 2
