@@ -252,6 +252,7 @@ class NegotiatedController(Controller):
         self._count_rules(agent)
 
     def close(self) -> None:
+        """The run ended: the plans of the vehicles still in a zone are counted too."""
         for junction in self.junctions.values():
             for agent in junction.agents.values():
                 self._count_rules(agent)
