@@ -73,5 +73,8 @@ def test_leader_and_lane_order() -> None:
     assert traffic.leader(zones.current[("c", "C")]).vehicle == "b"
     assert traffic.leader(zones.current[("b", "C")]).vehicle == "a"
     assert traffic.leader(zones.current[("a", "C")]) is None
+    # behind a vehicle still approaching: those on its lane further back, nearest first
+    assert [f.vehicle for f in traffic.followers(zones.current[("b", "C")])] == ["c"]
+    assert traffic.followers(zones.current[("c", "C")]) == []
     assert [a.vehicle for a in traffic.zone("C")] == ["a", "b", "c"]
     assert set(traffic.positions()) == {"a", "b", "c"}
