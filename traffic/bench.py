@@ -301,12 +301,12 @@ def saturation(grid: SaturationGrid, controllers: list[str], jobs: int, out: Pat
     bundled scenario, its seed and the next ones, its own duration unless the grid gives one.
 
     How long: the default grid is 65 runs per network and demand (two negotiating controllers x
-    4 losses x 5 seeds, four baselines and the bound x 5 seeds). Measured on ``cross`` (600 s,
-    seed 1, loss 0, --jobs 2 on the shared 2-core machine, docs/benchmarks.md) a run of
-    provide-slots takes 198 s of wall time at demand 1 and 360 s at 2, provide-mutex 322 s and
-    371 s, the bound 5 s; so about 5.5 hours per network of cross's size at --jobs 2, a day or
-    more for the default networks (the multi-junction ones are not measured and cost more).
-    ``--quick`` took 9.4 minutes there. Use --out: an interrupted grid resumes.
+    4 losses x 5 seeds, four baselines and the bound x 5 seeds). On ``cross`` at --jobs 2 on the
+    shared 2-core machine (docs/benchmarks.md, "Saturation"): provide-slots, every baseline and
+    the bound at demand 1, 1.5 and 2, losses 0 and 0.3, three seeds (63 runs) took 15.5 minutes;
+    a provide-mutex run takes 5-6 minutes (322 s at demand 1, 371 s at 2, seed 1), so the mutex
+    runs dominate: about 4 hours per network of cross's size, most of a day for the default
+    networks (the multi-junction ones cost more). Use --out: an interrupted grid resumes.
     """
     start = time.perf_counter()
     grids = []

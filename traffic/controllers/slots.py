@@ -246,10 +246,15 @@ class SlotStrategy:
         self.context = context
         self.decision = slot_agreement(params.gap_s, self.areas)
         self._planning_gap = params.gap_s + 2 * MILLISECOND
+        self._areas: dict[str, tuple[str, ...]] = {}
 
     def areas(self, link: str) -> tuple[str, ...]:
-        """The conflict areas of a link, in the order of its spans (and of a slot's windows)."""
-        return tuple(span.area for span in self.context.geometry.spans(link))
+        """The conflict areas of a link, in the order of its spans (and of a slot's windows);
+        read for every slot parsed, so kept per link."""
+        names = self._areas.get(link)
+        if names is None:
+            names = self._areas[link] = tuple(span.area for span in self.context.geometry.spans(link))
+        return names
 
     def _variable(self, b: VehicleBeliefs) -> str:
         return f"/junction/{b.junction}/slots"
