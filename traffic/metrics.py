@@ -75,6 +75,9 @@ class ControlRecorder:
     plan_rules: Counter[str] = field(default_factory=Counter)
     """How often each ALICA rule fired, summed over the agents of ``plan_agents`` crossings."""
     plan_agents: int = 0
+    team_changes: Counter[str] = field(default_factory=Counter)
+    """How often the vehicles' PROViDE nodes saw a peer join (``joined``) or leave (``left_`` and
+    the reason, :class:`provide.LeaveReason`): the churn of the team estimates."""
 
     def message(self, sender: str, nbytes: int) -> None:
         """One message put on the medium by ``sender`` (a vehicle id, or infrastructure)."""
@@ -101,6 +104,10 @@ class ControlRecorder:
         """One vehicle's ALICA agent at one junction is done: what its rules did there."""
         self.plan_rules.update(rules)
         self.plan_agents += 1
+
+    def team_changed(self, change: str) -> None:
+        """A vehicle's node saw a peer join or leave (see ``team_changes``)."""
+        self.team_changes[change] += 1
 
 
 @dataclass(frozen=True, slots=True)
@@ -347,6 +354,7 @@ def summarise(run: RunRecord) -> tuple[dict[str, Any], dict[str, Any]]:
         "yielded_to_unheard": len(run.recorder.yielded),
         "fell_back": len(run.recorder.fallbacks),
         "alica_rules": {"agents": run.recorder.plan_agents, "fired": dict(sorted(run.recorder.plan_rules.items()))},
+        "team_changes": dict(sorted(run.recorder.team_changes.items())),
         "messages": messages,
         "bytes": nbytes,
         "finished": len(finished),

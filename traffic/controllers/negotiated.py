@@ -41,7 +41,7 @@ from dataclasses import dataclass, field
 
 from alica import Engine, EngineConfig, ProvidePort
 from cnsmt import CNSMT, LoweringCache
-from provide import LocalClock, Node, NodeConfig, SimNetwork
+from provide import AgentJoined, AgentLeft, Event, LocalClock, Node, NodeConfig, SimNetwork
 from traffic.controllers.base import ControlContext, Controller, Traffic
 from traffic.controllers.speeds import SpeedCommander
 from traffic.crossing import CrossingStrategy, VehicleBeliefs, crossing_program
@@ -229,6 +229,7 @@ class NegotiatedController(Controller):
         junction = self.junctions[approach.junction]
         state = traffic.states[approach.vehicle]
         node = junction.medium.join(approach.vehicle, (state.x, state.y))
+        node.add_listener(self._team_event)
         beliefs = VehicleBeliefs(vehicle=approach.vehicle, junction=approach.junction, node=node,
                                  kinematics=self.context.kinematics(approach.vehicle),
                                  geometry=self.context.geometry, step=self.context.step_length,
@@ -260,6 +261,13 @@ class NegotiatedController(Controller):
     def _count_rules(self, agent: CrossingAgent) -> None:
         """What the vehicle's plan did at the junction, for ``details.json``'s ``alica_rules``."""
         self.context.recorder.plan_ran({rule.value: n for rule, n in agent.engine.stats.rules.items() if n})
+
+    def _team_event(self, event: Event) -> None:
+        """A node's team estimate changed, for ``details.json``'s ``team_changes``."""
+        if isinstance(event, AgentJoined):
+            self.context.recorder.team_changed("joined")
+        elif isinstance(event, AgentLeft):
+            self.context.recorder.team_changed(f"left_{event.reason.value}")
 
     def on_arrive(self, time: float, vehicle: str) -> None:
         self._lane_modes.pop(vehicle, None)
