@@ -421,6 +421,11 @@ class Node:
                    if seen is Seen.RESTARTED else None)
         try:
             joined = self._team.heard(sender, now, period, self._link(sender).missed_limit)
+            if period is None and sender not in self._team:
+                # held out (provide.team.Team): what it says is ignored as if lost, so that every
+                # guarantee under loss holds unchanged; its heartbeats still feed the estimates
+                self.stats.filtered["held"] += 1
+                return
             self._handlers[type(message)](message, now)
         finally:
             self._incoming = self._refused = None

@@ -32,8 +32,8 @@ class Team:
     Deadlines are computed when an agent is heard, so asking who is in range is a scan.
 
     An agent that left because a transmission ran out of retries is held out of the team for a
-    while: its packets are handled, but they do not make it join again (and be engaged, 7.5.4)
-    until the hold ends. The hold doubles with every such departure in a row, from one heartbeat
+    while: its packets do not make it join again (and be engaged, 7.5.4) until the hold ends,
+    and the node ignores all but its heartbeats, as if they were lost. The hold doubles with every such departure in a row, from one heartbeat
     period up to ``rejoin_hold_max``, and ends for good once the agent answers a transmission.
     Without it a link that loses most packets makes the peer join on a stray packet, be engaged
     with an update per variable, run out of retries and leave, over and over (docs/provide.md,
