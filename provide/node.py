@@ -420,11 +420,10 @@ class Node:
         trusted = (frozenset({message.name} if isinstance(message, Command) else ())
                    if seen is Seen.RESTARTED else None)
         try:
-            joined = self._team.heard(sender, now, period, self._link(sender).missed_limit)
+            echoed = period is not None and self.id in message.echo_peers  # type: ignore[union-attr]
+            joined = self._team.heard(sender, now, period, self._link(sender).missed_limit, echoed)
             if period is None and sender not in self._team:
-                # held out (provide.team.Team): what it says is ignored as if lost, so that every
-                # guarantee under loss holds unchanged; its heartbeats still feed the estimates
-                self.stats.filtered["held"] += 1
+                self.stats.filtered["held"] += 1          # held out (provide.team.Team): as if lost
                 return
             self._handlers[type(message)](message, now)
         finally:
