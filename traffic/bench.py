@@ -36,7 +36,6 @@ from typing import Any
 
 from networks import NETWORKS
 from traffic.compare import GridRun, Results, compare
-from traffic.controllers.uncoordinated import FreeFlow
 from traffic.interrupt import interruptible, signal_of
 from traffic.options import COUNT, CONTROLLER_LIST, DURATION_OPTION, LOSS_LIST, NETWORK_LIST, SCALE_LIST, Parser
 from traffic.scenario import bundled_scenarios, load_scenario
@@ -87,7 +86,7 @@ def baseline(seeds: int, duration: float, jobs: int, out: Path) -> dict[str, Any
     return report
 
 
-FREE_FLOW = FreeFlow.name
+FREE_FLOW = "free-flow"
 """The free-flow bound (docs/traffic.md): run beside the controllers, reported apart from them."""
 
 

@@ -17,7 +17,7 @@ import sys
 from pathlib import Path
 
 import networks
-from traffic.controllers import CONTROLLERS
+from traffic.controllers.registry import UnknownController, folder_name, registry
 from traffic.interrupt import interruptible, signal_of
 from traffic.options import (
     CONTROLLER,
@@ -54,7 +54,8 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--net", type=Path, help="your own .net.xml (with --routes)")
     run.add_argument("--routes", type=Path, help="your own .rou.xml (with --net)")
     _common(run)
-    run.add_argument("--controller", type=CONTROLLER, help=f"one of: {', '.join(CONTROLLERS)}")
+    run.add_argument("--controller", type=CONTROLLER,
+                     help=f"one of {', '.join(registry().names())}, or module:Class")
     run.add_argument("--loss", type=LOSS, help="base packet loss of the radio, 0..1")
     run.add_argument("--seed", type=SEED_OPTION, help=f"seed of SUMO and of every controller, 0..{SEED_MAX}")
     run.add_argument("--out", type=Path, help="output folder (default runs/NAME-CONTROLLER-sSEED)")
@@ -64,7 +65,7 @@ def _parser() -> argparse.ArgumentParser:
     cmp = sub.add_parser("compare", help="controllers x loss x seeds, in parallel processes")
     cmp.add_argument("scenario", help="a scenario TOML file or a bundled name")
     cmp.add_argument("--controllers", type=CONTROLLER_LIST, required=True,
-                     help="comma-separated controller names")
+                     help="comma-separated controller names (registered, or module:Class)")
     cmp.add_argument("--seeds", type=COUNT, default=3, help="number of seeds (from the scenario's)")
     cmp.add_argument("--loss", type=LOSS_LIST, default="0", help="comma-separated base loss rates")
     _common(cmp)
@@ -117,7 +118,7 @@ def _run(args: argparse.Namespace) -> int:
     scenario = scenario.with_overrides(
         controller=args.controller, loss=args.loss, seed=args.seed, duration=args.duration
     )
-    out = args.out or Path("runs") / f"{scenario.name}-{scenario.controller.name}-s{scenario.seed}"
+    out = args.out or Path("runs") / f"{scenario.name}-{folder_name(scenario.controller.name)}-s{scenario.seed}"
     try:
         summary = run_scenario(scenario, out, progress=not args.quiet)
     except KeyboardInterrupt as err:
@@ -173,10 +174,17 @@ def _list() -> int:
     print("networks:")
     for spec in networks.NETWORKS.values():
         print(f"  {spec.name:12s} {spec.description}")
-    print("controllers:")
-    for name, cls in CONTROLLERS.items():
+    print("controllers (registered, or give module:Class):")
+    names = registry()
+    for name in names.names():
+        try:
+            reg = names.registration(name)
+            cls = names.resolve(name)
+        except UnknownController as err:  # listed, not fatal: the listing is where to see it
+            print(f"  {name:18s} (unusable) {err}")
+            continue
         doc = (cls.__doc__ or "").strip().splitlines()[0] if cls.__doc__ else ""
-        print(f"  {name:18s} {doc}")
+        print(f"  {name:18s} {doc} [{reg.origin}: {reg.value}]")
     return 0
 
 

@@ -28,7 +28,7 @@ from multiprocessing.process import BaseProcess
 from pathlib import Path
 from typing import Any
 
-from traffic.controllers import CONTROLLERS
+from traffic.controllers.registry import folder_name, resolve
 from traffic.interrupt import Interrupted, interruptible, signal_of
 from traffic.metrics import SUMMARY_KEYS
 from traffic.provenance import run_key
@@ -66,7 +66,7 @@ class GridRun:
 
     def folder(self, root: Path) -> Path:
         loss = "no-radio" if self.loss is None else f"loss{self.loss!r}"
-        return root / self.controller / loss / f"seed{self.seed}"
+        return root / folder_name(self.controller) / loss / f"seed{self.seed}"
 
 
 @dataclass(frozen=True)
@@ -100,7 +100,7 @@ class GridFailed(RuntimeError):
 def grid(controllers: Sequence[str], losses: Sequence[float], seeds: Sequence[int]) -> list[GridRun]:
     runs = []
     for name in controllers:
-        radio = CONTROLLERS[name].uses_radio
+        radio = resolve(name).uses_radio
         for loss in losses if radio else [None]:
             runs.extend(GridRun(name, loss, seed) for seed in seeds)
     return runs

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from typing import Any, NoReturn
 
 from networks import NETWORKS
-from traffic.controllers import CONTROLLERS
+from traffic.controllers.registry import UnknownController, resolve
 from traffic.scenario import DURATION, POSITIVE, PROBABILITY, SEED, Numeric
 
 __all__ = [
@@ -77,8 +77,11 @@ class ListOption:
 
 
 def _controller(text: str) -> str:
-    if text not in CONTROLLERS:
-        raise argparse.ArgumentTypeError(f"unknown controller {text!r}; known: {', '.join(CONTROLLERS)}")
+    """A controller name that resolves (registered, or ``module:Class``), checked before any run."""
+    try:
+        resolve(text)
+    except UnknownController as err:
+        raise argparse.ArgumentTypeError(str(err)) from None
     return text
 
 

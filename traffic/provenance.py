@@ -23,7 +23,7 @@ import cnsmt
 import networks
 import provide
 import traffic
-from traffic.controllers import CONTROLLERS
+from traffic.controllers.registry import resolve
 from traffic.scenario import Scenario
 
 __all__ = ["code_version", "provenance", "run_key"]
@@ -33,7 +33,7 @@ _PACKAGES = (traffic, provide, cnsmt, alica, networks)
 
 def provenance(scenario: Scenario) -> dict[str, Any]:
     """What ran, so a result folder can be traced back to its inputs; ``key`` is :func:`run_key`."""
-    net_file = scenario.net_path(CONTROLLERS[scenario.controller.name].variant)
+    net_file = scenario.net_path(resolve(scenario.controller.name).variant)
     return {
         "key": run_key(scenario),
         "scenario": scenario.name,
@@ -57,7 +57,7 @@ def provenance(scenario: Scenario) -> dict[str, Any]:
 
 def run_key(scenario: Scenario) -> str:
     """A digest of everything a run of ``scenario`` depends on (not where its files lie)."""
-    net_file = scenario.net_path(CONTROLLERS[scenario.controller.name].variant)
+    net_file = scenario.net_path(resolve(scenario.controller.name).variant)
     fields = dataclasses.asdict(scenario)
     del fields["source"], fields["description"]  # where it was read from and prose: no effect
     fields["net_file"] = _digest(net_file.read_bytes())

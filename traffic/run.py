@@ -29,7 +29,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from traffic.controllers import CONTROLLERS
+from traffic.controllers.registry import resolve
 from traffic.controllers.base import ControlContext, Traffic
 from traffic.demand import write_routes
 from traffic.geometry import NetworkGeometry
@@ -107,7 +107,7 @@ def _fresh_folder(out: Path, suffix: str) -> Path:
 
 def _run(scenario: Scenario, out: Path, progress: bool) -> dict[str, Any]:
     """The run itself, writing every output into the folder ``out``."""
-    cls = CONTROLLERS[scenario.controller.name]
+    cls = resolve(scenario.controller.name)
     net_file = scenario.net_path(cls.variant)
     try:
         geometry = NetworkGeometry.from_net_file(net_file)

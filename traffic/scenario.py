@@ -402,13 +402,12 @@ def _raise_problems(obj: Any, source: str, prefix: str) -> None:
 
 
 def _controller(name: str, params: Mapping[str, Any], source: str) -> ControllerConfig:
-    from traffic.controllers import CONTROLLERS
+    from traffic.controllers.registry import UnknownController, resolve
 
-    if name not in CONTROLLERS:
-        raise ScenarioError(
-            source, "controller.name", f"unknown controller {name!r}; known: {', '.join(CONTROLLERS)}"
-        )
-    cls = CONTROLLERS[name]
+    try:
+        cls = resolve(name)
+    except UnknownController as err:
+        raise ScenarioError(source, "controller.name", str(err)) from None
     parsed = parse_table(cls.Params, params, source, "controller.params")
     _raise_problems(parsed, source, "controller.params")
     return ControllerConfig(name=name, params=parsed)

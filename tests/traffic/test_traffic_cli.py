@@ -65,7 +65,8 @@ def refused(capsys, argv: list[str], status: int = 2) -> str:
         (["run", "cross", "--duration", "0"], "traffic run: --duration: must be a finite number > 0, got 0.0"),
         (["run", "cross", "--loss", "nan"], "traffic run: --loss: must be a number in [0, 1], got nan"),
         (["run", "cross", "--controller", "magic"],
-         "traffic run: --controller: unknown controller 'magic'; known: " + ", ".join(traffic.cli.CONTROLLERS)),
+         "traffic run: --controller: unknown controller 'magic'; registered: free-flow, none, provide-mutex, "
+         "provide-slots, reservation, sumo-priority, sumo-tls-actuated, sumo-tls-static (or give module:Class)"),
         (["compare", "cross", "--controllers", ""],
          "traffic compare: --controllers: names nothing; give at least one value"),
         (["compare", "cross", "--controllers", "none,reservation,none"],

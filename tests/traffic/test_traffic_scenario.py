@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 import networks
-from traffic.controllers import CONTROLLERS
+from traffic.controllers.registry import registry, resolve
 from traffic.demand import write_routes
 from traffic.scenario import ScenarioError, bundled_scenarios, load_scenario, scenario_for_files
 
@@ -37,7 +37,7 @@ def test_every_bundled_scenario_loads_and_names_a_bundled_network() -> None:
     for name in names:
         scenario = load_scenario(name)
         assert scenario.network in networks.NETWORKS
-        assert scenario.controller.name in CONTROLLERS
+        assert scenario.controller.name in registry().names()
         assert scenario.step_length == 0.1
 
 
@@ -58,7 +58,7 @@ def test_values_and_defaults(tmp_path: Path) -> None:
     assert (s.name, s.duration, s.seed, s.step_length, s.zone_m) == ("t", 30.0, 7, 0.1, 150.0)
     assert s.radio.base_loss == 0.3 and s.radio.range_m == 300.0 and s.radio.bit_rate_bps == 6e6
     assert s.radio.burst is not None and s.radio.burst.loss_bad == 0.9
-    assert s.controller.params == CONTROLLERS["reservation"].Params()
+    assert s.controller.params == resolve("reservation").Params()
 
 
 @pytest.mark.parametrize(

@@ -1,22 +1,7 @@
-"""Junction controllers, by the name scenarios and the command line use.
+"""Junction controllers: the interface (:mod:`traffic.controllers.base`), the bundled ones, and
+how a name in a scenario or on the command line becomes a class
+(:mod:`traffic.controllers.registry`: a registered entry-point name, or ``module:Class``).
 
-A new controller subclasses :class:`traffic.controllers.base.Controller` and is added to
-:data:`CONTROLLERS`.
+A new controller subclasses :class:`traffic.controllers.base.Controller`; docs/controllers.md is
+the guide to writing one.
 """
-
-from __future__ import annotations
-
-from traffic.controllers.base import Controller
-from traffic.controllers.mutex import ProvideMutex
-from traffic.controllers.reservation import Reservation
-from traffic.controllers.slots import ProvideSlots
-from traffic.controllers.sumo import SumoPriority, SumoTlsActuated, SumoTlsStatic
-from traffic.controllers.uncoordinated import FreeFlow, Uncoordinated
-
-__all__ = ["CONTROLLERS", "Controller"]
-
-CONTROLLERS: dict[str, type[Controller]] = {
-    cls.name: cls
-    for cls in (SumoPriority, SumoTlsStatic, SumoTlsActuated, Reservation, Uncoordinated,
-                FreeFlow, ProvideMutex, ProvideSlots)
-}

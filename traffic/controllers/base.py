@@ -137,9 +137,11 @@ class Traffic:
 
 
 class Controller:
-    """Base of every controller; the hooks do nothing unless a controller overrides them."""
+    """Base of every controller; the hooks do nothing unless a controller overrides them.
 
-    name: ClassVar[str]
+    A controller's name is the one it is registered under, or its ``module:Class``
+    (:mod:`traffic.controllers.registry`); the class itself holds none."""
+
     speed_mode: ClassVar[int] = SPEED_MODE_SUMO
     """Set on every vehicle at departure (31: SUMO's right of way; 55: ours)."""
     variant: ClassVar[Variant] = Variant.PRIORITY

@@ -281,8 +281,6 @@ class MutexStrategy:
 class ProvideMutex(NegotiatedController):
     """Crossing rights as PROViDE mutexes per conflict area, acquired in canonical order."""
 
-    name = "provide-mutex"
-
     @dataclass(frozen=True)
     class Params(NegotiatedController.Params):
         variant: str = "strict"

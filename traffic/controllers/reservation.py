@@ -82,7 +82,6 @@ class ReservationBook:
 class Reservation(Controller):
     """Central first-come-first-served reservations over conflict areas (AIM), perfect radio."""
 
-    name = "reservation"
     speed_mode = SPEED_MODE_OWN_RIGHT_OF_WAY
 
     @dataclass(frozen=True)

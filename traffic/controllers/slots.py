@@ -559,8 +559,6 @@ class SlotStrategy:
 class ProvideSlots(NegotiatedController):
     """Trajectory slots planned by CNSMT and negotiated through PROViDE (weak agreement)."""
 
-    name = "provide-slots"
-
     @dataclass(frozen=True)
     class Params(NegotiatedController.Params):
         gap_s: float = 1.25

@@ -9,19 +9,16 @@ from traffic.controllers.base import Controller
 class SumoPriority(Controller):
     """SUMO's right of way by road priority on the priority variant of the net."""
 
-    name = "sumo-priority"
     variant = Variant.PRIORITY
 
 
 class SumoTlsStatic(Controller):
     """netconvert's fixed-time traffic-light program."""
 
-    name = "sumo-tls-static"
     variant = Variant.TLS_STATIC
 
 
 class SumoTlsActuated(Controller):
     """Vehicle-actuated traffic lights (phases extended while detectors see traffic)."""
 
-    name = "sumo-tls-actuated"
     variant = Variant.TLS_ACTUATED

@@ -21,12 +21,10 @@ from traffic.session import SPEED_MODE_OWN_RIGHT_OF_WAY, CollisionAction
 class Uncoordinated(Controller):
     """No coordination at all: right of way ignored, full speed (collisions are real)."""
 
-    name = "none"
     speed_mode = SPEED_MODE_OWN_RIGHT_OF_WAY
 
 
 class FreeFlow(Uncoordinated):
     """The free-flow bound: as ``none``, with SUMO's collision handling off (a reference)."""
 
-    name = "free-flow"
     collision_action = CollisionAction.NONE
