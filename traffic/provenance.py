@@ -3,7 +3,8 @@
 Two runs with the same key were run on the same inputs and give the same result (up to the
 wall-clock real-time factor): the effective scenario (the controller and its parameters, loss,
 seed, duration, and every other key), the contents of the net and routes files, and the code,
-ours and SUMO's. ``traffic compare`` uses the key to resume a grid: a cell whose folder already
+ours and SUMO's, and the sources of a controller's own package when it is not one of ours (a
+controller of the user's, docs/controllers.md), so that editing it reruns its cells. ``traffic compare`` uses the key to resume a grid: a cell whose folder already
 holds a run of the same key is not run again. The key is a plain function of a scenario, so any
 other driver of runs (a Dask sweep, say) can ask it the same question.
 """
@@ -15,6 +16,7 @@ import functools
 import hashlib
 import importlib.metadata
 import json
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -26,7 +28,7 @@ import traffic
 from traffic.controllers.registry import resolve
 from traffic.scenario import Scenario
 
-__all__ = ["code_version", "provenance", "run_key"]
+__all__ = ["code_version", "controller_code", "provenance", "run_key"]
 
 _PACKAGES = (traffic, provide, cnsmt, alica, networks)
 
@@ -52,6 +54,7 @@ def provenance(scenario: Scenario) -> dict[str, Any]:
         "perception": dataclasses.asdict(scenario.perception),
         "near_miss_s": scenario.metrics.near_miss_s,
         "code": code_version(),
+        "controller_code": controller_code(scenario.controller.name),
     }
 
 
@@ -64,7 +67,10 @@ def run_key(scenario: Scenario) -> str:
     fields["demand"]["routes"] = (
         None if scenario.demand.routes is None else _digest(scenario.demand.routes.read_bytes())
     )
-    inputs = {"scenario": fields, "code": code_version()}
+    inputs: dict[str, Any] = {"scenario": fields, "code": code_version()}
+    own = controller_code(scenario.controller.name)
+    if own is not None:  # absent for ours, so their keys stay what they were
+        inputs["controller_code"] = own
     return _digest(json.dumps(inputs, sort_keys=True, default=str).encode())
 
 
@@ -78,6 +84,31 @@ def code_version() -> str:
         for path in sorted(root.rglob("*.py")):
             h.update(f"{package.__name__}/{path.relative_to(root).as_posix()}\n".encode())
             h.update(path.read_bytes())
+    return h.hexdigest()[:16]
+
+
+def controller_code(name: str) -> str | None:
+    """A digest of the Python sources of the top-level package (or single module) the
+    controller's class comes from, or None when that is one of ours (in :func:`code_version`)."""
+    top = resolve(name).__module__.partition(".")[0]
+    if top in {package.__name__ for package in _PACKAGES}:
+        return None
+    return _sources_digest(top)
+
+
+def _sources_digest(top: str) -> str:
+    """Not cached: a user edits their controller between runs of one process (a notebook)."""
+    module = sys.modules[top]
+    if hasattr(module, "__path__"):  # a package (namespace packages too)
+        files = [(path.relative_to(root).as_posix(), path)
+                 for root in map(Path, module.__path__) for path in sorted(root.rglob("*.py"))]
+    else:
+        path = Path(module.__file__ or "")
+        files = [(path.name, path)]
+    h = hashlib.sha256()
+    for rel, path in files:
+        h.update(f"{top}/{rel}\n".encode())
+        h.update(path.read_bytes())
     return h.hexdigest()[:16]
 
 

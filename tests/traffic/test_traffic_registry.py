@@ -18,6 +18,8 @@ from traffic.cli import main
 from traffic.controllers.registry import GROUP, SOURCE_PYPROJECT, UnknownController, registry, resolve
 from traffic.controllers.reservation import Reservation
 from traffic.controllers.sumo import SumoPriority
+from traffic.provenance import controller_code, provenance, run_key
+from traffic.scenario import load_scenario
 
 CROSSING = '''
 """A user's controller: SUMO's right of way, every vehicle's zone entry recorded as a decision."""
@@ -273,3 +275,15 @@ def test_a_module_class_controller_runs_in_the_workers_of_a_compare(capsys, tmp_
     sumo = {r["seed"]: r["mean_time_loss_s"] for r in rows if r["controller"] == "sumo-priority"}
     assert mine == sumo
 
+
+
+def test_editing_a_users_controller_changes_its_run_key(user_code: Path) -> None:
+    """A grid resumes by run key: a cell of a controller of one's own reruns once its package's
+    sources change (ours are in the code digest already)."""
+    mine = load_scenario("cross").with_overrides(controller="mypkg.crossing:Counting")
+    ours = load_scenario("cross").with_overrides(controller="reservation")
+    before, theirs = run_key(mine), run_key(ours)
+    assert run_key(mine) == before and provenance(ours)["controller_code"] is None
+    (user_code / "mypkg" / "helpers.py").write_text("GAP_S = 1.0\n")
+    assert run_key(mine) != before and run_key(ours) == theirs
+    assert provenance(mine)["controller_code"] == controller_code("mypkg.crossing:Counting") is not None
