@@ -4,6 +4,7 @@
     traffic run cross --controller sumo-tls-static --seed 3 --out runs/tls
     traffic run --net my.net.xml --routes my.rou.xml --controller reservation
     traffic compare cross --controllers reservation,sumo-priority --seeds 5 --loss 0,0.3
+    traffic check demo cross --seeds 3 --junit-xml report.xml
     traffic list
 """
 
@@ -31,6 +32,7 @@ from traffic.options import (
 )
 from traffic.scenario import (
     SEED_MAX,
+    Scenario,
     ScenarioError,
     bundled_scenarios,
     load_scenario,
@@ -71,6 +73,17 @@ def _parser() -> argparse.ArgumentParser:
     cmp.add_argument("--out", type=Path, help="output folder (default runs/compare-NAME)")
     cmp.add_argument("--jobs", type=COUNT, default=os.cpu_count() or 1, help="parallel processes")
 
+    chk = sub.add_parser("check", help="run scenarios and judge their [expect] tables; exit 1 if any fails")
+    chk.add_argument("scenarios", nargs="+", metavar="scenario", help="scenario TOML files or bundled names")
+    chk.add_argument("--controller", type=CONTROLLER, help="check this controller instead of each scenario's")
+    chk.add_argument("--seeds", type=COUNT, default=1, help="number of seeds (from the scenario's)")
+    chk.add_argument("--loss", type=LOSS_LIST, help="comma-separated base loss rates (default: the scenario's)")
+    _common(chk)
+    chk.add_argument("--out", type=Path, default=Path("runs") / "check",
+                     help="output folder, one grid per scenario in it (default runs/check)")
+    chk.add_argument("--jobs", type=COUNT, default=os.cpu_count() or 1, help="parallel processes")
+    chk.add_argument("--junit-xml", type=Path, help="also write a JUnit XML report here")
+
     sub.add_parser("list", help="bundled scenarios, networks and controllers")
     return parser
 
@@ -90,6 +103,8 @@ def main(argv: list[str] | None = None) -> int:
                 return _run(args if args.command else parser.parse_args(["run"]))
             if args.command == "compare":
                 return _compare(args)
+            if args.command == "check":
+                return _check(args)
             return _list()
         except ScenarioError as err:
             print(f"traffic: {err}", file=sys.stderr)
@@ -141,10 +156,7 @@ def _compare(args: argparse.Namespace) -> int:
     scenario = load_scenario(args.scenario)
     if args.duration is not None:
         scenario = scenario.with_overrides(duration=args.duration)
-    if scenario.seed + args.seeds - 1 > SEED_MAX:
-        raise ScenarioError("command line", "--seeds", f"{args.seeds} seeds from the scenario's seed "
-                            f"{scenario.seed} go past {SEED_MAX}, the largest seed SUMO takes")
-    seeds = [scenario.seed + i for i in range(args.seeds)]
+    seeds = _seeds(scenario, args.seeds)
     out = args.out or Path("runs") / f"compare-{scenario.name}"
     try:
         results = compare(scenario, args.controllers, args.loss, seeds, out, args.jobs)
@@ -164,6 +176,53 @@ def _compare(args: argparse.Namespace) -> int:
     if plot(results, out / "comparison.png"):
         print(f"plot:    {out / 'comparison.png'}")
     return 0
+
+
+def _seeds(scenario: Scenario, count: int) -> list[int]:
+    """The scenario's seed and the next ``count - 1`` (``--seeds``), all within SUMO's range."""
+    if scenario.seed + count - 1 > SEED_MAX:
+        raise ScenarioError("command line", "--seeds", f"{count} seeds from the scenario's seed "
+                            f"{scenario.seed} go past {SEED_MAX}, the largest seed SUMO takes")
+    return [scenario.seed + i for i in range(count)]
+
+
+def _check(args: argparse.Namespace) -> int:
+    """Every scenario (all loaded and checked before anything runs), one grid each; one line per
+    expectation and run; status 1 when any failed."""
+    from traffic.check import check, write_junit
+    from traffic.compare import GridInterrupted
+
+    scenarios = []
+    for name in args.scenarios:
+        scenario = load_scenario(name).with_overrides(controller=args.controller, duration=args.duration)
+        if not scenario.expect:
+            raise ScenarioError(scenario.source, "expect", "missing: the scenario states nothing to check")
+        if scenario.name in [s.name for s, _ in scenarios]:
+            raise ScenarioError(scenario.source, "name", f"{scenario.name!r} is checked twice (one folder "
+                                                         "per scenario name)")
+        scenarios.append((scenario, _seeds(scenario, args.seeds)))
+    verdicts = []
+    for scenario, seeds in scenarios:
+        losses = args.loss or [scenario.radio.base_loss]
+        try:
+            checked = check(scenario, losses, seeds, args.out / scenario.name, args.jobs)
+        except GridInterrupted as err:
+            print(f"traffic: interrupted by {err.name} with {len(err.results)} of {err.total} runs of "
+                  f"{scenario.name} done; the same command runs the rest", file=sys.stderr)
+            return err.exit_status
+        for run, status in checked.failed_runs:
+            print(f"traffic: {scenario.name}: the run {run.folder(args.out / scenario.name)} failed "
+                  f"(exit status {status})", file=sys.stderr)
+        for verdict in checked.verdicts:
+            print(verdict.line())
+        verdicts.extend(checked.verdicts)
+    failed = [v for v in verdicts if not v.passed]
+    if args.junit_xml is not None:
+        write_junit(args.junit_xml, verdicts)
+    print(f"check: {len(verdicts) - len(failed)} of {len(verdicts)} expectations passed"
+          + (f", {len(failed)} failed" if failed else "")
+          + (f"; report: {args.junit_xml}" if args.junit_xml is not None else ""))
+    return 1 if failed else 0
 
 
 def _list() -> int:

@@ -60,6 +60,7 @@ def run_key(scenario: Scenario) -> str:
     net_file = scenario.net_path(CONTROLLERS[scenario.controller.name].variant)
     fields = dataclasses.asdict(scenario)
     del fields["source"], fields["description"]  # where it was read from and prose: no effect
+    del fields["expect"]  # what a run is judged by, not what it runs
     fields["net_file"] = _digest(net_file.read_bytes())
     fields["demand"]["routes"] = (
         None if scenario.demand.routes is None else _digest(scenario.demand.routes.read_bytes())

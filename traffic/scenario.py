@@ -3,8 +3,9 @@
 A scenario names a network (bundled, or a ``.net.xml`` of the user's), the demand (flows per route
 and period, or a routes file), how long vehicles are inserted (``duration``) and how long the
 simulation may run on so they can finish (``drain``), SUMO's step length and seed, the junction
-communication zone, the radio, the controller with its parameters, and metric thresholds. Every
-error names the file, the key and the problem, e.g.
+communication zone, the radio, the controller with its parameters, metric thresholds, and what a
+run must achieve (``[expect]``, judged by ``traffic check``, :mod:`traffic.check`). Every error
+names the file, the key and the problem, e.g.
 ``cross.toml: radio.base_loss: must be in [0, 1], got 1.5``. The keys are documented in
 ``docs/traffic.md``.
 """
@@ -23,21 +24,26 @@ from pathlib import Path
 from typing import Any
 
 import networks
+from traffic.metrics import SUMMARY_KEYS
 
 __all__ = [
     "BurstLoss",
     "ControllerConfig",
     "Demand",
+    "EXPECTABLE_KEYS",
+    "Expectation",
     "Flow",
     "MetricsConfig",
     "Numeric",
     "PerceptionConfig",
     "RadioConfig",
+    "RatioBound",
     "SEED",
     "Scenario",
     "ScenarioError",
     "bundled_scenarios",
     "load_scenario",
+    "parse_expect",
     "parse_table",
 ]
 
@@ -187,6 +193,33 @@ class Demand:
     scale: float = 1.0
 
 
+EXPECTABLE_KEYS = tuple(k for k in SUMMARY_KEYS if k not in ("scenario", "controller", "loss", "seed"))
+"""The summary keys an ``[expect]`` table may bound: every one but those naming what ran."""
+
+
+@dataclass(frozen=True)
+class RatioBound:
+    """The key at most (``upper``) or at least ``ratio`` times the same key of the ``baseline``
+    controller's run of the same seed and loss."""
+
+    baseline: str
+    ratio: float
+    upper: bool
+
+
+@dataclass(frozen=True)
+class Expectation:
+    """What one summary key must be in every run ``traffic check`` judges: ``equal`` to a
+    number, at least ``min``, at most ``max``, within a ratio of a baseline's; all that are set
+    must hold."""
+
+    key: str
+    equal: float | None = None
+    min: float | None = None
+    max: float | None = None
+    relative: RatioBound | None = None
+
+
 @dataclass(frozen=True)
 class Scenario:
     name: str
@@ -207,6 +240,8 @@ class Scenario:
     metrics: MetricsConfig = field(default_factory=MetricsConfig)
     description: str = ""
     perception: PerceptionConfig = field(default_factory=PerceptionConfig)
+    expect: tuple[Expectation, ...] = ()
+    """The ``[expect]`` table: what a run must achieve; no effect on the run itself."""
 
     def net_path(self, variant: networks.Variant) -> Path:
         """The net to run: the bundled variant a controller asks for, or the user's own net."""
@@ -278,7 +313,7 @@ def scenario_for_files(
 
 _TOP_KEYS = {
     "name", "description", "duration", "drain", "step_length", "seed", "time_to_teleport",
-    "network", "demand", "zone", "radio", "perception", "controller", "metrics",
+    "network", "demand", "zone", "radio", "perception", "controller", "metrics", "expect",
 }
 
 
@@ -338,7 +373,69 @@ def scenario_from_mapping(
         description=desc,
         perception=_checked(parse_table(PerceptionConfig, _table(data, "perception", source, required=False),
                                         source, "perception"), source, "perception"),
+        expect=parse_expect(_table(data, "expect", source, required=False), source),
     )
+
+
+_BOUND_KEYS = {"min", "max", "max_ratio_to", "min_ratio_to", "ratio"}
+
+
+def parse_expect(table: Mapping[str, Any], source: str) -> tuple[Expectation, ...]:
+    """The ``[expect]`` table: for each summary key a number (equality) or a table of bounds,
+    ``min``, ``max``, and ``max_ratio_to``/``min_ratio_to`` a controller with a ``ratio`` > 0.
+    Unknown keys, wrong types, unknown controllers and a ``min`` above ``max`` fail here."""
+    _unknown(table, set(EXPECTABLE_KEYS), source, "expect")
+    return tuple(_expectation(key, value, source) for key, value in table.items())
+
+
+def _expectation(key: str, value: Any, source: str) -> Expectation:
+    where = f"expect.{key}"
+    if not isinstance(value, dict):
+        if not _finite(value):
+            raise ScenarioError(source, where, "must be a finite number (the value it must equal) or a "
+                                               f"table of bounds ({', '.join(sorted(_BOUND_KEYS))}), "
+                                               f"got {value!r}")
+        return Expectation(key, equal=float(value))
+    _unknown(value, _BOUND_KEYS, source, where)
+    low, high = (_bound(value, name, source, where) for name in ("min", "max"))
+    if low is not None and high is not None and low > high:
+        raise ScenarioError(source, where, f"min ({low:g}) is above max ({high:g}): no value passes")
+    sides = [name for name in ("max_ratio_to", "min_ratio_to") if name in value]
+    if len(sides) == 2:
+        raise ScenarioError(source, where, "give one of max_ratio_to or min_ratio_to (they share one ratio)")
+    relative = None
+    if sides:
+        baseline = value[sides[0]]
+        if not isinstance(baseline, str):
+            raise ScenarioError(source, f"{where}.{sides[0]}", f"must be a controller name, got {baseline!r}")
+        try:
+            _controller(baseline, {}, source)
+        except ScenarioError as err:
+            raise ScenarioError(source, f"{where}.{sides[0]}", err.problem) from None
+        if "ratio" not in value:
+            raise ScenarioError(source, f"{where}.ratio", f"missing: {sides[0]} needs a ratio")
+        ratio = value["ratio"]
+        _check(POSITIVE, ratio, source, f"{where}.ratio")
+        relative = RatioBound(baseline, float(ratio), upper=sides[0] == "max_ratio_to")
+    elif "ratio" in value:
+        raise ScenarioError(source, f"{where}.ratio", "needs max_ratio_to or min_ratio_to (the controller "
+                                                      "it is a ratio to)")
+    if low is None and high is None and relative is None:
+        raise ScenarioError(source, where, "states no bound; give min, max, max_ratio_to or min_ratio_to")
+    return Expectation(key, min=low, max=high, relative=relative)
+
+
+def _bound(table: Mapping[str, Any], name: str, source: str, where: str) -> float | None:
+    if name not in table:
+        return None
+    value = table[name]
+    if not _finite(value):
+        raise ScenarioError(source, f"{where}.{name}", f"must be a finite number, got {value!r}")
+    return float(value)
+
+
+def _finite(value: Any) -> bool:
+    return not isinstance(value, bool) and isinstance(value, int | float) and math.isfinite(value)
 
 
 def parse_table(
