@@ -274,3 +274,23 @@ p95_time_loss_s = { max_ratio_to = "sumo-tls-actuated", ratio = 0.05 }
     lines = capsys.readouterr().out.splitlines()
     assert code == (1 if any(e.relative for e in demo.expect) else 0)
     assert all(" / sumo-tls-actuated / seed 1 / loss - / " in line for line in lines[:-1])
+
+
+def test_a_run_that_fails_fails_its_expectations(tmp_path: Path, capfd) -> None:
+    """A run whose worker stops on an error (a sensor range too short for the net, found only when
+    the run builds its geometry) fails every expectation it had to meet, and is named."""
+    path = tmp_path / "blind.toml"
+    path.write_text(GOOD.replace('name = "t"', 'name = "blind"') + "[perception]\nrange_m = 50\n"
+                    + "[expect]\ncollisions = 0\n")
+    out, report = tmp_path / "runs", tmp_path / "r.xml"
+    code = traffic.cli.main(["check", str(path), "--out", str(out), "--junit-xml", str(report)])
+    captured = capfd.readouterr()  # the worker's stderr too
+    assert code == 1
+    assert captured.out.splitlines() == [
+        "FAIL  blind / provide-slots / seed 7 / loss 0 / collisions: the run failed, expected == 0",
+        f"check: 0 of 1 expectations passed, 1 failed; report: {report}"]
+    assert "perception.range_m: must be at least" in captured.err
+    assert (f"traffic: blind: the run {out / 'blind' / 'provide-slots' / 'loss0.0' / 'seed7'} failed "
+            "(exit status 2)") in captured.err.splitlines()
+    (case,) = ET.parse(report).getroot().iter("testcase")
+    assert case.find("failure").get("message") == "the run failed, expected == 0"
