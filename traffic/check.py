@@ -44,7 +44,7 @@ class Verdict:
     """What the value had to be, e.g. ``<= 5``, ``== 0``, ``<= 0.5 x sumo-tls-actuated (9.12) = 4.56``."""
     passed: bool
     note: str = ""
-    """Why there is no value to judge: the run (or its baseline's) failed, or the key has none."""
+    """Why there is no value to judge: the run failed, or the key has none."""
 
     @property
     def case(self) -> str:
@@ -113,44 +113,38 @@ def judge_grid(
             for other in grid([expectation.relative.baseline], losses, [run.seed]):
                 if run.loss is None or other.loss is None or other.loss == run.loss:
                     loss = run.loss if run.loss is not None else other.loss
-                    verdicts.append(judge(scenario.name, run, loss, expectation, summary,
-                                          by_run.get(other), baseline_run=True))
+                    verdicts.append(judge(scenario.name, run, loss, expectation, summary, by_run.get(other)))
     return verdicts
 
 
 def judge(
     scenario: str, run: GridRun, loss: float | None, expectation: Expectation,
-    summary: dict[str, Any] | None, baseline: dict[str, Any] | None = None, baseline_run: bool = False,
+    summary: dict[str, Any] | None, baseline: dict[str, Any] | None = None,
 ) -> Verdict:
     """One expectation on one run's summary (None: the run failed); ``baseline`` is the summary of
-    the ratio's baseline run (None with ``baseline_run``: that run failed)."""
+    the ratio's baseline run (None: that run failed), unused without a ratio."""
     bounds: list[tuple[str, float | None, str]] = []  # (relation, limit or None if unknown, as text)
     for relation, limit in (("==", expectation.equal), (">=", expectation.min), ("<=", expectation.max)):
         if limit is not None:
             bounds.append((relation, limit, f"{relation} {_number(limit)}"))
-    note = ""
     if expectation.relative is not None:
         rel = expectation.relative
         relation = "<=" if rel.upper else ">="
         reference = None if baseline is None else baseline[expectation.key]
         of = f"{relation} {rel.ratio:g} x {rel.baseline}"
         if reference is None:
-            bounds.append((relation, None, f"{of} (no value)"))
-            note = f"the {rel.baseline} run failed" if baseline_run and baseline is None else \
-                f"the {rel.baseline} run has no {expectation.key}"
+            why = "its run failed" if baseline is None else f"it has no {expectation.key}"
+            bounds.append((relation, None, f"{of} ({why})"))
         else:
             limit = rel.ratio * reference
             bounds.append((relation, limit, f"{of} ({_number(reference)}) = {_number(limit)}"))
     value = None if summary is None else summary[expectation.key]
-    if summary is None:
-        note = "the run failed"
-    elif value is None:
-        note = f"{expectation.key} has no value"
+    note = "the run failed" if summary is None else f"{expectation.key} has no value" if value is None else ""
     passed = value is not None and all(
         limit is not None and _holds(relation, value, limit) for relation, limit, _ in bounds
     )
     return Verdict(scenario, run.controller, run.seed, loss, expectation.key, value,
-                   " and ".join(text for _, _, text in bounds), passed, "" if passed else note)
+                   " and ".join(text for _, _, text in bounds), passed, note)
 
 
 def _holds(relation: str, value: float, limit: float) -> bool:

@@ -171,8 +171,11 @@ mean_time_loss_s = { max = 3.0, max_ratio_to = "sumo-tls-actuated", ratio = 0.5 
     (_, ratio) = judge_grid(s, results[:1] + worse, [0.0], [7])
     assert not ratio.passed and ratio.message.endswith("(3.9) = 1.95")
     (_, ratio) = judge_grid(s, results[:1], [0.0], [7])
-    assert not ratio.passed and ratio.message == ("the sumo-tls-actuated run failed, expected <= 3 and <= 0.5 x "
-                                                  "sumo-tls-actuated (no value)")
+    assert not ratio.passed and ratio.message == ("mean_time_loss_s = 2, expected <= 3 and <= 0.5 x "
+                                                  "sumo-tls-actuated (its run failed)")
+    no_value = [(GridRun("sumo-tls-actuated", None, 7), summary("sumo-tls-actuated", None, 7, mean_time_loss_s=None))]
+    (_, ratio) = judge_grid(s, results[:1] + no_value, [0.0], [7])
+    assert not ratio.passed and ratio.bound == "<= 3 and <= 0.5 x sumo-tls-actuated (it has no mean_time_loss_s)"
 
 
 def test_a_controller_without_radio_is_compared_at_every_loss_of_a_baseline_with_radio(tmp_path: Path) -> None:
@@ -202,8 +205,8 @@ def test_junit_report_has_a_case_per_run_and_expectation(tmp_path: Path) -> None
     (suite,) = root
     assert (suite.get("name"), suite.get("tests"), suite.get("failures")) == ("t", "4", "3")
     cases = {c.get("name"): c.find("failure") for c in suite.iter("testcase")}
-    assert list(cases) == ["provide-slots / seed 7 / loss 0 / collisions", "provide-slots / seed 7 / loss 0 / unfinished",
-                           "provide-slots / seed 8 / loss 0 / collisions", "provide-slots / seed 8 / loss 0 / unfinished"]
+    assert list(cases) == [f"provide-slots / seed {seed} / loss 0 / {key}"
+                           for seed in (7, 8) for key in ("collisions", "unfinished")]
     assert cases["provide-slots / seed 7 / loss 0 / collisions"] is None
     assert cases["provide-slots / seed 7 / loss 0 / unfinished"].get("message") == "unfinished = 2, expected <= 0"
     assert cases["provide-slots / seed 8 / loss 0 / collisions"].get("message") == "the run failed, expected == 0"
@@ -223,8 +226,8 @@ def test_traffic_check_passes_and_fails_on_bundled_scenarios(tmp_path: Path, cap
                              "--junit-xml", str(report)])
     lines = capsys.readouterr().out.splitlines()
     assert code == 0
-    assert len(lines) == len(demo.expect) + 1 and all(line.startswith("pass  demo / provide-slots / seed 1 / loss 0.1 / ")
-                                                      for line in lines[:-1])
+    assert len(lines) == len(demo.expect) + 1
+    assert all(line.startswith("pass  demo / provide-slots / seed 1 / loss 0.1 / ") for line in lines[:-1])
     assert lines[-1] == f"check: {len(demo.expect)} of {len(demo.expect)} expectations passed; report: {report}"
     root = ET.parse(report).getroot()
     assert (root.get("tests"), root.get("failures")) == (str(len(demo.expect)), "0")
