@@ -80,7 +80,7 @@ def test_expectations_do_not_change_what_a_run_is(tmp_path: Path) -> None:
         ("mean_time_loss_s = {}", "expect.mean_time_loss_s",
          "states no bound; give min, max, max_ratio_to or min_ratio_to"),
         ('mean_time_loss_s = { max_ratio_to = "magic", ratio = 0.5 }', "expect.mean_time_loss_s.max_ratio_to",
-         "unknown controller 'magic'; known: "),
+         "unknown controller 'magic'; registered: "),
         ("mean_time_loss_s = { max_ratio_to = 3, ratio = 0.5 }", "expect.mean_time_loss_s.max_ratio_to",
          "must be a controller name, got 3"),
         ('mean_time_loss_s = { max_ratio_to = "reservation" }', "expect.mean_time_loss_s.ratio",
@@ -121,7 +121,7 @@ def test_traffic_check_refuses_bad_input_before_anything_runs(no_sumo, tmp_path:
         ([str(good), str(plain)], f"traffic: {plain}: expect: missing: the scenario states nothing to check"),
         ([str(good), str(good)], f"traffic: {good}: name: 't' is checked twice (one folder per scenario name)"),
         ([str(good), "--seeds", "0"], "traffic check: --seeds: must be an integer >= 1, got 0"),
-        ([str(good), "--controller", "magic"], "traffic check: --controller: unknown controller 'magic'; known: "),
+        ([str(good), "--controller", "magic"], "traffic check: --controller: unknown controller 'magic'; registered: "),
     ]:
         try:
             code = traffic.cli.main(["check", *argv, "--out", str(out), "--junit-xml", str(tmp_path / "r.xml")])
