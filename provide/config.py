@@ -22,8 +22,6 @@ class NodeConfig:
 
     ``p_resend`` is the a-priori P(D_e <= t_r) of eq. 7.22 (0.75 in the experiments of 11.2);
     ``retries`` the retry limit c_r (10 there); ``processing`` the offset c_p of eq. 7.16.
-    ``rejoin_hold_max`` bounds how long an agent that ran out of retries again and again is held
-    out of the team (:class:`provide.team.Team`).
     Before a link has delay samples, ``prior_delay``/``prior_diversity`` stand in for them.
 
     The ``max_*`` fields bound what packets may do to the node (docs/provide.md, "Limits"):
@@ -57,7 +55,6 @@ class NodeConfig:
     resend_min: float = 0.002
     resend_max: float = 2.0
     retries: int = 10
-    rejoin_hold_max: float = 4.0
     prior_delay: float = 0.010
     prior_diversity: float = 0.002
     delay_samples: int = 300
@@ -100,8 +97,6 @@ class NodeConfig:
             problems.append(f"retries={self.retries} (>= 0)")
         if self.heartbeat_period <= 0.0:
             problems.append(f"heartbeat_period={self.heartbeat_period} (> 0)")
-        if self.rejoin_hold_max < 0.0:
-            problems.append(f"rejoin_hold_max={self.rejoin_hold_max} (>= 0)")
         if not 0.0 < self.resend_min <= self.resend_max:
             problems.append(f"resend_min={self.resend_min}, resend_max={self.resend_max} (0 < min <= max)")
         if not 0.0 <= self.prior_loss < 1.0:

@@ -253,11 +253,6 @@ class Node:
         (docs/provide.md, "Agents that restart"): in range, and their word unknown."""
         return self._incarnations.pending(max(now, self._now))
 
-    def held(self, now: float) -> frozenset[int]:
-        """The agents held out of the team after running out of retries whose packets still
-        arrive (:class:`provide.team.Team`): in range, but not asked until the hold ends."""
-        return frozenset(self._team.held(max(now, self._now)))
-
     def sync_time(self, now: float) -> float:
         """The synchronised clock (7.3.6) at local time ``now``; never runs backwards."""
         return self._clock.now(max(now, self._now))
@@ -420,11 +415,7 @@ class Node:
         trusted = (frozenset({message.name} if isinstance(message, Command) else ())
                    if seen is Seen.RESTARTED else None)
         try:
-            echoed = period is not None and self.id in message.echo_peers  # type: ignore[union-attr]
-            joined = self._team.heard(sender, now, period, self._link(sender).missed_limit, echoed)
-            if period is None and sender not in self._team:
-                self.stats.filtered["held"] += 1          # held out (provide.team.Team): as if lost
-                return
+            joined = self._team.heard(sender, now, period, self._link(sender).missed_limit)
             self._handlers[type(message)](message, now)
         finally:
             self._incoming = self._refused = None
@@ -543,7 +534,6 @@ class Node:
         for agent in self._links:
             if agent not in self._team:
                 del self._links[agent]
-                self._team.forget(agent)
                 self._served.pop(agent, None)
                 self._incarnations.forget(agent)
                 for steps in (self._lamport_steps, self._clock_steps, self._seq_steps):
@@ -846,7 +836,6 @@ class Node:
                 own = var.proposals.get(self.id)
                 if own is not None and own.lamport == task.proposal.lamport:
                     var.acknowledged.add(m.sender)
-                self._team.answered(m.sender)
                 if task.tx.answer(m.sender):
                     self._finish_command(task, now)
         if m.confirm and (not m.awaiting or self.id in m.awaiting):
@@ -857,10 +846,7 @@ class Node:
             return
         key = self._ack_ids.get(m.acked_id)
         task = self._acks.get(key) if key is not None else None
-        if task is None:
-            return
-        self._team.answered(m.sender)
-        if task.tx.answer(m.sender):
+        if task is not None and task.tx.answer(m.sender):
             self._drop_ack_task(task)
 
     def _on_request(self, m: Read | Write, now: float) -> None:
@@ -889,7 +875,6 @@ class Node:
             self.stats.filtered["duplicate"] += 1
             return
         del self._requests[m.request]
-        self._team.answered(m.sender)
         if m.proposal is not None and m.proposal is not self._refused:
             var = self._variable_for(m.name, m.proposal)
             if var.arrival(m.proposal, m.msg_id) is Arrival.NEW:
@@ -991,7 +976,6 @@ class Node:
         their support and acknowledgements), the tasks towards it, its team entry, its remote
         requests, its heartbeat sequence and the spikes its old run showed."""
         self._leave(agent, now, LeaveReason.RESTARTED)
-        self._team.forget(agent)
         self._served.pop(agent, None)
         link = self._links.get(agent)
         if link is not None:
@@ -1008,8 +992,6 @@ class Node:
     def _leave(self, agent: int, now: float, reason: LeaveReason) -> None:
         if not self._team.remove(agent):
             return
-        if reason is LeaveReason.RETRIES:
-            self._team.silent(agent, now)
         self._echoes.pop(agent, None)
         self._clock_diffs.pop(agent, None)
         for task in list(self._commands.values()):

@@ -32,12 +32,11 @@ class RecentAgents:
 
     def listen(self, now: float) -> None:
         """Remember the agents in range at local time ``now``, those whose restart the node has
-        heard but not believed yet and those it holds out of the team included."""
+        heard but not believed yet included."""
         if now > self._now:
             self._now = now
         sync = self.node.sync_time(self._now)
-        node = self.node
-        for agent in node.team(self._now) | node.restarting(self._now) | node.held(self._now):
+        for agent in self.node.team(self._now) | self.node.restarting(self._now):
             if agent != self.node.id:
                 self._heard[agent] = sync
 

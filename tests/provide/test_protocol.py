@@ -4,11 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from provide import (EMPTY, Acceptance, AgentJoined, AgentLeft, ChangeCause, Decision,
-                     Distributed, Distribution, LeaveReason, MsgType, NodeConfig, Ordering,
-                     Proposal, UniformChannel, priority)
-from provide.prototypes.recent import RecentAgents
-from provide.team import Team
+from provide import (EMPTY, Acceptance, AgentLeft, ChangeCause, Decision, Distributed,
+                     Distribution, LeaveReason, MsgType, NodeConfig, Ordering, Proposal, priority)
 from provide.wire import Codec, Command
 
 NAME = "/team/x"
@@ -93,98 +90,6 @@ def test_retry_limit_takes_a_silent_agent_out_of_the_team(team_of):
     assert [(e.agent, e.reason) for e in left] == [(3, LeaveReason.RETRIES)]
     assert 3 not in team[1].team(team.now(1))
     assert sent(team, MsgType.COMMAND)[0] == 1 + config.retries
-
-
-class OneWay(UniformChannel):
-    """While ``cut``, agent 1's frames never reach agent 2 (a weaker transmitter): 1 hears 2's
-    heartbeats, and 2 never hears, answers or echoes 1."""
-
-    def __init__(self) -> None:
-        super().__init__(0.0, 0.010, 0.001)
-        self.cut = True
-
-    def transmit(self, net, sender, dest, size):
-        arrivals = super().transmit(net, sender, dest, size)
-        return [(r, t) for r, t in arrivals if not (self.cut and sender == 1 and r == 2)]
-
-
-def flapping(team_of, hold: float, until: float = 60.0):
-    """Agent 1 distributes five proposals to agent 2, which it hears but which never hears it:
-    (team, the times 1 saw 2 join, whether 1 counted 2 as recent at every sample, whether 1 held
-    2 out at some sample, the variables)."""
-    team = team_of(2, config=NodeConfig(heartbeat_period=0.1, rejoin_hold_max=hold))
-    channel = team.net.channel = OneWay()
-    joins: list[float] = []
-    team[1].add_listener(lambda e: joins.append(e.time) if isinstance(e, AgentJoined) else None)
-    recent = RecentAgents(team[1], memory=1.0)
-    names = [f"/team/{i}" for i in range(5)]
-    for name in names:
-        team.declare_all(name, Distribution.MONOTONIC_UPDATES)
-    team.run(0.5)
-    for name in names:
-        team.propose(1, name, "x" * 30)
-    counted, held = True, False
-    t = 1.0
-    while t < until:
-        team.run(t)
-        recent.listen(team.now(1))
-        counted &= 2 in recent.agents(team[1].sync_time(team.now(1)))
-        held |= 2 in team[1].held(team.now(1))
-        t += 0.1
-    assert team[1].stats.received[MsgType.ACK] == 0 and team[1].stats.received[MsgType.HEARTBEAT] > 100
-    channel.cut = False
-    return team, joins, counted, held, names
-
-
-def test_an_agent_out_of_retries_again_and_again_is_held_out_longer_each_time(team_of):
-    free, free_joins, _, _, _ = flapping(team_of, hold=0.0)
-    team, joins, counted, held, names = flapping(team_of, hold=4.0)
-    # without the hold every heartbeat after a departure starts another engagement
-    assert len(free_joins) > 150
-    # with it: 0, 0.1, 0.2, ... 3.2 s, then 4 s apart
-    assert len(joins) <= 7 + 60 / 4.0
-    commands = [t.net.counters[1].sent[MsgType.COMMAND] for t in (free, team)]
-    assert commands[1] * 5 < commands[0]
-    assert held and counted                  # held out, but still counted as in range
-    end = team.net.now
-    team.run(end + 6.0)                      # 2 hears 1 again: its first echo ends the hold
-    assert [t for t in joins if t > end] and min(t for t in joins if t > end) < end + 3 * 0.1
-    assert all(team.values(2, name)[1] == "x" * 30 for name in names)
-
-
-def test_the_hold_doubles_up_to_its_bound_and_ends_with_an_answer():
-    period = 0.125                                       # (binary fractions: exact sums)
-    team = Team(NodeConfig(heartbeat_period=period, rejoin_hold_max=0.75))
-    holds = []
-    now = 0.0
-    team.silent(7, now)                                  # once: no hold
-    assert team.heard(7, now, period, 3) and team.held(now) == set()
-    team.remove(7)
-    for _ in range(5):                                   # again and again, no answer between
-        team.silent(7, now)
-        assert not team.heard(7, now + 0.001, period, 3) and 7 in team.held(now + 0.002)
-        start = now
-        while not team.heard(7, now, period, 3):         # its heartbeats
-            now += 1 / 64
-        holds.append(now - start)
-        team.remove(7)
-    assert holds == [0.125, 0.25, 0.5, 0.75, 0.75]
-    team.silent(7, now)                                  # a heartbeat echoing this node's: it
-    assert team.heard(7, now + 1 / 64, period, 3, echoed=True)   # is back at once, and the
-    team.remove(7)
-    team.silent(7, now)
-    assert not team.heard(7, now + 0.5, period, 3) and team.heard(7, now + 0.75, period, 3)
-    team.remove(7)                                       # next hold is still doubled
-    team.silent(7, now)
-    assert not team.heard(7, now + 1 / 64, None, 3)      # other packets: ignored, as if lost
-    team.remove(7)
-    team.answered(7)                                     # an answer: no hold remembered
-    team.silent(7, now)
-    assert team.heard(7, now, period, 3)
-    team.remove(7)
-    team.silent(7, now)
-    assert not team.heard(7, now + 0.0625, period, 3) and team.heard(7, now + 0.125, period, 3)
-    assert team.held(now + 0.125) == set()
 
 
 def test_duplicates_outpaced_and_retransmissions(team_of):

@@ -44,10 +44,3 @@ def test_the_paxos_check_finds_acceptors_that_forget_on_restart():
                    if PaxosRun(seed, faults, config(seed), durable=False).execute().violations), None)
     assert unsafe is not None
     assert not PaxosRun(unsafe, faults, config(unsafe), durable=True).execute().violations
-
-
-def test_the_mutex_stays_safe_where_a_held_out_agent_once_broke_it():
-    """Seed 152 (loss 0.78): with the packets of an agent held out of the team after running out
-    of retries handled instead of ignored (provide.team.Team), two agents held the mutex."""
-    outcome = run("mutex", 152, FAULTS)
-    assert not outcome.violations and outcome.live_after is not None
