@@ -59,14 +59,13 @@ def test_unsafe_conclusions_are_deleted_instead_of_a_false_unsat():
     s.decide(lit_of(-1))
     assert s.propagate() is None
     ci = s.add_conflict_clause([lit_of(1)], Taint.UNSAFE)  # "theory": x1 must be true
-    assert not s.resolve_conflict(ci) or s.propagate() is None
-    # force a level-0 conflict from the unsafe unit plus a safe one
+    assert s.resolve_conflict(ci) and s.propagate() is None
+    x1 = lit_of(1) >> 1
+    assert s.val[lit_of(1)] == 1 and s.level[x1] == 0 and s.level0_taint[x1] == Taint.UNSAFE
+    # a level-0 conflict of the unsafe unit with a safe one is no proof of inconsistency
     s.backtrack(0)
-    s.add_clause([lit_of(-1)])
-    confl = s.propagate()
-    taint = s.conflict_taint(confl) if confl is not None else Taint.UNSAFE
-    assert taint == Taint.UNSAFE
-    s.delete_tainted(Taint.UNSAFE)
+    assert s.add_clause([lit_of(-1)]) is False and not s.inconsistent
+    assert s.delete_tainted(Taint.UNSAFE) == 2           # the theory clause, the unit learnt from it
     assert not s.inconsistent and s.solve() is True and s.model() == [False, True]
 
 

@@ -33,8 +33,12 @@ def test_bandwidth_sweep_and_formula_is_null_under_loss(capsys):
     assert out[1]["bytes_formula"] is None and out[1]["bytes_measured"] > out[0]["bytes_measured"]
 
 
-def test_consistency_and_throughput_keys(capsys):
-    assert "max_abs_error" in run(capsys, "consistency", "--samples", "50")
+def test_the_consistency_estimate_meets_its_target_and_throughput_runs(capsys):
+    """Eq. 7.26 against the measured replication times at 40 % loss: within the 0.10 that
+    docs/benchmarks.md claims (figure 11.9), from link estimates close to the true loss and delay."""
+    out = run(capsys, "consistency", "--samples", "400")
+    assert out["samples"] == 400 and out["max_abs_error"] <= 0.10
+    assert abs(out["estimated_loss"] - 0.4) < 0.05 and abs(out["estimated_delay_ms"] - 10.0) < 0.5
     out = run(capsys, "throughput", "--agents", "5", "--duration", "1")
     assert out["deliveries_per_s"] > 0
 
