@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-import importlib.util
+import sys
 from pathlib import Path
 
 from traffic.compare import GridRun, aggregate, format_table, grid, plot
@@ -48,8 +48,18 @@ def test_means_over_seeds_and_table() -> None:
     assert any(line.split()[:2] == ["sumo-priority", "-"] for line in lines)
 
 
-def test_plot_when_matplotlib_is_there(tmp_path: Path) -> None:
-    have = importlib.util.find_spec("matplotlib") is not None
+def test_plot_draws_lines_over_loss_and_bars_without(tmp_path: Path) -> None:
+    """matplotlib is in the test extra, so the plot is drawn here: lines when loss varies, bars
+    when it does not, each a PNG image of the figure's size."""
     for name, rs in (("lines.png", results()), ("bars.png", results()[:1])):
-        assert plot(rs, tmp_path / name) is have
-        assert (tmp_path / name).is_file() is have
+        assert plot(rs, tmp_path / name) is True
+        data = (tmp_path / name).read_bytes()
+        assert data[:8] == b"\x89PNG\r\n\x1a\n"
+        width, height = int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")
+        assert (width, height) == (1200, 480)               # figsize 10 x 4 at 120 dpi
+    assert (tmp_path / "lines.png").read_bytes() != (tmp_path / "bars.png").read_bytes()
+
+
+def test_plot_without_matplotlib_says_so_and_writes_nothing(tmp_path: Path, monkeypatch) -> None:
+    monkeypatch.setitem(sys.modules, "matplotlib", None)     # as if it were not installed
+    assert plot(results(), tmp_path / "x.png") is False and not (tmp_path / "x.png").exists()
