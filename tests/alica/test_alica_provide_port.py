@@ -61,14 +61,16 @@ def test_malformed_proposals_are_dropped_and_counted() -> None:
     team.net.add(rogue)
     # collection: the rogue sends only its malformed proposals (with happened-after it would
     # adopt a teammate's plan tree and republish it, a valid one, and rightly count as a member)
-    rogue.declare("/alica/plantree", acceptance=Acceptance.COLLECTION)
-    rogue.declare("/alica/role", acceptance=Acceptance.COLLECTION)
-    team.net.at(0.5, lambda: rogue.propose("/alica/plantree", {"not": "a plan tree"}, team.net.local_time(9)))
-    team.net.at(0.5, lambda: rogue.propose("/alica/role", [42], team.net.local_time(9)))
+    for kind in MessageKind:                 # every kind, each malformed its own way
+        rogue.declare(f"/alica/{kind.value}", acceptance=Acceptance.COLLECTION)
+    bad = {MessageKind.PLAN_TREE: {"not": "a plan tree"}, MessageKind.ROLE: [42],
+           MessageKind.SYNC_TALK: "talk", MessageKind.SYNC_READY: [None, None],
+           MessageKind.AUTHORITY: {"a": 1}, MessageKind.SOLUTION: [[1.5]]}
+    for kind, value in bad.items():
+        team.net.at(0.5, lambda k=kind, v=value: rogue.propose(f"/alica/{k.value}", v, team.net.local_time(9)))
     team.run_until(1.5)
     for engine in team.engines.values():
-        assert engine.port.dropped[MessageKind.PLAN_TREE] == 1
-        assert engine.port.dropped[MessageKind.ROLE] == 1
+        assert dict(engine.port.dropped) == {kind: 1 for kind in MessageKind}
         assert 9 not in engine.team.team
         assert engine.node("Match/Playing/Play").entry_of == {1: "attack", 2: "defend"}
 
