@@ -130,7 +130,7 @@ def test_a_radio_that_hears_nothing_is_slow_never_unsafe(tmp_path: Path, name: s
     assert details["yielded_to_unheard"] > 0             # the sensors, not the radio, decided
 
 
-def test_same_seed_same_summary(tmp_path: Path) -> None:
+def test_same_seed_same_summary_and_vehicles(tmp_path: Path) -> None:
     a, _ = run(tmp_path, "provide-slots", seed=7, loss=0.3, duration=25.0, folder="a")
     b, _ = run(tmp_path, "provide-slots", seed=7, loss=0.3, duration=25.0, folder="b")
     c, _ = run(tmp_path, "provide-slots", seed=8, loss=0.3, duration=25.0, folder="c")
@@ -140,6 +140,8 @@ def test_same_seed_same_summary(tmp_path: Path) -> None:
 
     assert stable(a) == stable(b)
     assert stable(a) != stable(c)
+    vehicles = {f: (tmp_path / f / "vehicles.csv").read_text() for f in "abc"}
+    assert vehicles["a"] == vehicles["b"] != vehicles["c"]   # every vehicle's figures, messages too
 
 
 def test_at_twice_the_design_demand_platoons_serve_more_than_static_lights(tmp_path: Path) -> None:
