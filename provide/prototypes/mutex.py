@@ -185,6 +185,7 @@ class Mutex:
         self._claim: list[Any] | None = None       # the own claim value while requesting/holding
         self._granted = False
         self._supporters: frozenset[int] = frozenset()   # whose support the grant rests on
+        self._seized = False                        # the grant rests on the own claim alone
         self._generation = 0                        # highest generation seen
         self._now = -math.inf                       # latest local time given to this handle
         self._waiters: list[asyncio.Future[None]] = []
@@ -227,13 +228,21 @@ class Mutex:
         granted, so no later claim outranks it and none of them is granted while this agent's
         copy backs its own claim instead of theirs; and one granted before would have needed
         that copy's support, which an agent whose own claim stands never gave. The holding
-        rests on the own claim alone (its lease; renew it). Returns :meth:`held`."""
+        rests on the own claim alone (its lease; renew it).
+
+        An agent that hears nobody may seize at a generation the team has long left behind: a
+        release of a later generation, from a holder it never heard, outranks its claim when it
+        arrives. Nobody holds what a release or a claim not yet granted stands for, so the
+        seized lock moves to that generation (the own claim, granted, at the displacing
+        generation) instead of being lost and leaving its holder supporting another agent's
+        claim; only another agent's granted claim ends it (:meth:`_keep_seized`). Returns
+        :meth:`held`."""
         self._time(now)
         if self._claim is None:
             self._try_claim()
         if self._claim is not None and not self._granted and self.node.own(self.name, now) == self._claim:
-            self._latch(frozenset())     # the own proposal is the claim: by the acceptance
-        return self.held(now)            # rule, nothing this agent knows of outranks it
+            self._latch(frozenset(), seized=True)   # the own proposal is the claim: by the
+        return self.held(now)                       # acceptance rule, nothing known outranks it
 
     def secure_until(self, now: float) -> float:
         """Until when (synchronised time) the current holding stands on the copies known now:
@@ -379,10 +388,11 @@ class Mutex:
             return                                   # restarted and heard nobody: not alone yet
         self._latch(frozenset(a for a, p in proposals.items() if a != self.node.id and self._supports(p, sync)))
 
-    def _latch(self, supporters: frozenset[int]) -> None:
-        """Hold the lock on ``supporters``' copies, and mark the own claim granted so that no
-        later request can outrank it."""
+    def _latch(self, supporters: frozenset[int], seized: bool = False) -> None:
+        """Hold the lock on ``supporters``' copies (on the own claim alone if ``seized``), and
+        mark the own claim granted so that no later request can outrank it."""
         self._supporters = supporters
+        self._seized = seized
         self._granted = True
         self._grants += 1
         view = LockView.parse(self._claim)
@@ -423,11 +433,31 @@ class Mutex:
             view = None if proposal is None else LockView.parse(proposal.value)
             if view is not None and view.generation > self._generation:
                 self._generation = view.generation
-        if self._granted and change.agent == self.node.id and (change.new is None or change.new.value != self._claim):
+        if (self._granted and change.agent == self.node.id and (change.new is None or change.new.value != self._claim)
+                and not self._keep_seized(change.new)):
             self._granted = False                    # displaced (a partition healed) or expired
         self._try_claim()
         self._check_grant()
         self._wake_waiters()
+
+    def _keep_seized(self, displacing: Proposal | None) -> bool:
+        """Move a seized lock to the generation of the own proposal that displaced it, if that
+        stands for nobody holding: a release, or a claim not granted (see :meth:`seize`). Called
+        while the node is notifying the adoption, so the new claim replaces the adopted copy
+        before any acknowledgement carries it: the holder never backs the displacing claim. The
+        moved claim comes after a displacing claim in the first-come order, so that claim's
+        grant, if one is still on its way here, outranks it."""
+        if not self._seized or displacing is None:
+            return False
+        view, mine = LockView.parse(displacing.value), LockView.parse(self._claim)
+        if view is None or mine is None or (view.granted and view.holder != self.node.id):
+            return False                             # expired, or another agent holds it
+        requested = mine.requested
+        if view.holder not in (None, self.node.id):
+            requested = max(requested, math.nextafter(view.requested, math.inf))
+        self._claim = LockView(view.generation, self.node.id, requested, True).value()
+        self._propose(self._claim, self._request_lease)
+        return True
 
     def _on_event(self, event: Event) -> None:
         if isinstance(event, AgentLeft):

@@ -10,7 +10,7 @@ import pytest
 
 from provide import AgentLeft, LinkModel, LocalClock, MsgType, Node, NodeConfig, SimNetwork, UniformChannel
 from provide.prototypes import LockView, Mutex, MutexState, MutexVariant
-from provide.prototypes.mutex import MAX_GENERATION
+from provide.prototypes.mutex import MAX_GENERATION, MUTEX_ORDER
 from tests.provide.conftest import Team
 
 NAME = "/junction/J1/area3"
@@ -526,3 +526,108 @@ def test_a_seized_lock_still_excludes_every_agent_that_hears_its_holder():
     channel.cut = set()
     net.run_until(net.now + 1.0)
     assert [a for a in mx if mx[a].held(net.local_time(a))] in ([2], [3])
+
+
+def test_a_lock_seized_at_a_generation_the_team_left_behind_moves_on_and_still_excludes():
+    """Agent 1, cut off, seizes the lock at generation 0 while 2, no longer hearing it, is
+    granted the lock and releases it (generation 1). When the radio heals, the old release
+    outranks 1's claim; the seized lock must move to generation 1 and stay held (a vehicle on
+    ``cross2`` at 90 % loss lost an area mid-junction this way, and its copy would then have
+    backed the next claim), and nobody else may be granted while 1 holds."""
+    channel, net, nodes, mx = _one_way_team(seed=13, lease=2.0)
+    net.run_until(1.0)
+    channel.cut = {(1, 2), (1, 3), (2, 1), (3, 1)}
+    mx[1].request(net.local_time(1))
+    mx[2].request(net.local_time(2))
+    net.run_until(1.5)
+    assert mx[1].seize(net.local_time(1))
+    while not mx[2].held(net.local_time(2)):            # until 1 is forgotten: 2 is granted
+        net.run_until(net.now + 0.01)                   # on 3's support
+        if round(net.now * 100) % 50 == 0:
+            mx[1].renew(net.local_time(1))
+        assert mx[1].held(net.local_time(1)) and net.now < 6.0
+    mx[2].release(net.local_time(2))
+    net.run_until(net.now + 0.1)
+    assert LockView.parse(nodes[3].own(NAME, net.local_time(3))) == LockView(1, None)
+    assert LockView.parse(nodes[1].own(NAME, net.local_time(1))).generation == 0
+    channel.cut = set()
+    mx[2].request(net.local_time(2))
+    mx[3].request(net.local_time(3))
+    for step in range(200):
+        net.run_until(net.now + 0.01)
+        if step % 50 == 0:
+            mx[1].renew(net.local_time(1))
+        assert [a for a in mx if mx[a].held(net.local_time(a))] == [1]
+    assert all(LockView.parse(nodes[a].own(NAME, net.local_time(a))) ==
+               LockView(1, 1, LockView.parse(nodes[1].own(NAME, net.local_time(1))).requested, True) for a in nodes)
+    mx[1].release(net.local_time(1))
+    net.run_until(net.now + 1.0)
+    assert [a for a in mx if mx[a].held(net.local_time(a))] in ([2], [3])
+
+
+def _run_seize_scenario(seed: int) -> tuple[list[str], int]:
+    """Agent 1's radio fails in random bursts (incoming, and sometimes outgoing, links cut for
+    0.2-1.5 s); it seizes the lock whenever it has waited 0.3 s, holds it for a while, renewing,
+    and releases it. Agents 2 and 3 cycle request/hold/release. Returns what went wrong with a
+    seized holding (lost to anything but another agent's granted claim, or the holder's copy
+    backing another claim) and how often a holding moved to a later generation."""
+    rng = random.Random(seed)
+    channel, net, nodes, mx = _one_way_team(seed=seed, lease=1.0)
+    faults: list[str] = []
+    moved = 0
+    plan = {a: ["idle", rng.uniform(1.0, 1.5)] for a in mx}
+    burst_ends = 0.0
+    seized: int | None = None                           # the generation agent 1 holds seized
+    while net.now < 12.0:
+        net.run_until(net.now + 0.01)
+        if net.now >= burst_ends:
+            deaf = rng.random() < 0.6
+            mute = deaf and rng.random() < 0.5
+            channel.cut = ({(2, 1), (3, 1)} if deaf else set()) | ({(1, 2), (1, 3)} if mute else set())
+            burst_ends = net.now + rng.uniform(0.2, 1.5)
+        now = net.local_time(1)
+        if seized is not None:
+            own = LockView.parse(nodes[1].own(NAME, now))
+            if not mx[1].held(now):
+                best = MUTEX_ORDER.favourite(nodes[1].proposals(NAME, now).values())
+                view = None if best is None else LockView.parse(best.value)
+                if view is None or view.holder in (None, 1) or not view.granted:
+                    faults.append(f"t={net.now:.2f}: seized lock lost to {view}")
+                plan[1] = ["idle", net.now + rng.uniform(0.2, 0.5)]
+                seized = None
+            elif own is None or own.holder != 1 or not own.granted:
+                faults.append(f"t={net.now:.2f}: holder's copy is {own}")
+            elif own.generation != seized:
+                moved += 1
+                seized = own.generation
+        for a in mx:
+            now, phase = net.local_time(a), plan[a]
+            if phase[0] == "idle" and net.now >= phase[1]:
+                mx[a].request(now)
+                phase[:] = ["want", net.now + 0.3]
+            elif phase[0] == "want" and mx[a].held(now):
+                phase[:] = ["hold", net.now + rng.uniform(0.3, 1.5), net.now]
+            elif phase[0] == "want" and a == 1 and net.now >= phase[1] and mx[a].seize(now):
+                phase[:] = ["hold", net.now + rng.uniform(0.3, 1.5), net.now]
+                seized = LockView.parse(nodes[1].own(NAME, now)).generation
+            elif phase[0] == "hold":
+                if net.now >= phase[1] or not mx[a].held(now):
+                    mx[a].release(now)
+                    if a == 1:
+                        seized = None
+                    phase[:] = ["idle", net.now + rng.uniform(0.2, 0.5)]
+                elif net.now - phase[2] >= 0.3:
+                    mx[a].renew(now)
+                    phase[2] = net.now
+    return faults, moved
+
+
+def test_seized_locks_property_kept_until_another_agent_holds_and_never_backing_another_claim():
+    """Over many seeds of a failing radio: a seized holding ends only by its release or by
+    another agent's granted claim, and while it lasts the holder's copy is its own claim."""
+    moved = 0
+    for seed in range(SEEDS):
+        faults, moves = _run_seize_scenario(seed)
+        assert not faults, f"seed {seed}: {faults[:3]}"
+        moved += moves
+    assert moved > 0                                     # stale generations really arrive
