@@ -433,6 +433,12 @@ class Mutex:
             view = None if proposal is None else LockView.parse(proposal.value)
             if view is not None and view.generation > self._generation:
                 self._generation = view.generation
+        if change.agent in self._supporters and self._gone(change.new, self.node.sync_time(self._now)):
+            # Its goodbye voided its copy: it takes nothing over, so the holding no longer rests
+            # on that copy, not even once the void's validity has passed. The node reports no
+            # departure for an agent that had already timed out of its team; this change is
+            # then the only news of the goodbye.
+            self._supporters -= {change.agent}
         if (self._granted and change.agent == self.node.id and (change.new is None or change.new.value != self._claim)
                 and not self._keep_seized(change.new)):
             self._granted = False                    # displaced (a partition healed) or expired

@@ -543,9 +543,9 @@ def test_a_lock_seized_at_a_generation_the_team_left_behind_moves_on_and_still_e
     assert mx[1].seize(net.local_time(1))
     while not mx[2].held(net.local_time(2)):            # until 1 is forgotten: 2 is granted
         net.run_until(net.now + 0.01)                   # on 3's support
+        assert mx[1].held(net.local_time(1)) and net.now < 6.0
         if round(net.now * 100) % 50 == 0:
             mx[1].renew(net.local_time(1))
-        assert mx[1].held(net.local_time(1)) and net.now < 6.0
     mx[2].release(net.local_time(2))
     net.run_until(net.now + 0.1)
     assert LockView.parse(nodes[3].own(NAME, net.local_time(3))) == LockView(1, None)
@@ -555,9 +555,9 @@ def test_a_lock_seized_at_a_generation_the_team_left_behind_moves_on_and_still_e
     mx[3].request(net.local_time(3))
     for step in range(200):
         net.run_until(net.now + 0.01)
+        assert [a for a in mx if mx[a].held(net.local_time(a))] == [1]
         if step % 50 == 0:
             mx[1].renew(net.local_time(1))
-        assert [a for a in mx if mx[a].held(net.local_time(a))] == [1]
     assert all(LockView.parse(nodes[a].own(NAME, net.local_time(a))) ==
                LockView(1, 1, LockView.parse(nodes[1].own(NAME, net.local_time(1))).requested, True) for a in nodes)
     mx[1].release(net.local_time(1))
@@ -631,3 +631,31 @@ def test_seized_locks_property_kept_until_another_agent_holds_and_never_backing_
         assert not faults, f"seed {seed}: {faults[:3]}"
         moved += moves
     assert moved > 0                                     # stale generations really arrive
+
+
+def test_a_supporter_that_said_goodbye_after_timing_out_never_ends_the_holding():
+    """Agent 1 is granted the lock on 2's and 3's support; 3 falls silent and times out of 1's
+    team (its copy of the claim still valid), then its withdrawing goodbye arrives. No departure
+    is reported for an agent already gone from the team, yet the goodbye voided its copy: the
+    holding must outlast that copy's validity (a vehicle on ``grid`` at 95 % loss lost an area
+    mid-junction when the void expired)."""
+    channel, net, nodes, mx = _one_way_team(seed=14, lease=4.0)
+    net.run_until(1.0)
+    mx[1].request(net.local_time(1))
+    net.run_until(1.3)
+    assert mx[1].held(net.local_time(1))
+    expires = nodes[1].proposals(NAME, net.local_time(1))[3].validity
+    channel.cut = {(3, 1), (1, 3)}
+    while 3 in nodes[1].team(net.local_time(1)):
+        net.run_until(net.now + 0.05)
+        assert net.now < expires - 1.0
+    channel.cut = {(1, 3)}
+    nodes[3].leave(net.local_time(3), withdraw=True)
+    net.run_until(net.now + 0.05)
+    assert nodes[1].proposals(NAME, net.local_time(1))[3].empty
+    while net.now < expires + 2.0:
+        net.run_until(net.now + 0.01)
+        assert mx[1].held(net.local_time(1))
+        assert mx[1].secure_until(net.local_time(1)) > nodes[1].sync_time(net.local_time(1))
+        if round(net.now * 100) % 50 == 0:
+            mx[1].renew(net.local_time(1))
