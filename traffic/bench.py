@@ -177,9 +177,11 @@ def safety(networks: list[str], controllers: list[str], losses: list[float], see
                 "unfinished": sum(s["unfinished"] for s, _ in runs),
                 "near_misses": sum(s["near_misses"] for s, _ in runs),
                 "yielded_to_unheard": sum(d["yielded_to_unheard"] for _, d in runs),
+                "fell_back": sum(d["fell_back"] for _, d in runs),
                 "mean_time_loss_s": round(statistics.fmean(float(s["mean_time_loss_s"] or 0.0)
                                                            for s, _ in runs), 3),
                 "max_time_loss_s": max(float(d["max_time_loss_s"] or 0.0) for _, d in runs),
+                "wall_s": round(statistics.fmean(d["wall_s"] for _, d in runs), 1),
             })
     return {"duration_s": duration, "seeds": seeds, "rows": rows}
 
@@ -368,12 +370,14 @@ def _print_safety(report: dict[str, Any]) -> None:
     print(f"{report['duration_s']:g} s of demand, {report['seeds']} seeds: counts summed over the "
           "seeds, time loss averaged")
     print(f"{'network':8s} {'controller':14s} {'loss':>5s} {'veh':>5s} {'coll':>5s} {'no right':>8s} "
-          f"{'unfin':>5s} {'near':>5s} {'yields':>6s} {'time loss':>9s} {'max':>6s}")
+          f"{'unfin':>5s} {'near':>5s} {'yields':>6s} {'fell back':>9s} {'time loss':>9s} {'max':>6s} "
+          f"{'wall':>6s}")
     for r in report["rows"]:
         loss = "-" if r["loss"] is None else f"{r['loss']:g}"
         print(f"{r['network']:8s} {r['controller']:14s} {loss:>5s} {r['vehicles']:5d} {r['collisions']:5d} "
               f"{r['entered_without_right']:8d} {r['unfinished']:5d} {r['near_misses']:5d} "
-              f"{r['yielded_to_unheard']:6d} {r['mean_time_loss_s']:9.2f} {r['max_time_loss_s']:6.1f}")
+              f"{r['yielded_to_unheard']:6d} {r['fell_back']:9d} {r['mean_time_loss_s']:9.2f} "
+              f"{r['max_time_loss_s']:6.1f} {r['wall_s']:6.1f}")
 
 
 def _print_negotiated(report: dict[str, Any]) -> None:

@@ -91,3 +91,23 @@ def test_a_short_real_grid_keeps_the_bound_below_every_controller(capsys, tmp_pa
         assert row["excess_time_loss_s"] > 0
     assert report["safety"] == {"collisions": 0, "entered_without_right": 0, "unsafe_cells": 0}
     assert (tmp_path / "cross" / "scale2" / "free-flow" / "no-radio" / "seed1" / "summary.json").is_file()
+
+
+def test_the_safety_bench_sums_its_runs_details_and_prints_every_column(capsys, tmp_path) -> None:
+    """A radio that hears nothing on ``cross`` for 10 s of demand, two seeds of ``provide-mutex``:
+    the row's counts are the sums of the runs' own files, and the table shows each of them."""
+    assert main(["safety", "--networks", "cross", "--controllers", "provide-mutex", "--loss", "1",
+                 "--seeds", "2", "--duration", "10", "--jobs", "2", "--out", str(tmp_path)]) == 0
+    table = capsys.readouterr().out
+    assert "fell back" in table and "wall" in table
+    assert main(["safety", "--networks", "cross", "--controllers", "provide-mutex", "--loss", "1",
+                 "--seeds", "2", "--duration", "10", "--jobs", "2", "--out", str(tmp_path), "--json"]) == 0
+    (row,) = json.loads(capsys.readouterr().out)["rows"]
+    folders = [tmp_path / "cross" / "provide-mutex" / "loss1.0" / f"seed{s}" for s in (1, 2)]
+    details = [json.loads((f / "details.json").read_text()) for f in folders]
+    summaries = [json.loads((f / "summary.json").read_text()) for f in folders]
+    assert row["seeds"] == 2 and row["vehicles"] == sum(s["vehicles"] for s in summaries) > 5
+    assert row["collisions"] == row["entered_without_right"] == row["unfinished"] == 0
+    assert row["yielded_to_unheard"] == sum(d["yielded_to_unheard"] for d in details) > 0
+    assert row["fell_back"] == sum(d["fell_back"] for d in details)
+    assert row["wall_s"] == round(sum(d["wall_s"] for d in details) / 2, 1) > 0
