@@ -659,3 +659,52 @@ def test_a_supporter_that_said_goodbye_after_timing_out_never_ends_the_holding()
         assert mx[1].secure_until(net.local_time(1)) > nodes[1].sync_time(net.local_time(1))
         if round(net.now * 100) % 50 == 0:
             mx[1].renew(net.local_time(1))
+
+
+def _run_goodbye_scenario(seed: int) -> tuple[list[str], int]:
+    """Agent 1 holds the lock throughout, renewing; agents 2-5 each fall silent at a random time
+    for 0.3-1.3 s (long enough, at times, to time out of 1's team) and then leave with a
+    withdrawing goodbye that reaches 1 before the copy it voids would have expired. Returns the
+    times the holding was lost (never, when every silent supporter said goodbye) and how many
+    goodbyes arrived from agents already timed out of 1's team."""
+    rng = random.Random(seed)
+    channel = _OneWay()
+    net = SimNetwork(seed=seed, channel=channel)
+    nodes = {a: Node(a, CONFIG) for a in range(1, 6)}
+    for node in nodes.values():
+        net.add(node)
+    mx = {a: Mutex(node, NAME, lease=2.0, now=0.0) for a, node in nodes.items()}
+    net.run_until(1.0)
+    mx[1].request(net.local_time(1))
+    net.run_until(1.3)
+    silent = {a: rng.uniform(1.5, 5.0) for a in range(2, 6)}
+    goodbye = {a: t + rng.uniform(0.3, 1.3) for a, t in silent.items()}
+    lost: list[str] = []
+    late = 0
+    while net.now < 8.0:
+        net.run_until(net.now + 0.01)
+        for a in range(2, 6):
+            if abs(net.now - silent[a]) < 0.005:
+                channel.cut |= {(a, 1), (1, a)}
+            if abs(net.now - goodbye[a]) < 0.005:
+                late += a not in nodes[1].team(net.local_time(1))
+                channel.cut -= {(a, 1)}
+                nodes[a].leave(net.local_time(a), withdraw=True)
+        now = net.local_time(1)
+        if not mx[1].held(now):
+            lost.append(f"t={net.now:.2f}")
+            break
+        if round(net.now * 100) % 50 == 0:
+            mx[1].renew(now)
+    return lost, late
+
+
+def test_goodbyes_property_a_supporter_that_said_goodbye_never_ends_a_holding():
+    """Over many seeds, whether a silent supporter's goodbye arrives before or after it timed
+    out of the holder's team, the holding outlasts every voided copy."""
+    late = 0
+    for seed in range(SEEDS):
+        lost, goodbyes_after_timeout = _run_goodbye_scenario(seed)
+        assert not lost, f"seed {seed}: holding lost at {lost}"
+        late += goodbyes_after_timeout
+    assert 0 < late < 4 * SEEDS                          # both kinds of goodbye occur
