@@ -125,6 +125,8 @@ class EngineStats:
     authority_overrides: int = 0
     behaviour_runs: int = 0
     dropped_roles: int = 0
+    forgotten: int = 0
+    """Agents the application reported gone (:meth:`Engine.forget`)."""
 
 
 class Engine:
@@ -834,6 +836,7 @@ class Engine:
     def forget(self, agent: int, now: float) -> None:
         """The application saw ``agent`` leave (it announced it, or left the area): drop it from
         the team at the next tick instead of waiting for its timeout or its tasks' validity."""
+        self.stats.forgotten += 1
         self.team.forget(agent)
         self.sync.forget(agent)
         self.varsync.forget(agent)

@@ -103,6 +103,8 @@ class VehicleBeliefs:
     agreed: bool = True
     """Whether its current right was agreed by the negotiation; one taken without (its radio
     failing) rests on its sensors alone, which must then clear every vehicle it sees."""
+    left_zone: bool = False
+    """Whether it has left the junction's zone: its crossing is over, whatever its state says."""
 
     def observe(self, sim_now: float, local_now: float, approach: Approach, leader: Approach | None,
                 followers: tuple[Approach, ...], view: View | None, heard: frozenset[str]) -> None:
@@ -187,7 +189,7 @@ def _gave_up(ctx: Context) -> bool:
 
 def _cleared(ctx: Context) -> bool:
     b = _beliefs(ctx)
-    return b.strategy.cleared(b)
+    return b.left_zone or b.strategy.cleared(b)
 
 
 def _always(ctx: Context) -> bool:

@@ -75,6 +75,10 @@ class ControlRecorder:
     plan_rules: Counter[str] = field(default_factory=Counter)
     """How often each ALICA rule fired, summed over the agents of ``plan_agents`` crossings."""
     plan_agents: int = 0
+    plan_succeeded: int = 0
+    """Crossings whose plan ended in its success state (Left)."""
+    plan_forgotten: int = 0
+    """Departed vehicles the engines of those crossings forgot on their goodbye."""
     team_changes: Counter[str] = field(default_factory=Counter)
     """How often the vehicles' PROViDE nodes saw a peer join (``joined``) or leave (``left_`` and
     the reason, :class:`provide.LeaveReason`): the churn of the team estimates."""
@@ -100,10 +104,13 @@ class ControlRecorder:
     def fell_back(self, vehicle: str, junction: str) -> None:
         self.fallbacks.add((vehicle, junction))
 
-    def plan_ran(self, rules: Mapping[str, int]) -> None:
-        """One vehicle's ALICA agent at one junction is done: what its rules did there."""
+    def plan_ran(self, rules: Mapping[str, int], succeeded: bool, forgotten: int) -> None:
+        """One vehicle's ALICA agent at one junction is done: what its rules did there, whether
+        its plan succeeded, how many departed agents it forgot."""
         self.plan_rules.update(rules)
         self.plan_agents += 1
+        self.plan_succeeded += succeeded
+        self.plan_forgotten += forgotten
 
     def team_changed(self, change: str) -> None:
         """A vehicle's node saw a peer join or leave (see ``team_changes``)."""
@@ -353,7 +360,9 @@ def summarise(run: RunRecord) -> tuple[dict[str, Any], dict[str, Any]]:
         "entered_without_right": sorted(map(list, run.recorder.unauthorised)),
         "yielded_to_unheard": len(run.recorder.yielded),
         "fell_back": len(run.recorder.fallbacks),
-        "alica_rules": {"agents": run.recorder.plan_agents, "fired": dict(sorted(run.recorder.plan_rules.items()))},
+        "alica_rules": {"agents": run.recorder.plan_agents, "succeeded": run.recorder.plan_succeeded,
+                        "forgotten": run.recorder.plan_forgotten,
+                        "fired": dict(sorted(run.recorder.plan_rules.items()))},
         "team_changes": dict(sorted(run.recorder.team_changes.items())),
         "messages": messages,
         "bytes": nbytes,

@@ -214,6 +214,7 @@ def test_forgetting_an_agent_reallocates_at_once() -> None:
     for e in others:
         assert 2 not in e.team.team and 2 not in play(e)
         assert sorted(play(e).values()) == ["attack", "defend"]
+        assert e.stats.forgotten == 1
 
 
 def _helpers_program() -> Program:

@@ -36,8 +36,10 @@ def assert_safe_and_complete(summary: dict, details: dict, min_vehicles: int = 1
     assert summary["messages_per_vehicle"] > 10.0        # they negotiated over the radio
     plans = details["alica_rules"]                       # every crossing's plan, counted when done:
     assert plans["agents"] >= summary["vehicles"]        # its transitions Approach -> Negotiate ->
-    assert plans["fired"]["transition"] >= 2 * plans["agents"]   # Cross, its task allocated
-    assert plans["fired"]["allocation"] >= plans["agents"]
+    assert plans["fired"]["transition"] >= 3 * plans["agents"]   # Cross -> Left, its task
+    assert plans["fired"]["allocation"] >= plans["agents"]       # allocated, its plan succeeded
+    assert plans["succeeded"] == plans["agents"]         # (every vehicle finished), and the vehicles
+    assert plans["forgotten"] >= summary["vehicles"] // 2  # that left were forgotten by the others
 
 
 @pytest.mark.parametrize(("seed", "loss"), [(1, 0.0), (2, 0.0), (1, 0.5), (3, 0.5)])

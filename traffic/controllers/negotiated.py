@@ -34,6 +34,7 @@ GNSS-disciplined clock), PROViDE synchronises them (7.3.6), and plans are in syn
 
 from __future__ import annotations
 
+import functools
 import itertools
 import random
 from collections.abc import Mapping
@@ -41,7 +42,7 @@ from dataclasses import dataclass, field
 
 from alica import Engine, EngineConfig, ProvidePort
 from cnsmt import CNSMT, LoweringCache
-from provide import AgentJoined, AgentLeft, Event, LocalClock, Node, NodeConfig, SimNetwork
+from provide import AgentJoined, AgentLeft, Event, LeaveReason, LocalClock, Node, NodeConfig, SimNetwork
 from traffic.controllers.base import ControlContext, Controller, Traffic
 from traffic.controllers.speeds import SpeedCommander
 from traffic.crossing import CrossingStrategy, VehicleBeliefs, crossing_program
@@ -229,7 +230,7 @@ class NegotiatedController(Controller):
         junction = self.junctions[approach.junction]
         state = traffic.states[approach.vehicle]
         node = junction.medium.join(approach.vehicle, (state.x, state.y))
-        node.add_listener(self._team_event)
+        node.add_listener(functools.partial(self._team_event, approach.junction, approach.vehicle))
         beliefs = VehicleBeliefs(vehicle=approach.vehicle, junction=approach.junction, node=node,
                                  kinematics=self.context.kinematics(approach.vehicle),
                                  geometry=self.context.geometry, step=self.context.step_length,
@@ -248,7 +249,11 @@ class NegotiatedController(Controller):
         agent = agents.agents.pop(vehicle, None)
         if agent is None:
             return
-        self.strategy.left(agent.beliefs)
+        b = agent.beliefs
+        b.left_zone = True                       # the crossing is over: one last tick ends the plan
+        b.local_now = agents.medium.local_time(vehicle)
+        agent.engine.tick(b.local_now)
+        self.strategy.left(b)
         agents.medium.depart(vehicle, time)
         self._count_rules(agent)
 
@@ -260,14 +265,22 @@ class NegotiatedController(Controller):
 
     def _count_rules(self, agent: CrossingAgent) -> None:
         """What the vehicle's plan did at the junction, for ``details.json``'s ``alica_rules``."""
-        self.context.recorder.plan_ran({rule.value: n for rule, n in agent.engine.stats.rules.items() if n})
+        stats = agent.engine.stats
+        succeeded = agent.engine.states().get("Crossing") == "Left"
+        self.context.recorder.plan_ran({rule.value: n for rule, n in stats.rules.items() if n}, succeeded,
+                                       stats.forgotten)
 
-    def _team_event(self, event: Event) -> None:
-        """A node's team estimate changed, for ``details.json``'s ``team_changes``."""
+    def _team_event(self, junction: str, vehicle: str, event: Event) -> None:
+        """The vehicle's node saw its team change (counted for ``details.json``'s
+        ``team_changes``); a vehicle that said goodbye is forgotten by the vehicle's ALICA
+        engine at once, not after its plan-tree messages time out."""
         if isinstance(event, AgentJoined):
             self.context.recorder.team_changed("joined")
         elif isinstance(event, AgentLeft):
             self.context.recorder.team_changed(f"left_{event.reason.value}")
+            agent = self.junctions[junction].agents.get(vehicle)
+            if agent is not None and event.reason is LeaveReason.ANNOUNCED:
+                agent.engine.forget(event.agent, event.time)
 
     def on_arrive(self, time: float, vehicle: str) -> None:
         self._lane_modes.pop(vehicle, None)
