@@ -3,13 +3,15 @@
 A plan file holds the structure of a program; the code it needs is referenced by name, as ALICA's
 generated code stubs are referenced by id (3.2.2). A :class:`Library` maps names to code and back:
 register functions and classes with its decorators while writing the plans in Python, then save
-and load the program with :mod:`alica.plan_json` against the same library.
+and load the program with :mod:`alica.plan_json` against the same library. A :class:`StubLibrary`
+has every name, so a plan file can be checked without its code.
 """
 
 from __future__ import annotations
 
 import enum
 from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Any, TypeVar
 
 T = TypeVar("T")
@@ -72,3 +74,40 @@ class Library:
     def summand(self, name: str, summand: T) -> T:
         """Register a utility summand instance under ``name``."""
         return self.add(CodeKind.SUMMAND, name, summand)
+
+
+@dataclass(frozen=True)
+class Stub:
+    """Stands in for the code a plan file names when that code is not at hand.
+
+    A program holding stubs can be validated, drawn and saved, but not run: calling a stub (or
+    evaluating it as a utility summand) raises.
+    """
+
+    kind: CodeKind
+    name: str
+
+    def __call__(self, *args: Any, **kwargs: Any) -> Any:
+        raise RuntimeError(f"{self.kind.value} {self.name!r} is a stub: load the program with the "
+                           "library that holds its code to run it")
+
+    def evaluate(self, view: Any) -> float:
+        return self(view)
+
+
+class StubLibrary(Library):
+    """A library that has every name: those registered resolve to their code, all others to a
+    :class:`Stub` of them.
+
+    Loading a plan file against it checks the file's structure and its references between plan
+    elements, but not whether its code exists.
+    """
+
+    def get(self, kind: CodeKind, name: str) -> Any | None:
+        code = super().get(kind, name)
+        return Stub(kind, name) if code is None else code
+
+    def name_of(self, kind: CodeKind, code: Any) -> str | None:
+        if isinstance(code, Stub) and code.kind is kind:
+            return code.name
+        return super().name_of(kind, code)

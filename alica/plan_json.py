@@ -1,46 +1,31 @@
-"""Saving ALICA programs to JSON and loading them back, with validation (3.1, issue item 2).
+"""Saving ALICA programs to JSON and loading them back, with validation (3.1).
 
 The file holds the structure of a program; code is referenced by its name in a
 :class:`alica.library.Library`. Loading checks every field's type, every name reference (tasks,
 plans, plan types, behaviours, states, transitions, variables, library code), rejects unknown
-fields and cyclic plan hierarchies, then validates the program as a whole
-(:mod:`alica.validation`). All problems are reported together in one :class:`PlanError` naming
-the file, the element and the field; nothing is built from an invalid file.
+fields and cyclic plan hierarchies, and validates the program as a whole
+(:mod:`alica.validation`), all in one pass: one :class:`PlanError` lists every problem, each
+naming the file, the element and the field. Nothing is built from an invalid file.
 
-Format (version 1)::
-
-    {"format": "alica-program", "version": 1, "master": "<plan>", "default_priority": 0.0,
-     "tasks": [{"name": ...}],
-     "roles": [{"name": ..., "priorities": {"<task>": 0.5}}],
-     "behaviours": [{"name": ..., "implementation": "<behaviour code>", "frequency": null,
-                     "precondition": <condition>, "runtime_condition": ..., "postcondition": ...}],
-     "plans": [{"name": ..., "states": [{"name": ..., "kind": "normal|success|failure",
-                                          "children": [{"plan"|"plantype"|"behaviour": "<name>"}]}],
-                "entry_points": [{"name", "task", "state", "min", "max", "validity"}],
-                "transitions": [{"name", "source", "target", "condition"}],
-                "synchronisations": [{"name", "transitions": [...]}],
-                "utility": {"priority_weight", "threshold", "summands": [{"weight", "summand"}]},
-                "precondition", "runtime_condition",
-                "variables": [{"name", "lo", "hi", "components", "agent_scope"}]}],
-     "plantypes": [{"name": ..., "plans": ["<plan>", ...]}]}
-
-    <condition> = null | {"check": "<check code>" | null, "constraint": "<constraint code>" | null,
-                          "variables": ["<plan variable>", ...]}
+The format (version 1) is described field by field, with a complete example, in docs/alica.md
+("Plan files"); :data:`FIELDS` lists the fields of each element.
 """
 
 from __future__ import annotations
 
 import json
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterator, Mapping
+from contextlib import contextmanager
 from pathlib import Path
+from types import MappingProxyType
 from typing import Any
 
-from alica.library import CodeKind, Library
+from alica.library import CodeKind, Library, Stub
 from alica.model import (AbstractPlan, Behaviour, Condition, EntryPoint, Plan, PlanType, Program,
                          Role, State, StateKind, Synchronisation, Task, Transition, Utility,
                          Variable, WeightedSummand)
-from alica.validation import PlanError, PlanIssue, plan_element
+from alica.validation import PlanError, PlanIssue, plan_element, validate_parts, validate_plan
 
 FORMAT = "alica-program"
 VERSION = 1
@@ -132,6 +117,32 @@ def save_program(program: Program, path: str | Path, library: Library) -> None:
 # =============================================================================================
 # loading
 # =============================================================================================
+FIELDS: Mapping[str, frozenset[str]] = MappingProxyType({
+    "program": frozenset({"format", "version", "master", "default_priority", "tasks", "roles",
+                          "behaviours", "plans", "plantypes"}),
+    "task": frozenset({"name"}),
+    "role": frozenset({"name", "priorities"}),
+    "behaviour": frozenset({"name", "implementation", "frequency", "precondition",
+                            "runtime_condition", "postcondition"}),
+    "plan": frozenset({"name", "states", "entry_points", "transitions", "synchronisations",
+                       "utility", "precondition", "runtime_condition", "variables"}),
+    "state": frozenset({"name", "kind", "children"}),
+    "child": frozenset({"plan", "plantype", "behaviour"}),
+    "entry point": frozenset({"name", "task", "state", "min", "max", "validity"}),
+    "transition": frozenset({"name", "source", "target", "condition"}),
+    "synchronisation": frozenset({"name", "transitions"}),
+    "utility": frozenset({"priority_weight", "threshold", "summands"}),
+    "summand": frozenset({"weight", "summand"}),
+    "variable": frozenset({"name", "lo", "hi", "components", "agent_scope"}),
+    "condition": frozenset({"check", "constraint", "variables"}),
+    "plan type": frozenset({"name", "plans"}),
+})
+"""The fields of each element of a plan file; any other field is reported as unknown."""
+
+_KINDS = frozenset(k.value for k in StateKind)
+_CHILD_KINDS = {"plan": "plan", "plantype": "plan type", "behaviour": "behaviour"}
+
+
 def load_program(path: str | Path, library: Library) -> Program:
     """Load and validate a program; :class:`PlanError` names the file, element and field of
     every problem."""
@@ -149,352 +160,385 @@ def load_program(path: str | Path, library: Library) -> Program:
 
 
 def program_from_dict(data: Any, library: Library, *, source: str | None = None) -> Program:
-    """Build and validate a program from its JSON form."""
+    """Build and validate a program from its JSON form; :class:`PlanError` lists every problem."""
     decoder = _Decoder(library)
     program = decoder.program(data)
-    if decoder.issues or program is None:
+    if program is None:
         raise PlanError(decoder.issues, source)
     return program
 
 
-_MISSING = object()
-
-
 class _Decoder:
+    """Reads a program leniently, so that one pass finds every problem.
+
+    A field that cannot be used is reported and replaced by a stand-in (its default, an empty
+    reference, a stub for unknown code, ``#i`` for a missing name), so that the rest of its element
+    and the references to the element are still checked. Validation then runs over what was read
+    and stays silent about the fields already reported: one problem, one line. Only a plan whose
+    states, entry points, transitions or variables could not be read as a list of objects is left
+    out of validation, as references into it cannot be checked; its own fields still are.
+    """
+
     def __init__(self, library: Library) -> None:
         self.library = library
         self.issues: list[PlanIssue] = []
+        self.reported: set[tuple[str, str]] = set()     # (element, field) with a reported problem
         self.tasks: dict[str, Task] = {}
-        self.behaviours: dict[str, Behaviour] = {}
+        self.behaviours: dict[str, Behaviour] = {}      # the first of each name, for references
+        self.all_behaviours: list[Behaviour] = []
         self.plan_data: dict[str, dict[str, Any]] = {}
-        self.plans: dict[str, Plan | None] = {}
-        self.plantype_data: dict[str, list[Any]] = {}
-        self.plantypes: dict[str, PlanType | None] = {}
-        self.building: list[str] = []
+        self.plantype_data: dict[str, dict[str, Any]] = {}
+        self.plans: dict[str, Plan] = {}
+        self.plantypes: dict[str, PlanType] = {}
+        self.building: list[tuple[str, str]] = []       # (child kind, name) being read, for cycles
+        self.read_plans: list[tuple[Plan, bool]] = []   # every plan read, and if it can be validated
+        self.read_plantypes: list[PlanType] = []
 
     # -- primitives ----------------------------------------------------------------------------
     def issue(self, element: str, fld: str, message: str) -> None:
         self.issues.append(PlanIssue(element, fld, message))
+        self.reported.add((element, fld))
 
-    def obj(self, value: Any, element: str, fld: str, allowed: set[str]) -> dict[str, Any] | None:
-        if not isinstance(value, dict):
-            self.issue(element, fld, f"expected an object, got {_kind(value)}")
-            return None
-        for key in sorted(set(value) - allowed):
-            self.issue(element, f"{fld}.{key}" if fld != "-" else key, "unknown field")
-        return value
+    @contextmanager
+    def part(self, element: str, fld: str) -> Iterator[None]:
+        """A problem inside the block counts for ``fld`` as a whole too (whose validation, such as
+        weights summing to one, needs every piece)."""
+        before = len(self.issues)
+        yield
+        if len(self.issues) > before:
+            self.reported.add((element, fld))
+
+    def is_object(self, value: Any, element: str, fld: str) -> bool:
+        if isinstance(value, dict):
+            return True
+        self.issue(element, fld, f"expected an object, got {_kind(value)}")
+        return False
 
     def get(self, d: dict[str, Any], key: str, check: Callable[[Any], bool], expected: str,
-            element: str, default: Any = _MISSING) -> Any:
+            element: str, fallback: Any, *, required: bool = False, within: str = "") -> Any:
+        """``d[key]`` if it passes ``check``; else (or when it is missing and required) the problem
+        is reported and ``fallback`` stands in. A missing optional field is ``fallback`` too."""
+        fld = _path(within, key)
         if key not in d:
-            if default is _MISSING:
-                self.issue(element, key, "is required")
-                return None
-            return default
+            if required:
+                self.issue(element, fld, "is required")
+            return fallback
         value = d[key]
         if not check(value):
-            self.issue(element, key, f"expected {expected}, got {value!r}")
-            return None if default is _MISSING else default
+            self.issue(element, fld, f"expected {expected}, got {value!r}")
+            return fallback
         return value
 
-    def list_of(self, d: dict[str, Any], key: str, element: str, required: bool = False) -> list[Any]:
-        value = self.get(d, key, lambda v: isinstance(v, list), "a list", element,
-                         _MISSING if required else [])
-        return value if isinstance(value, list) else []
+    def items(self, d: dict[str, Any], key: str, element: str, *, required: bool = False,
+              within: str = "") -> tuple[list[tuple[int, dict[str, Any]]], bool]:
+        """The objects of the list ``d[key]`` with their positions, and whether all were objects."""
+        before = len(self.issues)
+        raw = self.get(d, key, lambda v: isinstance(v, list), "a list", element, [], required=required,
+                       within=within)
+        objects = [(i, item) for i, item in enumerate(raw)
+                   if self.is_object(item, element, _path(within, f"{key}[{i}]"))]
+        return objects, len(self.issues) == before
 
-    def name(self, d: dict[str, Any], element: str) -> str | None:
-        return self.get(d, "name", _is_name, "a non-empty string", element)
+    def names(self, d: dict[str, Any], key: str, what: str, element: str, *, required: bool = False,
+              within: str = "") -> list[str]:
+        """The list of names ``d[key]``; an entry that is not a name is reported and left out."""
+        fld = _path(within, key)
+        raw = self.get(d, key, lambda v: isinstance(v, list), f"a list of {what} names", element, [],
+                       required=required, within=within)
+        names = []
+        for j, name in enumerate(raw):
+            if _is_name(name):
+                names.append(name)
+            else:
+                self.issue(element, f"{fld}[{j}]", f"expected a {what} name, got {name!r}")
+        if raw and not names:
+            self.reported.add((element, fld))       # left empty by the problems just reported
+        return names
 
-    def code(self, kind: CodeKind, name: Any, element: str, fld: str) -> Any:
+    def unknown(self, d: dict[str, Any], kind: str, element: str, within: str = "") -> None:
+        allowed = FIELDS[kind]
+        for key in sorted(set(d) - allowed):
+            self.issue(element, _path(within, key),
+                       f"unknown field (a {kind} has: {', '.join(sorted(allowed))})")
+
+    def named(self, d: dict[str, Any], i: int, kind: str, path: Callable[[str], str]) -> tuple[str, str]:
+        """The name of the element ``d`` (``#i`` when it has none) and its path in issues; reports
+        a bad name and unknown fields."""
+        raw = d.get("name")
+        name = raw if _is_name(raw) else f"#{i}"
+        where = path(name)
+        self.get(d, "name", _is_name, "a non-empty string", where, name, required=True)
+        self.unknown(d, kind, where)
+        return name, where
+
+    def code(self, kind: CodeKind, name: str | None, element: str, fld: str) -> Any:
         if name is None:
-            return None
-        if not _is_name(name):
-            self.issue(element, fld, f"expected the name of a {kind.value}, got {name!r}")
             return None
         code = self.library.get(kind, name)
         if code is None:
             known = ", ".join(self.library.names(kind)) or "none"
             self.issue(element, fld, f"unknown {kind.value} {name!r} (library has: {known})")
+            return Stub(kind, name)
         return code
 
-    # -- elements ------------------------------------------------------------------------------
+    # -- the program -----------------------------------------------------------------------------
     def program(self, data: Any) -> Program | None:
-        top = self.obj(data, "program", "-", {"format", "version", "master", "default_priority", "tasks",
-                                               "roles", "behaviours", "plans", "plantypes"})
-        if top is None:
+        if not self.is_object(data, "program", "-"):
             return None
-        if top.get("format") != FORMAT:
-            self.issue("program", "format", f"expected {FORMAT!r}, got {top.get('format')!r}")
-        if top.get("version") != VERSION:
-            self.issue("program", "version", f"expected {VERSION}, got {top.get('version')!r}")
-        default_priority = self.get(top, "default_priority", _is_number, "a number", "program", 0.0)
-        for i, t in enumerate(self.list_of(top, "tasks", "program")):
-            t = self.obj(t, "program", f"tasks[{i}]", {"name"})
-            if t is None:
-                continue
-            name = self.name(t, f"task #{i}")
-            if name is not None:
-                if name in self.tasks:
-                    self.issue(f"task {name!r}", "name", "is used twice")
-                self.tasks[name] = Task(name)
-        for i, b in enumerate(self.list_of(top, "behaviours", "program")):
-            self.behaviour(b, i)
-        for i, p in enumerate(self.list_of(top, "plans", "program")):
-            p = self.obj(p, "program", f"plans[{i}]", {"name", "states", "entry_points", "transitions",
-                                                       "synchronisations", "utility", "precondition",
-                                                       "runtime_condition", "variables"})
-            if p is None:
-                continue
-            name = self.name(p, f"plan #{i}")
-            if name is not None:
-                if name in self.plan_data:
-                    self.issue(plan_element(name), "name", "is used twice")
-                self.plan_data[name] = p
-        for i, pt in enumerate(self.list_of(top, "plantypes", "program")):
-            pt = self.obj(pt, "program", f"plantypes[{i}]", {"name", "plans"})
-            if pt is None:
-                continue
-            name = self.name(pt, f"plan type #{i}")
-            if name is not None:
-                if name in self.plantype_data:
-                    self.issue(f"plan type {name!r}", "name", "is used twice")
-                self.plantype_data[name] = self.list_of(pt, "plans", f"plan type {name!r}", required=True)
-        roles = []
-        for i, r in enumerate(self.list_of(top, "roles", "program", required=True)):
-            role = self.role(r, i)
-            if role is not None:
-                roles.append(role)
-        master_name = self.get(top, "master", _is_name, "a plan name", "program")
-        master = None
-        if master_name is not None:
-            if master_name not in self.plan_data:
-                self.issue("program", "master", f"unknown plan {master_name!r}")
+        self.unknown(data, "program", "program")
+        for key, expected in (("format", FORMAT), ("version", VERSION)):
+            if data.get(key) != expected:
+                self.issue("program", key, f"expected {expected!r}, got {data.get(key)!r}")
+        default_priority = self.get(data, "default_priority", _is_number, "a number", "program", 0.0)
+        for i, t in self.items(data, "tasks", "program")[0]:
+            name, where = self.named(t, i, "task", lambda n: f"task {n!r}")
+            if name in self.tasks:
+                self.issue(where, "name", "is used twice")
+            self.tasks.setdefault(name, Task(name))
+        for i, b in self.items(data, "behaviours", "program")[0]:
+            self.behaviour(i, b)
+        plans = self.declare(data, "plans", "plan", plan_element, self.plan_data)
+        plantypes = self.declare(data, "plantypes", "plan type", lambda n: f"plan type {n!r}",
+                                 self.plantype_data)
+        roles = [self.role(i, r) for i, r in self.items(data, "roles", "program", required=True)[0]]
+        master = self.get(data, "master", _is_name, "a plan name", "program", None, required=True)
+        if master is not None and master not in self.plan_data:
+            self.issue("program", "master", f"unknown plan {master!r}")
+        for name, p in plans:           # in file order, each checked even if nothing uses it
+            if self.plan_data[name] is p:
+                self.plan(name)
             else:
-                master = self.plan(master_name)
-        for name in self.plan_data:        # report problems of plans below no one, too
-            self.plan(name)
-        if self.issues or master is None:
+                self.read_plans.append(self._plan(name, p))
+        for name, pt in plantypes:
+            if self.plantype_data[name] is pt:
+                self.plan_type(name)
+            else:
+                self.read_plantypes.append(self._plan_type(name, pt))
+        self.validate(roles, float(default_priority))
+        if self.issues:
             return None
         try:
-            return Program(master, tuple(roles), default_priority=float(default_priority))
-        except PlanError as exc:
+            return Program(self.plans[master], tuple(roles), default_priority=float(default_priority))
+        except PlanError as exc:        # what only the master's hierarchy shows (e.g. a role's task)
             self.issues.extend(exc.issues)
             return None
 
-    def role(self, data: Any, i: int) -> Role | None:
-        r = self.obj(data, "program", f"roles[{i}]", {"name", "priorities"})
-        if r is None:
-            return None
-        name = self.name(r, f"role #{i}")
-        where = f"role {name!r}" if name else f"role #{i}"
+    def declare(self, data: dict[str, Any], key: str, kind: str, path: Callable[[str], str],
+                known: dict[str, dict[str, Any]]) -> list[tuple[str, dict[str, Any]]]:
+        """Names the plans (or plan types) of the file before any is read, so that references
+        can go forward; the first of a name is the one referenced."""
+        entries = []
+        for i, d in self.items(data, key, "program")[0]:
+            name, where = self.named(d, i, kind, path)
+            if name in known:
+                self.issue(where, "name", "is used twice")
+            known.setdefault(name, d)
+            entries.append((name, d))
+        return entries
+
+    def validate(self, roles: list[Role], default_priority: float) -> None:
+        """Validation of everything read, but the fields already reported."""
+        found = validate_parts([plan for plan, _ in self.read_plans], self.read_plantypes,
+                               self.all_behaviours, roles, default_priority)
+        for plan, checkable in self.read_plans:
+            if checkable:
+                found.extend(validate_plan(plan))
+        self.issues.extend(i for i in found if (i.element, i.field) not in self.reported)
+
+    def role(self, i: int, r: dict[str, Any]) -> Role:
+        name, where = self.named(r, i, "role", lambda n: f"role {n!r}")
         priorities = self.get(r, "priorities", lambda v: isinstance(v, dict), "an object", where, {})
         clean: dict[str, float] = {}
-        for task, p in sorted((priorities or {}).items()):
+        for task, p in sorted(priorities.items()):
             if task not in self.tasks:
-                self.issue(where, f"priorities[{task!r}]", "unknown task")
+                self.issue(where, f"priorities[{task!r}]", f"unknown task ({self.task_list()})")
             elif not _is_number(p):
                 self.issue(where, f"priorities[{task!r}]", f"expected a number, got {p!r}")
             else:
                 clean[task] = float(p)
-        return None if name is None else Role(name, clean)
+        return Role(name, clean)
 
-    def condition(self, data: Any, element: str, fld: str) -> Condition | None:
-        if data is None:
-            return None
-        c = self.obj(data, element, fld, {"check", "constraint", "variables"})
+    def task_list(self) -> str:
+        return f"the tasks are: {', '.join(sorted(self.tasks)) or 'none'}"
+
+    def condition(self, d: dict[str, Any], key: str, element: str, *,
+                  required: bool = False) -> Condition | None:
+        c = self.get(d, key, lambda v: isinstance(v, dict) or (v is None and not required),
+                     "a condition object" if required else "a condition object or null", element, None,
+                     required=required)
         if c is None:
             return None
-        check = self.code(CodeKind.CHECK, c.get("check"), element, f"{fld}.check")
-        constraint = self.code(CodeKind.CONSTRAINT, c.get("constraint"), element, f"{fld}.constraint")
-        variables = c.get("variables", [])
-        if not isinstance(variables, list) or not all(_is_name(v) for v in variables):
-            self.issue(element, f"{fld}.variables", f"expected a list of variable names, got {variables!r}")
-            variables = []
-        if c.get("check") is None and c.get("constraint") is None:
-            self.issue(element, fld, "a condition needs a check or a constraint")
+        with self.part(element, key):
+            self.unknown(c, "condition", element, within=key)
+            check = self.get(c, "check", _is_optional_name, "a check name or null", element, None,
+                             within=key)
+            constraint = self.get(c, "constraint", _is_optional_name, "a constraint name or null",
+                                  element, None, within=key)
+            check = self.code(CodeKind.CHECK, check, element, f"{key}.check")
+            constraint = self.code(CodeKind.CONSTRAINT, constraint, element, f"{key}.constraint")
+        variables = self.names(c, "variables", "variable", element, within=key)
         return Condition(check, constraint, tuple(variables))
 
-    def behaviour(self, data: Any, i: int) -> None:
-        b = self.obj(data, "program", f"behaviours[{i}]", {"name", "implementation", "frequency",
-                                                           "precondition", "runtime_condition",
-                                                           "postcondition"})
-        if b is None:
-            return
-        name = self.name(b, f"behaviour #{i}")
-        where = f"behaviour {name!r}" if name else f"behaviour #{i}"
-        impl = self.code(CodeKind.BEHAVIOUR, self.get(b, "implementation", _is_name, "a behaviour name", where),
-                         where, "implementation")
+    def behaviour(self, i: int, b: dict[str, Any]) -> None:
+        name, where = self.named(b, i, "behaviour", lambda n: f"behaviour {n!r}")
+        implementation = self.get(b, "implementation", _is_name, "a behaviour name", where, None,
+                                  required=True)
         frequency = self.get(b, "frequency", lambda v: v is None or _is_number(v), "a number or null",
                              where, None)
-        conds = {fld: self.condition(b.get(fld), where, fld)
-                 for fld in ("precondition", "runtime_condition", "postcondition")}
-        if name is None or impl is None:
-            return
+        behaviour = Behaviour(name, self.code(CodeKind.BEHAVIOUR, implementation, where, "implementation"),
+                              None if frequency is None else float(frequency),
+                              **{fld: self.condition(b, fld, where)
+                                 for fld in ("precondition", "runtime_condition", "postcondition")})
         if name in self.behaviours:
             self.issue(where, "name", "is used twice")
-        self.behaviours[name] = Behaviour(name, impl, None if frequency is None else float(frequency), **conds)
+        self.behaviours.setdefault(name, behaviour)
+        self.all_behaviours.append(behaviour)
 
-    def plantype(self, name: str) -> PlanType | None:
-        if name in self.plantypes:
-            return self.plantypes[name]
-        self.plantypes[name] = None     # guards against cycles through the plan type
-        plans = []
-        for j, pname in enumerate(self.plantype_data[name]):
-            if not _is_name(pname) or pname not in self.plan_data:
-                self.issue(f"plan type {name!r}", f"plans[{j}]", f"unknown plan {pname!r}")
-                continue
-            plan = self.plan(pname)
-            if plan is not None:
-                plans.append(plan)
-        if len(plans) != len(self.plantype_data[name]):
-            return None
-        pt = PlanType(name, tuple(plans))
-        self.plantypes[name] = pt
-        return pt
-
-    def plan(self, name: str) -> Plan | None:
-        if name in self.plans:
-            return self.plans[name]
-        if name in self.building:
-            cycle = " -> ".join(self.building[self.building.index(name):] + [name])
-            self.issue(plan_element(name), "states", f"the plan hierarchy is cyclic: {cycle}")
-            return None
-        self.building.append(name)
-        try:
-            plan = self._plan(name, self.plan_data[name])
-        finally:
+    # -- plans and plan types ----------------------------------------------------------------------
+    def plan(self, name: str) -> Plan:
+        if name not in self.plans:
+            self.building.append(("plan", name))
+            plan, checkable = self._plan(name, self.plan_data[name])
             self.building.pop()
-        self.plans[name] = plan
-        return plan
+            self.plans[name] = plan
+            self.read_plans.append((plan, checkable))
+        return self.plans[name]
 
-    def _plan(self, name: str, p: dict[str, Any]) -> Plan | None:
+    def plan_type(self, name: str) -> PlanType:
+        if name not in self.plantypes:
+            self.building.append(("plantype", name))
+            plan_type = self._plan_type(name, self.plantype_data[name])
+            self.building.pop()
+            self.plantypes[name] = plan_type
+            self.read_plantypes.append(plan_type)
+        return self.plantypes[name]
+
+    def below(self, kind: str, name: str, element: str, fld: str) -> Plan | PlanType | None:
+        """The plan or plan type a reference names; ``None`` (reported) when it closes a cycle."""
+        if (kind, name) in self.building:
+            start = self.building.index((kind, name))
+            cycle = " -> ".join([n for _, n in self.building[start:]] + [name])
+            self.issue(element, fld, f"the plan hierarchy is cyclic: {cycle}")
+            return None
+        return self.plan(name) if kind == "plan" else self.plan_type(name)
+
+    def _plan_type(self, name: str, pt: dict[str, Any]) -> PlanType:
+        where = f"plan type {name!r}"
+        plans = []
+        with self.part(where, "plans"):      # left empty by problems reported here: no second one
+            raw = self.get(pt, "plans", lambda v: isinstance(v, list), "a list of plan names", where, [],
+                           required=True)
+            for j, pname in enumerate(raw):
+                if not _is_name(pname):
+                    self.issue(where, f"plans[{j}]", f"expected a plan name, got {pname!r}")
+                elif pname not in self.plan_data:
+                    self.issue(where, f"plans[{j}]", f"unknown plan {pname!r}")
+                elif isinstance(plan := self.below("plan", pname, where, f"plans[{j}]"), Plan):
+                    plans.append(plan)
+        return PlanType(name, tuple(plans))
+
+    def _plan(self, name: str, p: dict[str, Any]) -> tuple[Plan, bool]:
+        """The plan, and whether it can be validated (its named elements could all be read)."""
         here = plan_element(name)
-        before = len(self.issues)
-        states = []
-        for i, s in enumerate(self.list_of(p, "states", here, required=True)):
-            s = self.obj(s, here, f"states[{i}]", {"name", "kind", "children"})
-            if s is None:
-                continue
-            sname = self.name(s, f"{here} / state #{i}")
-            where = plan_element(name, "state", sname)
-            kind = self.get(s, "kind", lambda v: v in {k.value for k in StateKind},
-                            "one of normal, success, failure", where, "normal")
-            children: list[AbstractPlan] = []
-            for j, c in enumerate(self.list_of(s, "children", where)):
-                child = self.child(c, where, f"children[{j}]")
-                if child is not None:
-                    children.append(child)
-            if sname is not None:
-                states.append(State(sname, tuple(children), StateKind(kind)))
-        eps = []
-        for i, e in enumerate(self.list_of(p, "entry_points", here, required=True)):
-            e = self.obj(e, here, f"entry_points[{i}]", {"name", "task", "state", "min", "max", "validity"})
-            if e is None:
-                continue
-            ename = self.name(e, f"{here} / entry point #{i}")
-            where = plan_element(name, "entry point", ename)
-            task = self.get(e, "task", _is_name, "a task name", where)
-            if task is not None and task not in self.tasks:
-                self.issue(where, "task", f"unknown task {task!r}")
-                task = None
-            state = self.get(e, "state", _is_name, "a state name", where)
-            lo = self.get(e, "min", _is_int, "an integer", where, 1)
-            hi = self.get(e, "max", lambda v: v is None or _is_int(v), "an integer or null", where, 1)
-            validity = self.get(e, "validity", lambda v: v is None or _is_number(v), "a number or null",
-                                where, None)
-            if None not in (ename, task, state):
-                eps.append(EntryPoint(ename, self.tasks[task], state, lo, hi,
-                                      None if validity is None else float(validity)))
-        transitions = []
-        for i, t in enumerate(self.list_of(p, "transitions", here)):
-            t = self.obj(t, here, f"transitions[{i}]", {"name", "source", "target", "condition"})
-            if t is None:
-                continue
-            where = plan_element(name, "transition", t.get("name") or f"#{i}")
-            source = self.get(t, "source", _is_name, "a state name", where)
-            target = self.get(t, "target", _is_name, "a state name", where)
-            tname = self.get(t, "name", lambda v: isinstance(v, str), "a string", where, "")
-            cond = self.condition(self.get(t, "condition", lambda v: isinstance(v, dict), "a condition",
-                                           where), where, "condition")
-            if None not in (source, target, cond):
-                transitions.append(Transition(source, target, cond, tname))
-        syncs = []
-        for i, s in enumerate(self.list_of(p, "synchronisations", here)):
-            s = self.obj(s, here, f"synchronisations[{i}]", {"name", "transitions"})
-            if s is None:
-                continue
-            sname = self.name(s, f"{here} / synchronisation #{i}")
-            where = plan_element(name, "synchronisation", sname)
-            names = self.list_of(s, "transitions", where, required=True)
-            if not all(_is_name(n) for n in names):
-                self.issue(where, "transitions", f"expected transition names, got {names!r}")
-            elif sname is not None:
-                syncs.append(Synchronisation(sname, tuple(names)))
-        utility = self.utility(p.get("utility", {}), here)
-        variables = []
-        for i, v in enumerate(self.list_of(p, "variables", here)):
-            v = self.obj(v, here, f"variables[{i}]", {"name", "lo", "hi", "components", "agent_scope"})
-            if v is None:
-                continue
-            vname = self.name(v, f"{here} / variable #{i}")
-            where = plan_element(name, "variable", vname)
-            lo = self.get(v, "lo", _is_number, "a number", where)
-            hi = self.get(v, "hi", _is_number, "a number", where)
-            comps = self.get(v, "components", lambda c: isinstance(c, list) and all(_is_name(x) for x in c),
-                             "a list of names", where, [])
-            scope = self.get(v, "agent_scope", lambda s: s is None or _is_name(s), "an entry point name",
-                             where, None)
-            if None not in (vname, lo, hi):
-                variables.append(Variable(vname, float(lo), float(hi), tuple(comps), scope))
-        pre = self.condition(p.get("precondition"), here, "precondition")
-        run = self.condition(p.get("runtime_condition"), here, "runtime_condition")
-        if len(self.issues) > before or utility is None:
-            return None
-        return Plan(name, tuple(states), tuple(eps), tuple(transitions), tuple(syncs), utility,
-                    pre, run, tuple(variables))
+        states, states_read = self.items(p, "states", here, required=True)
+        entry_points, entry_points_read = self.items(p, "entry_points", here, required=True)
+        transitions, transitions_read = self.items(p, "transitions", here)
+        variables, variables_read = self.items(p, "variables", here)
+        plan = Plan(name,
+                    tuple(self.state(name, i, s) for i, s in states),
+                    tuple(self.entry_point(name, i, e) for i, e in entry_points),
+                    tuple(self.transition(name, i, t) for i, t in transitions),
+                    tuple(self.synchronisation(name, i, s)
+                          for i, s in self.items(p, "synchronisations", here)[0]),
+                    self.utility(p, here),
+                    self.condition(p, "precondition", here),
+                    self.condition(p, "runtime_condition", here),
+                    tuple(self.variable(name, i, v) for i, v in variables))
+        return plan, states_read and entry_points_read and transitions_read and variables_read
 
-    def child(self, data: Any, where: str, fld: str) -> AbstractPlan | None:
-        c = self.obj(data, where, fld, {"plan", "plantype", "behaviour"})
-        if c is None:
+    def state(self, plan: str, i: int, s: dict[str, Any]) -> State:
+        name, where = self.named(s, i, "state", lambda n: plan_element(plan, "state", n))
+        kind = self.get(s, "kind", lambda v: isinstance(v, str) and v in _KINDS,
+                        "one of normal, success, failure", where, "normal")
+        children = (self.child(c, where, f"children[{j}]") for j, c in self.items(s, "children", where)[0])
+        return State(name, tuple(c for c in children if c is not None), StateKind(kind))
+
+    def child(self, c: dict[str, Any], element: str, fld: str) -> AbstractPlan | None:
+        self.unknown(c, "child", element, within=fld)
+        given = [k for k in _CHILD_KINDS if k in c]
+        if len(given) != 1:
+            if len(given) > 1 or set(c) <= FIELDS["child"]:   # else the unknown field says it
+                self.issue(element, fld, "name exactly one of plan, plantype, behaviour")
             return None
-        if len(c) != 1:
-            self.issue(where, fld, "name exactly one of plan, plantype, behaviour")
-            return None
-        (kind, name), = c.items()
+        kind, name = given[0], c[given[0]]
+        ref = f"{fld}.{kind}"
+        known = {"plan": self.plan_data, "plantype": self.plantype_data, "behaviour": self.behaviours}[kind]
         if not _is_name(name):
-            self.issue(where, f"{fld}.{kind}", f"expected a name, got {name!r}")
+            self.issue(element, ref, f"expected a {_CHILD_KINDS[kind]} name, got {name!r}")
             return None
-        if kind == "plan":
-            if name not in self.plan_data:
-                self.issue(where, f"{fld}.plan", f"unknown plan {name!r}")
-                return None
-            return self.plan(name)
-        if kind == "plantype":
-            if name not in self.plantype_data:
-                self.issue(where, f"{fld}.plantype", f"unknown plan type {name!r}")
-                return None
-            return self.plantype(name)
-        if name not in self.behaviours:
-            self.issue(where, f"{fld}.behaviour", f"unknown behaviour {name!r}")
+        if name not in known:
+            self.issue(element, ref, f"unknown {_CHILD_KINDS[kind]} {name!r}")
             return None
-        return self.behaviours[name]
+        return self.behaviours[name] if kind == "behaviour" else self.below(kind, name, element, ref)
 
-    def utility(self, data: Any, here: str) -> Utility | None:
-        u = self.obj(data, here, "utility", {"priority_weight", "threshold", "summands"})
-        if u is None:
-            return None
-        w0 = self.get(u, "priority_weight", _is_number, "a number", here, 1.0)
-        threshold = self.get(u, "threshold", _is_number, "a number", here, 0.1)
+    def entry_point(self, plan: str, i: int, e: dict[str, Any]) -> EntryPoint:
+        name, where = self.named(e, i, "entry point", lambda n: plan_element(plan, "entry point", n))
+        task = self.get(e, "task", _is_name, "a task name", where, None, required=True)
+        if task is not None and task not in self.tasks:
+            self.issue(where, "task", f"unknown task {task!r} ({self.task_list()})")
+        state = self.get(e, "state", _is_name, "a state name", where, "", required=True)
+        lo = self.get(e, "min", _is_int, "an integer", where, 1)
+        hi = self.get(e, "max", lambda v: v is None or _is_int(v), "an integer or null", where, 1)
+        validity = self.get(e, "validity", lambda v: v is None or _is_number(v), "a number or null",
+                            where, None)
+        return EntryPoint(name, self.tasks.get(task) or Task(task or f"#{i}"), state, lo, hi,
+                          None if validity is None else float(validity))
+
+    def transition(self, plan: str, i: int, t: dict[str, Any]) -> Transition:
+        name, source, target = t.get("name"), t.get("source"), t.get("target")
+        if not _is_name(name):      # the name validation gives it: source->target, or its position
+            name = f"{source}->{target}" if _is_name(source) and _is_name(target) else f"#{i}"
+        where = plan_element(plan, "transition", name)
+        self.unknown(t, "transition", where)
+        self.get(t, "name", lambda v: isinstance(v, str), "a string", where, "")
+        return Transition(self.get(t, "source", _is_name, "a state name", where, "", required=True),
+                          self.get(t, "target", _is_name, "a state name", where, "", required=True),
+                          self.condition(t, "condition", where, required=True) or Condition(), name)
+
+    def synchronisation(self, plan: str, i: int, s: dict[str, Any]) -> Synchronisation:
+        name, where = self.named(s, i, "synchronisation", lambda n: plan_element(plan, "synchronisation", n))
+        return Synchronisation(name, tuple(self.names(s, "transitions", "transition", where, required=True)))
+
+    def variable(self, plan: str, i: int, v: dict[str, Any]) -> Variable:
+        name, where = self.named(v, i, "variable", lambda n: plan_element(plan, "variable", n))
+        with self.part(where, "lo/hi"):     # the domain is checked only when both bounds were read
+            lo = self.get(v, "lo", _is_number, "a number", where, 0.0, required=True)
+            hi = self.get(v, "hi", _is_number, "a number", where, 0.0, required=True)
+        components = self.names(v, "components", "component", where)
+        scope = self.get(v, "agent_scope", _is_optional_name, "an entry point name or null", where, None)
+        return Variable(name, float(lo), float(hi), tuple(components), scope)
+
+    def utility(self, p: dict[str, Any], here: str) -> Utility:
+        with self.part(here, "utility"):     # the weights are summed only when all were read
+            u = self.get(p, "utility", lambda v: isinstance(v, dict), "an object", here, {})
+            entries = self.items(u, "summands", here, within="utility")[0]
+            w0 = self.get(u, "priority_weight", _is_number, "a number", here, 1.0, within="utility")
+            weights = [self.get(s, "weight", _is_number, "a number", here, 0.0, required=True,
+                                within=f"utility.summands[{i}]") for i, s in entries]
+        self.unknown(u, "utility", here, within="utility")
+        threshold = self.get(u, "threshold", _is_number, "a number", here, 0.1, within="utility")
         summands = []
-        for i, s in enumerate(self.list_of(u, "summands", here)):
-            s = self.obj(s, here, f"utility.summands[{i}]", {"weight", "summand"})
-            if s is None:
-                continue
-            weight = self.get(s, "weight", _is_number, "a number", here)
-            summand = self.code(CodeKind.SUMMAND, s.get("summand"), here, f"utility.summands[{i}].summand")
-            if weight is not None and summand is not None:
-                summands.append(WeightedSummand(float(weight), summand))
+        for (i, s), weight in zip(entries, weights):
+            at = f"utility.summands[{i}]"
+            self.unknown(s, "summand", here, within=at)
+            name = self.get(s, "summand", _is_name, "a summand name", here, None, required=True, within=at)
+            summand = self.code(CodeKind.SUMMAND, name, here, f"{at}.summand")
+            summands.append(WeightedSummand(float(weight), summand))
         return Utility(float(w0), tuple(summands), float(threshold))
+
+
+def _path(within: str, key: str) -> str:
+    return f"{within}.{key}" if within else key
 
 
 def _kind(value: Any) -> str:
@@ -503,6 +547,10 @@ def _kind(value: Any) -> str:
 
 def _is_name(value: Any) -> bool:
     return isinstance(value, str) and bool(value)
+
+
+def _is_optional_name(value: Any) -> bool:
+    return value is None or _is_name(value)
 
 
 def _is_int(value: Any) -> bool:

@@ -11,10 +11,10 @@ fixed in one go; :class:`PlanError` carries them all (and the file, when loaded 
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
-from alica.model import Behaviour, Condition, Plan, PlanType, Program
+from alica.model import Behaviour, Condition, Plan, PlanType, Program, Role
 
 _WEIGHT_TOLERANCE = 1e-9
 
@@ -32,14 +32,18 @@ class PlanIssue:
 
 
 class PlanError(ValueError):
-    """An invalid program; ``issues`` lists every problem found, ``source`` the file if any."""
+    """An invalid program; ``issues`` lists every problem found once, ``source`` the file if any."""
 
     def __init__(self, issues: Iterable[PlanIssue], source: str | None = None) -> None:
-        self.issues = tuple(issues)
+        self.issues = tuple(dict.fromkeys(issues))      # a name clash met twice is one problem
         self.source = source
-        prefix = f"{source}: " if source else ""
-        lines = [f"{prefix}{issue}" for issue in self.issues]
-        super().__init__(f"invalid ALICA program ({len(self.issues)} problems):\n  " + "\n  ".join(lines))
+        super().__init__(f"invalid ALICA program ({len(self.issues)} problems):\n  "
+                         + "\n  ".join(self.lines()))
+
+    def lines(self) -> list[str]:
+        """One line per problem, each starting with the file when there is one."""
+        prefix = f"{self.source}: " if self.source else ""
+        return [f"{prefix}{issue}" for issue in self.issues]
 
 
 def plan_element(plan: str, kind: str | None = None, name: str | None = None) -> str:
@@ -50,28 +54,41 @@ def plan_element(plan: str, kind: str | None = None, name: str | None = None) ->
 
 def validate_program(program: Program) -> list[PlanIssue]:
     """Every problem of ``program``; an empty list means it is well formed."""
-    issues: list[PlanIssue] = []
-    _check_unique_elements(program, issues)
-    task_names = {t.name for t in program.tasks()}
-    for plan in program.plans():
-        _check_plan(plan, issues)
-    for plan_type in program.plan_types():
-        if not plan_type.plans:
-            issues.append(PlanIssue(f"plan type {plan_type.name!r}", "plans", "is empty"))
-    for behaviour in program.behaviours():
-        _check_behaviour(behaviour, issues)
-    _check_roles(program, task_names, issues)
-    if not math.isfinite(program.default_priority) or program.default_priority > 1.0:
-        issues.append(PlanIssue("program", "default_priority",
-                                f"must be a finite number at most 1, got {program.default_priority!r}"))
+    plans = list(program.plans())
+    issues = validate_parts(plans, program.plan_types(), program.behaviours(), program.roles,
+                            program.default_priority)
+    for plan in plans:
+        issues.extend(validate_plan(plan))
     return issues
 
 
-def _check_unique_elements(program: Program, issues: list[PlanIssue]) -> None:
+def validate_parts(plans: Sequence[Plan], plan_types: Iterable[PlanType], behaviours: Iterable[Behaviour],
+                   roles: Sequence[Role], default_priority: float) -> list[PlanIssue]:
+    """Every problem of a program but those inside its plans (:func:`validate_plan`).
+
+    Names are checked across everything below ``plans`` together, roles against the tasks of their
+    entry points. Loading a file calls it (and :func:`validate_plan`) on everything it read, so
+    that a file which does not make a :class:`Program` is still checked as a whole in one pass.
+    """
+    issues: list[PlanIssue] = []
+    _check_unique_elements(plans, issues)
+    for plan_type in plan_types:
+        if not plan_type.plans:
+            issues.append(PlanIssue(f"plan type {plan_type.name!r}", "plans", "is empty"))
+    for behaviour in behaviours:
+        _check_behaviour(behaviour, issues)
+    _check_roles(roles, {ep.task.name for plan in plans for ep in plan.entry_points}, issues)
+    if not math.isfinite(default_priority) or default_priority > 1.0:
+        issues.append(PlanIssue("program", "default_priority",
+                                f"must be a finite number at most 1, got {default_priority!r}"))
+    return issues
+
+
+def _check_unique_elements(plans: Iterable[Plan], issues: list[PlanIssue]) -> None:
     """Names of plans, plan types and behaviours are unique together; task names are unique."""
     owners: dict[str, object] = {}
     tasks: dict[str, object] = {}
-    stack: list[Plan] = [program.master]
+    stack: list[Plan] = list(plans)
     visited: set[int] = set()
     while stack:
         plan = stack.pop()
@@ -122,7 +139,9 @@ def _duplicates(names: Iterable[str]) -> list[str]:
     return dups
 
 
-def _check_plan(plan: Plan, issues: list[PlanIssue]) -> None:
+def validate_plan(plan: Plan) -> list[PlanIssue]:
+    """Every problem inside ``plan``: its names, references, cardinalities, conditions, utility."""
+    issues: list[PlanIssue] = []
     here = plan_element(plan.name)
     if not plan.states:
         issues.append(PlanIssue(here, "states", "a plan needs at least one state"))
@@ -209,6 +228,7 @@ def _check_plan(plan: Plan, issues: list[PlanIssue]) -> None:
         for dup in _duplicates(var.components):
             issues.append(PlanIssue(where, "components", f"component {dup!r} is used twice"))
     _check_utility(plan, issues)
+    return issues
 
 
 def _check_condition(plan: Plan, cond: Condition, where: str, fld: str, issues: list[PlanIssue]) -> None:
@@ -258,12 +278,12 @@ def _check_behaviour(behaviour: Behaviour, issues: list[PlanIssue]) -> None:
                                     "plan condition or a transition"))
 
 
-def _check_roles(program: Program, task_names: set[str], issues: list[PlanIssue]) -> None:
-    if not program.roles:
+def _check_roles(roles: Sequence[Role], task_names: set[str], issues: list[PlanIssue]) -> None:
+    if not roles:
         issues.append(PlanIssue("program", "roles", "a program needs at least one role"))
-    for dup in _duplicates(r.name for r in program.roles):
+    for dup in _duplicates(r.name for r in roles):
         issues.append(PlanIssue("program", "roles", f"role name {dup!r} is used twice"))
-    for role in program.roles:
+    for role in roles:
         where = f"role {role.name!r}"
         if not role.name:
             issues.append(PlanIssue(where, "name", "is empty"))

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
+from pathlib import Path
 
 from alica import (BasicBehaviour, Behaviour, Condition, EntryPoint, Library, Plan, PlanType,
                    Program, Role, State, StateKind, Status, Synchronisation, Task, Transition,
@@ -114,3 +116,33 @@ def alternatives_program() -> Program:
     master = Plan("Top", states=(State("Run", (kind,)),),
                   entry_points=(EntryPoint("team", team, "Run", 1, None),))
     return Program(master, (Role("Worker", {"a": 0.9, "b": 0.5}),))
+
+
+DOCS = Path(__file__).resolve().parents[2] / "docs" / "alica.md"
+
+
+def doc_block(language: str) -> str:
+    """The one fenced block of ``language`` in docs/alica.md (the plan file example is ``json``)."""
+    blocks = re.findall(rf"^```{language}\n(.*?)^```$", DOCS.read_text(encoding="utf-8"), re.S | re.M)
+    assert len(blocks) == 1, f"docs/alica.md has {len(blocks)} {language} blocks, expected one"
+    return blocks[0]
+
+
+# the code docs/alica.md says its plan file example needs, by library kind
+RESCUE_CODE = {"behaviour": ("Wait", "Lift", "Pull"),
+               "check": ("holding", "child_done", "ready", "dropped", "stretcher_seen"),
+               "constraint": ("grips_apart",), "summand": ("near_stretcher",)}
+
+
+def rescue_library(leave_out: str | None = None) -> Library:
+    """A library with stand-in code for each name of :data:`RESCUE_CODE` but ``leave_out``."""
+    lib = Library()
+    for kind, names in RESCUE_CODE.items():
+        for name in names:
+            if name == leave_out:
+                continue
+            if kind == "summand":
+                lib.summand(name, object())
+            else:
+                getattr(lib, kind)(lambda *args: None, name=name)
+    return lib

@@ -11,8 +11,9 @@ import pytest
 from alica import (Behaviour, Condition, EntryPoint, Library, Plan, PlanError, PlanType, Program, Role,
                    State, StateKind, Synchronisation, Task, Transition, Utility, Variable,
                    WeightedSummand, load_program, program_from_dict, program_to_dict, save_program)
+from alica.library import CodeKind, Stub, StubLibrary
 from alica.utility import AuctionSummand
-from alica_programs import Scripted, alternatives_program, lift_program, soccer_program
+from alica_programs import Scripted, alternatives_program, doc_block, lift_program, soccer_program
 
 
 def rich_program() -> tuple[Program, Library]:
@@ -130,7 +131,7 @@ def test_unknown_names_and_types(good, tmp_path: Path) -> None:
     _plan(data, "Inner")["states"][0]["kind"] = "sideways"
     _plan(data, "Inner")["utility"]["summands"][0]["summand"] = "nobody"
     _plan(data, "Other")["entry_points"][0]["min"] = "one"
-    data["plans"][0]["colour"] = "blue"
+    top["colour"] = "blue"
     issues = _issues(data, lib, tmp_path)
     assert {("behaviour 'Move'", "implementation"),
             ("role 'R1'", "priorities['ghost']"),
@@ -139,7 +140,7 @@ def test_unknown_names_and_types(good, tmp_path: Path) -> None:
             ("plan 'Inner' / state 'S1'", "kind"),
             ("plan 'Inner'", "utility.summands[0].summand"),
             ("plan 'Other' / entry point 'a2'", "min"),
-            ("program", "plans[0].colour")} <= issues
+            ("plan 'Top'", "colour")} <= issues
 
 
 def test_semantic_errors_after_decoding(good, tmp_path: Path) -> None:
@@ -160,7 +161,13 @@ def test_cyclic_hierarchy_and_bad_files(good, tmp_path: Path) -> None:
     _plan(cyclic, "Other")["states"][0]["children"].append({"plan": "Top"})
     with pytest.raises(PlanError, match=r"the plan hierarchy is cyclic: (Top|Other|Inner)") as err:
         program_from_dict(cyclic, lib, source="cyclic.json")
-    assert any(i.field == "states" and "cyclic" in i.message for i in err.value.issues)
+    assert [str(i) for i in err.value.issues] == ["plan 'Other' / state 'O': children[1].plan: "
+                                                  "the plan hierarchy is cyclic: Top -> Kind -> Other -> Top"]
+    through_type = copy.deepcopy(data)      # a cycle through a plan type is one too
+    _plan(through_type, "Other")["states"][0]["children"].append({"plantype": "Kind"})
+    with pytest.raises(PlanError, match=r"children\[1\]\.plantype: the plan hierarchy is cyclic: "
+                                        r"Kind -> Other -> Kind"):
+        program_from_dict(through_type, lib)
     path = tmp_path / "broken.json"
     path.write_text('{"format": "alica-program", ')
     with pytest.raises(PlanError, match="not valid JSON"):
@@ -197,3 +204,97 @@ def test_loading_builds_nothing_runnable_from_an_invalid_file(good) -> None:
     _plan(data, "Inner")["entry_points"][0]["min"] = -1
     with pytest.raises(PlanError):
         program_from_dict(data, lib)
+
+
+def _all_problems(data, lib, tmp_path: Path) -> dict[tuple[str, str], str]:
+    """Every problem loading ``data`` reports, by (element, field), with its full line."""
+    path = tmp_path / "planted.json"
+    path.write_text(json.dumps(data))
+    with pytest.raises(PlanError) as err:
+        load_program(path, lib)
+    lines = err.value.lines()
+    assert all(line.startswith(f"{path}: ") and "\n" not in line for line in lines)
+    found = {(i.element, i.field): line for i, line in zip(err.value.issues, lines)}
+    assert len(found) == len(lines), "a problem is reported twice"
+    return found
+
+
+def test_one_load_reports_every_planted_problem_once(good, tmp_path: Path) -> None:
+    """Fourteen independent errors of different kinds: all reported by one load, each once, with
+    its value, and nothing else (no line follows from another problem)."""
+    data, lib = good
+    top, inner, other = _plan(data, "Top"), _plan(data, "Inner"), _plan(data, "Other")
+    planted = {   # (element, field): the value the line must show, or None
+        ("plan 'Top' / state 'Run'", "children[2].behaviour"): "'Nope'",     # unknown behaviour
+        ("plan 'Inner' / transition 't1'", "condition.check"): "'nosuch'",   # unknown code
+        ("plan 'Inner' / transition 't2'", "target"): "'Missing'",          # unknown state
+        ("plan 'Inner' / entry point 'a'", "state"): "'Nowhere'",
+        ("plan 'Other' / entry point 'a2'", "task"): "'ghost'",             # unknown task
+        ("plan 'Inner' / entry point 'b'", "max"): "got 2",                 # min > max
+        ("behaviour 'Move'", "frequency"): "'fast'",                        # wrong type
+        ("plan 'Inner'", "states"): "'S1'",                                 # duplicate state
+        ("plan 'Inner' / synchronisation 'both'", "transitions"): "'t9'",   # unknown transition
+        ("plan 'Other'", "colour"): None,                                   # unknown field
+        ("plan 'Inner' / variable 'slots'", "hi"): None,                    # missing field
+        ("plan 'Top'", "utility"): "0.5",                                   # weights sum to 0.5
+        ("plan 'Inner' / transition 'S1->Bad'", "condition"): None,         # missing, no stand-in line
+        ("plan 'Inner'", "utility.summands[0].weight"): "'heavy'",          # not summed any more
+    }
+    top["states"][0]["children"].append({"behaviour": "Nope"})
+    inner["transitions"][0]["condition"]["check"] = "nosuch"
+    inner["transitions"][1]["target"] = "Missing"
+    inner["entry_points"][0]["state"] = "Nowhere"
+    other["entry_points"][0]["task"] = "ghost"
+    inner["entry_points"][1].update(min=3, max=2)
+    data["behaviours"][0]["frequency"] = "fast"
+    inner["states"].append({"name": "S1"})
+    inner["synchronisations"][0]["transitions"].append("t9")
+    other["colour"] = "blue"
+    del inner["variables"][1]["hi"]
+    top["utility"]["priority_weight"] = 0.5
+    del inner["transitions"][2]["condition"]
+    inner["utility"]["summands"][0]["weight"] = "heavy"
+    found = _all_problems(data, lib, tmp_path)
+    assert set(found) == set(planted)
+    for key, value in planted.items():
+        assert value is None or value in found[key], found[key]
+
+
+def test_broken_structure_still_checks_the_rest(good, tmp_path: Path) -> None:
+    """A plan whose states are not a list cannot have its references checked, but its other
+    fields, its siblings and a nameless element (named by its position) still are."""
+    data, lib = good
+    inner, other = _plan(data, "Inner"), _plan(data, "Other")
+    inner["states"] = "S1, S2"                          # entry points and transitions point into it
+    inner["entry_points"][0]["min"] = "one"
+    other["states"].append({"kind": "sideways"})         # no name, and a bad kind
+    other["entry_points"][0]["max"] = 0
+    data["roles"][0]["priorities"]["a"] = "high"
+    found = _all_problems(data, lib, tmp_path)
+    assert set(found) == {("plan 'Inner'", "states"), ("plan 'Inner' / entry point 'a'", "min"),
+                          ("plan 'Other' / state '#1'", "name"), ("plan 'Other' / state '#1'", "kind"),
+                          ("plan 'Other' / entry point 'a2'", "max"), ("role 'R1'", "priorities['a']")}
+
+
+def test_a_stub_library_checks_the_structure_alone(good, tmp_path: Path) -> None:
+    """Without the code, every library name is a stub: the file loads, saves back unchanged, and
+    still has its structural problems reported; a stub refuses to run."""
+    data, _ = good
+    loaded = program_from_dict(copy.deepcopy(data), StubLibrary())
+    assert program_to_dict(loaded, StubLibrary()) == data
+    move = next(b for b in loaded.behaviours() if b.name == "Move")
+    assert move.implementation == Stub(CodeKind.BEHAVIOUR, "Scripted")
+    with pytest.raises(RuntimeError, match="behaviour 'Scripted' is a stub"):
+        move.implementation()
+    _plan(data, "Inner")["transitions"][0]["target"] = "Missing"
+    assert set(_all_problems(data, StubLibrary(), tmp_path)) == {("plan 'Inner' / transition 't1'", "target")}
+
+
+def test_a_name_clash_met_twice_is_one_problem(tmp_path: Path) -> None:
+    """In the doc's example, calling the plan Stretcher 'Lift' like the behaviour that runs in two
+    of its states is one clash, reported once."""
+    text = doc_block("json").replace('"Stretcher"', '"Lift"')
+    assert "Stretcher" not in text
+    found = _all_problems(json.loads(text), StubLibrary(), tmp_path)
+    assert list(found) == [("behaviour 'Lift'", "name")]
+    assert "is used by another plan, plan type or behaviour" in found["behaviour 'Lift'", "name"]
