@@ -4,7 +4,7 @@ A plan file holds the structure of a program; the code it needs is referenced by
 generated code stubs are referenced by id (3.2.2). A :class:`Library` maps names to code and back:
 register functions and classes with its decorators while writing the plans in Python, then save
 and load the program with :mod:`alica.plan_json` against the same library. A :class:`StubLibrary`
-has every name, so a plan file can be checked without its code.
+has every name, so a plan file can be checked and drawn without its code (``python -m alica``).
 """
 
 from __future__ import annotations
