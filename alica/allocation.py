@@ -7,10 +7,20 @@ which is admissible, so the first complete assignment taken from the queue is op
 candidate plans: this is how a plan type's best plan is chosen. Nodes that cannot meet the minimum
 cardinalities with the agents left, or that a priority or summand forbids, are pruned.
 
+With idling allowed (:attr:`alica.model.Program.allow_idling`, on by default) every plan has an
+implicit idle entry point after its own ones, as in rapyuta-robotics/alica: cardinality 0 to
+unbounded, priority 0, never part of the plan's success. An agent assigned to it idles: it runs
+nothing of the plan and adds nothing to the utility, whose means still divide by all agents of
+the allocation (so employing one more agent at a positive priority is worth more).
+Surplus agents, and agents that every open entry point forbids, then idle instead of making the
+allocation fail; minimum cardinalities must still be met. Without idling, every agent needs an
+entry point.
+
 Among nodes of equal bound the deeper one is expanded first (so that ties among equally good
 assignments do not turn the search breadth-first), then by plan order, then lexicographically by
-the entry-point indices of the agents in id order. The order is total, so every agent computing
-the same allocation from the same beliefs gets the same answer.
+the entry-point indices of the agents in id order (idle last, so that a tie goes to working). The
+order is total, so every agent computing the same allocation from the same beliefs gets the same
+answer.
 """
 
 from __future__ import annotations
@@ -31,12 +41,14 @@ PriorityFn = Callable[[int, EntryPoint], float]
 
 @dataclass(frozen=True)
 class Allocation:
-    """The result of a task allocation: the plan, each agent's entry point, and the utility."""
+    """The result of a task allocation: the plan, each working agent's entry point, the utility,
+    and the agents that idle (in none of the plan's entry points)."""
 
     plan: Plan
     entries: tuple[tuple[int, str], ...]
     utility: float
     expanded: int = 0
+    idle: tuple[int, ...] = ()
 
     def entry_of(self) -> dict[int, str]:
         return dict(self.entries)
@@ -62,13 +74,17 @@ def role_priorities(program: Program, roles: Mapping[int, Role]) -> PriorityFn:
 
 
 class _Candidate:
-    """Per-plan data of one search: entry points, free agents and the pre-assigned ones."""
+    """Per-plan data of one search: entry points, free agents and the pre-assigned ones.
 
-    __slots__ = ("plan", "eps", "free", "fixed", "fixed_counts")
+    A partial assignment gives each free agent in turn an entry-point index; the index
+    ``len(eps)`` (:attr:`idle`) is the implicit idle entry point."""
+
+    __slots__ = ("plan", "eps", "idle", "free", "fixed", "fixed_counts")
 
     def __init__(self, plan: Plan, free: tuple[int, ...], fixed: dict[int, EntryPoint]) -> None:
         self.plan = plan
         self.eps = plan.entry_points
+        self.idle = len(self.eps)
         self.free = free
         self.fixed = fixed
         counts = [0] * len(self.eps)
@@ -80,8 +96,24 @@ class _Candidate:
     def counts(self, partial: tuple[int, ...]) -> list[int]:
         counts = list(self.fixed_counts)
         for ei in partial:
-            counts[ei] += 1
+            if ei != self.idle:
+                counts[ei] += 1
         return counts
+
+    def view(self, partial: tuple[int, ...], counts: list[int], agents: tuple[int, ...],
+             priority: PriorityFn, context: Context | None, cache: dict[Any, Any],
+             allow_idling: bool) -> AssignmentView:
+        entry_of = dict(self.fixed)
+        idle = []
+        for a, ei in zip(self.free, partial):
+            if ei == self.idle:
+                idle.append(a)
+            else:
+                entry_of[a] = self.eps[ei]
+        return AssignmentView(
+            plan=self.plan, agents=agents, entry_of=entry_of, unassigned=self.free[len(partial):],
+            counts={ep.name: c for ep, c in zip(self.eps, counts)}, priority=priority,
+            context=context, cache=cache, idle=tuple(idle), allow_idling=allow_idling)
 
     def deficit(self, counts: list[int]) -> int:
         return sum(max(0, ep.min - c) for ep, c in zip(self.eps, counts))
@@ -92,12 +124,13 @@ class _Candidate:
 
 def allocate(plans: Sequence[Plan], agents: Iterable[int], priority: PriorityFn, *,
              fixed: Mapping[str, Mapping[int, str]] | None = None,
-             context: Context | None = None) -> Allocation | None:
+             context: Context | None = None, allow_idling: bool = True) -> Allocation | None:
     """The best assignment of ``agents`` to one of ``plans``, or ``None`` if none is valid.
 
     ``fixed`` pre-assigns agents per plan name (agent id to entry point name), for instance the
     agents whose plan trees already show them in the plan, or silent agents kept in their task by
     their validity time (9.5); entries naming unknown agents or entry points are ignored.
+    ``allow_idling`` lets agents idle (the engine passes :attr:`Program.allow_idling`).
     """
     ordered = tuple(sorted(set(agents)))
     candidates: list[_Candidate] = []
@@ -113,7 +146,8 @@ def allocate(plans: Sequence[Plan], agents: Iterable[int], priority: PriorityFn,
         counts = cand.fixed_counts
         if cand.over(counts) or cand.deficit(counts) > len(cand.free):
             continue
-        bound = _bound(cand, (), counts, ordered, priority, context, cache)
+        bound = evaluate_utility(cand.plan, cand.view((), counts, ordered, priority, context, cache,
+                                                      allow_idling))
         if bound >= 0:
             heap.append((-bound, 0, ci, ()))
     heapq.heapify(heap)
@@ -123,46 +157,42 @@ def allocate(plans: Sequence[Plan], agents: Iterable[int], priority: PriorityFn,
         cand = candidates[ci]
         if len(partial) == len(cand.free):
             entries = {a: ep.name for a, ep in cand.fixed.items()}
-            entries.update((a, cand.eps[ei].name) for a, ei in zip(cand.free, partial))
-            return Allocation(cand.plan, tuple(sorted(entries.items())), -neg_bound, expanded)
+            entries.update((a, cand.eps[ei].name) for a, ei in zip(cand.free, partial)
+                           if ei != cand.idle)
+            idle = tuple(a for a, ei in zip(cand.free, partial) if ei == cand.idle)
+            return Allocation(cand.plan, tuple(sorted(entries.items())), -neg_bound, expanded, idle)
         expanded += 1
         counts = cand.counts(partial)
         left = len(cand.free) - len(partial) - 1
-        for ei, ep in enumerate(cand.eps):
-            if ep.max is not None and counts[ei] >= ep.max:
-                continue
-            counts[ei] += 1
-            feasible = cand.deficit(counts) <= left
-            if feasible:
+        choices = range(cand.idle + 1 if allow_idling else cand.idle)
+        for ei in choices:
+            if ei != cand.idle:
+                cap = cand.eps[ei].max
+                if cap is not None and counts[ei] >= cap:
+                    continue
+                counts[ei] += 1
+            if cand.deficit(counts) <= left:
                 child = partial + (ei,)
-                bound = _bound(cand, child, counts, ordered, priority, context, cache)
+                bound = evaluate_utility(cand.plan, cand.view(child, counts, ordered, priority,
+                                                              context, cache, allow_idling))
                 if bound >= 0:
                     heapq.heappush(heap, (-bound, -len(child), ci, child))
-            counts[ei] -= 1
+            if ei != cand.idle:
+                counts[ei] -= 1
     return None
 
 
-def _bound(cand: _Candidate, partial: tuple[int, ...], counts: list[int], agents: tuple[int, ...],
-           priority: PriorityFn, context: Context | None, cache: dict[Any, Any]) -> float:
-    entry_of = dict(cand.fixed)
-    for a, ei in zip(cand.free, partial):
-        entry_of[a] = cand.eps[ei]
-    view = AssignmentView(
-        plan=cand.plan, agents=agents, entry_of=entry_of, unassigned=cand.free[len(partial):],
-        counts={ep.name: c for ep, c in zip(cand.eps, counts)}, priority=priority,
-        context=context, cache=cache)
-    return evaluate_utility(cand.plan, view)
-
-
 def assignment_utility(plan: Plan, entry_of: Mapping[int, str], priority: PriorityFn,
-                       context: Context | None = None) -> float:
-    """The utility (equation 3.1) of a complete assignment, ``-1`` if it is forbidden or invalid."""
-    agents = tuple(sorted(entry_of))
+                       context: Context | None = None, idle: Iterable[int] = ()) -> float:
+    """The utility (equation 3.1) of a complete assignment, ``-1`` if it is forbidden or invalid;
+    the ``idle`` agents count among the assignment's agents but work on no entry point."""
+    idle = tuple(a for a in idle if a not in entry_of)
+    agents = tuple(sorted((*entry_of, *idle)))
     eps = {a: plan.entry_point(e) for a, e in entry_of.items()}
     counts = {ep.name: 0 for ep in plan.entry_points}
     for ep in eps.values():
         counts[ep.name] += 1
     if not all(ep.admits(counts[ep.name]) for ep in plan.entry_points):
         return -1.0
-    view = AssignmentView(plan, agents, eps, (), counts, priority, context, {})
+    view = AssignmentView(plan, agents, eps, (), counts, priority, context, {}, idle=idle)
     return evaluate_utility(plan, view)

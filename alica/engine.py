@@ -203,7 +203,8 @@ class Engine:
             for agent in set(before) - set(self.team.team):
                 self.sync.forget(agent)
                 self.varsync.forget(agent)
-        if self.root is None or (team_changed and self.root.entry_point is None):
+        if self.root is None or (team_changed and self.root.entry_point is None
+                                 and self.agent_id not in self.root.idle):
             self.reset_root(now)    # initialisation, or a retry once the team may allow one
         if self._sense_needed:
             self._sense_needed = False
@@ -306,9 +307,11 @@ class Engine:
                 if not node.finished(agent):
                     del node.entry_of[agent]
                     node.state_of.pop(agent, None)
+            node.idle &= available
             agents = available
         # while an authority's assignment holds (our own or one we obey), teammates' contrary
-        # claims are not folded in: they are expected to adopt it
+        # claims (an agent it idles claiming a place, too) are not folded in: they are expected
+        # to adopt it
         locked = now < node.overriding_until or now < node.frozen_until
         for agent in sorted(agents):
             if agent == self.agent_id or agent not in available:
@@ -324,9 +327,10 @@ class Engine:
                 continue
             old = node.entry_of.get(agent)
             if old != entry.entry_point:
-                if locked and old is not None:
+                if locked and (old is not None or agent in node.idle):
                     continue
                 node.entry_of[agent] = entry.entry_point
+                node.idle.discard(agent)
                 if node.cycles is not None:
                     node.cycles.record(agent, old, entry.entry_point, ChangeReason.MESSAGE, now)
             if plan.has_state(entry.state):
@@ -535,13 +539,14 @@ class Engine:
         return True
 
     def adapt(self, node: RunningPlan, now: float) -> bool:
-        """Dynamic allocation: repair the assignment when the available agents changed or it
+        """Dynamic allocation: repair the assignment when the available agents changed since the
+        last allocation (an agent came, or left, which may free a place for an idle one) or it
         became invalid; otherwise, every ``adaptation_period``, take a better one if its utility
         exceeds the current one by more than the plan's threshold."""
         if now < node.frozen_until or now < node.overriding_until:
             return False
         available = self._agents_of(node)
-        forced = set(available) != set(node.entry_of) or not node.assignment_valid()
+        forced = set(available) != node.allocated or not node.assignment_valid()
         if not forced and now - node.last_adaptation < self.config.adaptation_period - _EPS:
             return False
         node.last_adaptation = now
@@ -560,11 +565,12 @@ class Engine:
         if alloc is None:
             return False
         new = alloc.entry_of()
-        if new == node.entry_of:
+        if new == node.entry_of and set(alloc.idle) == node.idle:
+            node.allocated = set(available)
             return False
         if not forced:
-            current = assignment_utility(plan, node.entry_of,
-                                         self._priorities(), Context(self, parent, now))
+            current = assignment_utility(plan, node.entry_of, self._priorities(),
+                                         Context(self, parent, now), node.idle)
             if not self.holds(plan.runtime_condition, node, now):
                 current = -1.0
             if alloc.utility - current <= plan.utility.threshold:
@@ -600,11 +606,17 @@ class Engine:
             return False
         if plan is node.plan and entries == node.entry_of:
             return False
-        if self.agent_id not in entries or not all(plan.has_entry_point(e) for e in entries.values()):
+        # without idling, a claim that leaves this agent out was made without knowing it;
+        # with idling, it idles this agent like every other one the claim leaves out
+        if self.agent_id not in entries and not self.program.allow_idling:
+            return False
+        if not all(plan.has_entry_point(e) for e in entries.values()):
             return False
         if plan is not node.plan:
             self._switch_plan(node, plan, now)
-        self._adopt(node, Allocation(plan, tuple(sorted(entries.items())), math.nan), None, now)
+        idle = tuple(sorted(set(self._agents_of(node)) - set(entries)))
+        self._adopt(node, Allocation(plan, tuple(sorted(entries.items())), math.nan, idle=idle),
+                    None, now)
         self.stats.authority_overrides += 1
         return True
 
@@ -617,6 +629,8 @@ class Engine:
         node.state = None
         node.entry_of = {}
         node.state_of = {}
+        node.idle = set()
+        node.allocated = set()
 
     # -- helpers of the operations --------------------------------------------------------------
     def _cycle_detector(self) -> CycleDetector:
@@ -636,7 +650,7 @@ class Engine:
             return None
         self.stats.allocations += 1
         return allocate(plans, agents, self._priorities(), fixed=fixed,
-                        context=Context(self, where, now))
+                        context=Context(self, where, now), allow_idling=self.program.allow_idling)
 
     def _plan_tree_fixed(self, context: str, plans: Sequence[Plan]) -> dict[str, dict[int, str]]:
         """Teammates that their plan trees already show in one of ``plans`` at ``context`` keep
@@ -652,7 +666,8 @@ class Engine:
 
     def _adopt(self, node: RunningPlan, alloc: Allocation, reason: ChangeReason | None,
                now: float) -> None:
-        """Make ``alloc`` the node's assignment; move this agent if its own task changed."""
+        """Make ``alloc`` the node's assignment; move this agent if its own task changed, or
+        leave its state if it is to idle."""
         new = alloc.entry_of()
         plan = alloc.plan
         if node.cycles is not None and reason is not None:
@@ -665,9 +680,13 @@ class Engine:
         for agent in [a for a in node.state_of if a not in new]:
             del node.state_of[agent]
         node.entry_of = new
+        node.idle = set(alloc.idle)
+        node.allocated = set(new) | node.idle
         own = new.get(self.agent_id)
         if own is not None and (node.entry_point is None or node.entry_point.name != own):
             self._enter_task(node, own, now)
+        elif own is None and node.entry_point is not None:
+            self._idle(node, now)
         self._tree_dirty = True
 
     def _enter_task(self, node: RunningPlan, entry_point: str, now: float) -> None:
@@ -682,6 +701,15 @@ class Engine:
         node.task_since = now
         node.transition_condition = None
         node.allocation_needed = True
+        self._tree_dirty = True
+
+    def _idle(self, node: RunningPlan, now: float) -> None:
+        """This agent leaves its task in ``node`` to idle there: no state, nothing running."""
+        if node.state is not None:
+            self._leave_state(node, now)
+        node.entry_point = None
+        node.state = None
+        node.allocation_needed = False
         self._tree_dirty = True
 
     def _plan_nodes(self) -> list[RunningPlan]:

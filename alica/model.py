@@ -271,11 +271,17 @@ class Program:
     Construction validates the whole program (see :mod:`alica.validation`) and raises
     :class:`alica.validation.PlanError` listing every problem with its element and field.
     ``default_priority`` is the priority of a task that a role does not mention.
+
+    ``allow_idling`` gives every plan an implicit idle entry point (cardinality 0 to unbounded,
+    priority 0): agents that do not fit the plan's entry points, or that no entry point admits,
+    idle in it instead of making the allocation fail (:mod:`alica.allocation`). It belongs to the
+    program, not to one agent's configuration, because every agent must allocate alike.
     """
 
     master: Plan
     roles: tuple[Role, ...]
     default_priority: float = 0.0
+    allow_idling: bool = True
     _role: Mapping[str, Role] = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:

@@ -10,6 +10,10 @@ once (redo), replaced by another plan of its plan type on its second failure (re
 plan is excluded), and propagates to its parent on its third (propagation); a failure of the top
 plan resets the program (top fail). A plan aborts when its agent reaches a failure state, its
 runtime condition fails, or its assignment is invalid and cannot be repaired.
+
+An agent that idles in a plan (:mod:`alica.allocation`) has no state there, so only the authority
+override and dynamic allocation rules apply to it: they put it to work when the assignment
+changes, for instance when a place frees up.
 """
 
 from __future__ import annotations
@@ -43,6 +47,14 @@ class Rule(enum.Enum):
 def _plan_running(node: RunningPlan) -> bool:
     return (not node.is_behaviour and node.state is not None and node.status is NodeStatus.RUNNING
             and not node.fail_handling)
+
+
+def _assigned(engine: Engine, node: RunningPlan) -> bool:
+    """A plan node where this agent has a task (it runs) or idles (it waits for one)."""
+    if _plan_running(node):
+        return node.entry_point is not None
+    return (not node.is_behaviour and node.status is NodeStatus.RUNNING
+            and engine.agent_id in node.idle)
 
 
 def sync_transition_rule(engine: Engine, node: RunningPlan, now: float) -> bool:
@@ -106,7 +118,7 @@ def allocation_rule(engine: Engine, node: RunningPlan, now: float) -> bool:
 
 def authority_override_rule(engine: Engine, node: RunningPlan, now: float) -> bool:
     """Adopt the assignment of an agent with authority over this one in a conflict (3.6.2)."""
-    if not _plan_running(node) or node.entry_point is None:
+    if not _assigned(engine, node):
         return False
     return engine.apply_authority(node, now)
 
@@ -115,7 +127,7 @@ def dynamic_allocation_rule(engine: Engine, node: RunningPlan, now: float) -> bo
     """Re-allocate when the agents available to the plan changed or the assignment became
     invalid, and periodically when another assignment is better by the plan's threshold
     (adaptation rule)."""
-    if not _plan_running(node) or node.entry_point is None:
+    if not _assigned(engine, node):
         return False
     return engine.adapt(node, now)
 

@@ -2,9 +2,11 @@
 
 A :class:`RunningPlan` is one node of the plan tree. A plan node knows the plan chosen for its
 place, the agent's own entry point and state, and the assignment of every teammate to the plan's
-entry points and their states as far as this agent believes it; a behaviour node holds the
-behaviour's implementation instance. Its ``context`` names the node's place in the tree (the path
-of plans and states from the root), so that agents can compare what they run in the same place.
+entry points and their states as far as this agent believes it, and which agents idle in it; a
+behaviour node holds the behaviour's implementation instance. An agent that idles in a plan has a
+node for it without entry point, state or children. Its ``context`` names the node's place in the
+tree (the path of plans and states from the root), so that agents can compare what they run in
+the same place.
 """
 
 from __future__ import annotations
@@ -37,7 +39,8 @@ class RunningPlan:
         "abstract", "element", "parent", "context", "children", "failures", "fail_handling",
         "status", "removed",
         # plan nodes
-        "entry_point", "state", "entry_of", "state_of", "allocation_needed", "failed_plans",
+        "entry_point", "state", "entry_of", "state_of", "idle", "allocated", "allocation_needed",
+        "failed_plans",
         "state_since", "task_since", "transition_condition", "cycles", "frozen_until",
         "overriding_until", "last_adaptation", "adapt_signature",
         # behaviour nodes
@@ -59,6 +62,10 @@ class RunningPlan:
         self.state: State | None = None
         self.entry_of: dict[int, str] = {}
         self.state_of: dict[int, str] = {}
+        self.idle: set[int] = set()
+        self.allocated: set[int] = set()
+        """The agents the last allocation adopted here covered, working or idle: when the
+        available agents differ, the dynamic allocation rule repairs the assignment."""
         self.allocation_needed = False
         self.failed_plans: set[str] = set()
         self.state_since = now

@@ -6,6 +6,10 @@ heuristic: evaluated on a *partial* assignment it returns an upper bound of its 
 completion (admissible, ``U(n) <= H(n)``), and the exact value once the assignment is complete. The
 utility of a plan is then equation 3.1, ``U = w_0 pri + sum_i w_i f_i`` with the weights summing to
 one, and ``-1`` as soon as any part forbids the assignment.
+
+Idle agents (see :mod:`alica.allocation`) are among the assignment's agents but on none of its
+entry points: a summand gives them nothing, and while idling is allowed its bound must also cover
+an unassigned agent idling.
 """
 
 from __future__ import annotations
@@ -28,17 +32,20 @@ FORBIDDEN = -1.0
 class AssignmentView:
     """A (partial) assignment of agents to the entry points of one plan, as summands see it.
 
-    ``agents`` are all agents to be assigned, in ascending id; ``entry_of`` maps the assigned ones
-    to their entry point; ``unassigned`` lists the others. ``cache`` is shared by all views of one
-    allocation so that a summand can compute its per-allocation data (say, a bid matrix) once.
+    ``agents`` are all agents to be assigned, in ascending id; ``entry_of`` maps the working ones
+    to their entry point, ``idle`` lists those assigned to idle, ``unassigned`` the others, who
+    may still idle if ``allow_idling``. ``cache`` is shared by all views of one allocation so that
+    a summand can compute its per-allocation data (say, a bid matrix) once.
     """
 
-    __slots__ = ("plan", "agents", "entry_of", "unassigned", "counts", "priority", "context", "cache")
+    __slots__ = ("plan", "agents", "entry_of", "unassigned", "counts", "priority", "context", "cache",
+                 "idle", "allow_idling")
 
     def __init__(self, plan: Plan, agents: tuple[int, ...], entry_of: Mapping[int, EntryPoint],
                  unassigned: tuple[int, ...], counts: Mapping[str, int],
                  priority: Callable[[int, EntryPoint], float], context: Context | None,
-                 cache: dict[Any, Any]) -> None:
+                 cache: dict[Any, Any], *, idle: tuple[int, ...] = (),
+                 allow_idling: bool = False) -> None:
         self.plan = plan
         self.agents = agents
         self.entry_of = entry_of
@@ -47,6 +54,8 @@ class AssignmentView:
         self.priority = priority
         self.context = context
         self.cache = cache
+        self.idle = idle
+        self.allow_idling = allow_idling
 
     @property
     def complete(self) -> bool:
@@ -129,7 +138,8 @@ def joint_bound(plan: Plan, view: AssignmentView) -> float:
     room left, and by filling each entry point's remaining room with the best values any unassigned
     agent has for it (as many as there are unassigned agents). The second bound sees that only so
     many agents fit a popular task, which keeps the search near-linear where many agents share a
-    role. Too few permitted places for the unassigned agents make the node infeasible.
+    role. Too few permitted places for the unassigned agents make the node infeasible, unless they
+    may idle (worth 0; every other value is non-negative).
     """
     if not view.agents:
         return 0.0
@@ -149,7 +159,7 @@ def joint_bound(plan: Plan, view: AssignmentView) -> float:
             for ep in eps]
     row_total = 0.0
     for agent in unassigned:
-        best = next((v for v, i in rows[agent] if room[i] > 0), None)
+        best = next((v for v, i in rows[agent] if room[i] > 0), 0.0 if view.allow_idling else None)
         if best is None:
             return FORBIDDEN
         row_total += best
@@ -163,7 +173,7 @@ def joint_bound(plan: Plan, view: AssignmentView) -> float:
             if agent in free:
                 slots.append(v)
                 left -= 1
-    if len(slots) < len(free):
+    if len(slots) < len(free) and not view.allow_idling:
         return FORBIDDEN
     return total + min(row_total, sum(heapq.nlargest(len(free), slots)))
 
@@ -214,7 +224,8 @@ class AuctionSummand:
     ``bids(ctx)`` returns the current matrix ``E`` (typically the agents' bids replicated through a
     PROViDE variable: :class:`alica.provide_port.AuctionBoard`). The summand is ``-1`` if an
     assigned agent bid ``<= 0`` on its task, ``0`` while an assigned agent has not bid on its task,
-    and otherwise the mean bid of the assigned agents.
+    and otherwise the sum of the working agents' bids divided by the number of all agents (an idle
+    agent bids nothing).
     """
 
     bids: Callable[[Context | None], Bids]
@@ -251,7 +262,8 @@ class AuctionSummand:
 
     def _unassigned_bound(self, view: AssignmentView, matrix: Bids) -> float | None:
         """Bound on the bids of the unassigned agents: ``None`` if one can only get a forbidden
-        task, negative if one can get nothing better than an unknown bid (the summand is then 0)."""
+        task, negative if one can get nothing better than an unknown bid (the summand is then 0);
+        an agent that may idle instead adds 0."""
         open_eps = view.open_entry_points()
         best_of: dict[int, float] = {}
         for agent in view.unassigned:
@@ -260,6 +272,8 @@ class AuctionSummand:
                         if ep.task.name in row and row[ep.task.name] > 0]
             if positive:
                 best_of[agent] = max(positive)
+            elif view.allow_idling:
+                best_of[agent] = 0.0
             elif any(ep.task.name not in row for ep in open_eps):
                 return -1.0
             else:

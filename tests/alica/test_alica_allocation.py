@@ -16,7 +16,7 @@ from alica.utility import AgentSummand, AssignmentView, FORBIDDEN, evaluate_util
 @dataclass(frozen=True)
 class TableSummand:
     """A summand from a table ``value[agent][task]``: the mean over assigned agents, bounded by
-    each unassigned agent's best open task."""
+    each unassigned agent's best open task (or 0 when it can only idle)."""
 
     table: dict
 
@@ -24,7 +24,8 @@ class TableSummand:
         n = len(view.agents)
         total = sum(self.table[a][ep.task.name] for a, ep in view.entry_of.items())
         open_eps = view.open_entry_points()
-        total += sum(max(self.table[a][ep.task.name] for ep in open_eps) for a in view.unassigned)
+        total += sum(max((self.table[a][ep.task.name] for ep in open_eps), default=0.0)
+                     for a in view.unassigned)
         return total / n
 
 
@@ -49,14 +50,24 @@ class BalanceSummand:
         return 1.0 - (max(sizes) - min(sizes)) / len(view.agents)
 
 
-def brute_force(plans, agents, priority):
+def choices(plan, allow_idling):
+    """Each agent's options: the plan's entry points, and idling (``None``) if allowed."""
+    return plan.entry_points + ((None,) if allow_idling else ())
+
+
+def completion_utility(plan, agents, combo, priority):
+    entry_of = {a: ep.name for a, ep in zip(agents, combo) if ep is not None}
+    idle = [a for a, ep in zip(agents, combo) if ep is None]
+    return assignment_utility(plan, entry_of, priority, idle=idle)
+
+
+def brute_force(plans, agents, priority, allow_idling):
     best = None
     for plan in plans:
-        for combo in itertools.product(plan.entry_points, repeat=len(agents)):
-            entry_of = {a: ep.name for a, ep in zip(agents, combo)}
-            u = assignment_utility(plan, entry_of, priority)
+        for combo in itertools.product(choices(plan, allow_idling), repeat=len(agents)):
+            u = completion_utility(plan, agents, combo, priority)
             if u >= 0 and (best is None or u > best[0] + 1e-12):
-                best = (u, plan.name, entry_of)
+                best = (u, plan.name, combo)
     return best
 
 
@@ -97,45 +108,53 @@ def random_problem(rng: random.Random, n_agents: int):
     return program, plans, agents, role_priorities(program, role_of)
 
 
+@pytest.mark.parametrize("allow_idling", [False, True])
 @pytest.mark.parametrize("seed", range(300))
-def test_astar_finds_the_brute_force_optimum(seed: int) -> None:
+def test_astar_finds_the_brute_force_optimum(seed: int, allow_idling: bool) -> None:
     rng = random.Random(seed)
     program, plans, agents, priority = random_problem(rng, rng.randint(1, 5))
-    expected = brute_force(plans, agents, priority)
-    got = allocate(plans, agents, priority)
+    expected = brute_force(plans, agents, priority, allow_idling)
+    got = allocate(plans, agents, priority, allow_idling=allow_idling)
     if expected is None:
         assert got is None
         return
     assert got is not None
     assert got.utility == pytest.approx(expected[0], abs=1e-9)
-    # the allocation is what it claims: valid and worth its utility
-    assert assignment_utility(got.plan, got.entry_of(), priority) == pytest.approx(got.utility, abs=1e-9)
-    assert sorted(got.entry_of()) == agents
+    # the allocation is what it claims: valid and worth its utility, every agent working or idle
+    assert assignment_utility(got.plan, got.entry_of(), priority, idle=got.idle) == \
+        pytest.approx(got.utility, abs=1e-9)
+    assert sorted((*got.entry_of(), *got.idle)) == agents
+    assert allow_idling or not got.idle
 
 
+@pytest.mark.parametrize("allow_idling", [False, True])
 @pytest.mark.parametrize("seed", range(60))
-def test_bounds_are_admissible_on_every_partial_assignment(seed: int) -> None:
+def test_bounds_are_admissible_on_every_partial_assignment(seed: int, allow_idling: bool) -> None:
     rng = random.Random(1000 + seed)
     program, plans, agents, priority = random_problem(rng, rng.randint(2, 4))
     plan = plans[0]
+    options = choices(plan, allow_idling)
     for k in range(len(agents) + 1):
-        for prefix in itertools.product(plan.entry_points, repeat=k):
-            view = _view(plan, agents, dict(zip(agents, prefix)), priority)
+        for prefix in itertools.product(options, repeat=k):
+            view = _view(plan, agents, dict(zip(agents, prefix)), priority, allow_idling)
             bound = evaluate_utility(plan, view)
-            completions = [assignment_utility(plan, {a: ep.name for a, ep in
-                                                     zip(agents, prefix + rest)}, priority)
-                           for rest in itertools.product(plan.entry_points, repeat=len(agents) - k)]
+            completions = [completion_utility(plan, agents, prefix + rest, priority)
+                           for rest in itertools.product(options, repeat=len(agents) - k)]
             valid = [u for u in completions if u >= 0]
             if valid:
                 assert bound >= max(valid) - 1e-12
 
 
-def _view(plan, agents, entry_of, priority):
+def _view(plan, agents, prefix, priority, allow_idling=False):
+    """The view of ``prefix`` (agent to entry point, ``None`` for idle)."""
+    entry_of = {a: ep for a, ep in prefix.items() if ep is not None}
     counts = {ep.name: 0 for ep in plan.entry_points}
     for ep in entry_of.values():
         counts[ep.name] += 1
-    return AssignmentView(plan, tuple(agents), entry_of, tuple(a for a in agents if a not in entry_of),
-                          counts, priority, None, {})
+    return AssignmentView(plan, tuple(agents), entry_of, tuple(a for a in agents if a not in prefix),
+                          counts, priority, None, {},
+                          idle=tuple(a for a, ep in prefix.items() if ep is None),
+                          allow_idling=allow_idling)
 
 
 def _two_task_plan(summand, w_pri=0.0) -> Plan:
@@ -209,7 +228,31 @@ def test_fixed_agents_keep_their_entry_points_and_infeasible_gives_none() -> Non
     fixed = allocate([plan], [1, 2, 3], prio, fixed={"P": {2: "x"}})
     assert fixed.entry_of() == {1: "y", 2: "x", 3: "y"}
     assert allocate([plan], [1], prio) is None                  # y needs one more agent
-    assert allocate([plan], [1, 2, 3, 4], prio) is None         # room for three only
+    assert allocate([plan], [1, 2, 3, 4], prio, allow_idling=False) is None  # room for three only
+
+
+def test_surplus_agents_idle_and_count_for_nothing() -> None:
+    eps = (EntryPoint("x", Task("x"), "S", 1, 1), EntryPoint("y", Task("y"), "S", 0, 1))
+    plan = Plan("P", (State("S"),), eps)
+    prio = lambda a, ep: {1: 0.2, 2: 0.9, 3: 0.6}[a]  # noqa: E731
+    got = allocate([plan], [1, 2, 3], prio)
+    assert got is not None and got.idle == (1,)              # the lowest priority does not fit
+    assert got.entry_of() == {2: "x", 3: "y"}
+    assert got.utility == pytest.approx((0.9 + 0.6) / 3)     # the idle agent adds nothing
+    assert allocate([plan], [1, 2, 3], prio, allow_idling=False) is None
+    # an agent whose priorities forbid every entry point idles instead of forbidding the plan
+    forbid = lambda a, ep: -1.0 if a == 2 else 0.5  # noqa: E731
+    got = allocate([plan], [1, 2, 3], forbid)
+    assert got is not None and got.idle == (2,) and got.entry_of() == {1: "x", 3: "y"}
+    # minimum cardinalities still have to be met
+    assert allocate([plan], [2], forbid) is None
+
+
+def test_ties_between_working_and_idling_go_to_working() -> None:
+    eps = (EntryPoint("x", Task("x"), "S", 1, 1), EntryPoint("y", Task("y"), "S", 0, None))
+    plan = Plan("P", (State("S"),), eps)
+    got = allocate([plan], [1, 2, 3], lambda a, ep: 0.0)
+    assert got is not None and got.idle == () and got.entry_of() == {1: "x", 2: "y", 3: "y"}
 
 
 def test_allocation_is_deterministic_under_ties() -> None:
