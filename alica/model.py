@@ -112,6 +112,11 @@ class EntryPoint:
     Between ``min`` and ``max`` agents (``None``: unbounded) execute the task. ``validity`` is the
     estimated execution time of the task in seconds (9.5): teammates keep an agent that falls
     silent in its task for that long after it last reported, instead of re-allocating at once.
+
+    ``success_required`` says whether the plan's success waits for this task: ``True`` requires
+    at least ``max(min, 1)`` of its agents in success states, ``False`` never waits for it (a
+    watcher task with no success state, say), and ``None``, the default, requires it exactly when
+    ``min >= 1``, the rule plans had before the flag existed.
     """
 
     name: str
@@ -120,10 +125,17 @@ class EntryPoint:
     min: int = 1
     max: int | None = 1
     validity: float | None = None
+    success_required: bool | None = None
 
     def admits(self, count: int) -> bool:
         """Whether ``count`` agents satisfy this entry point's cardinality."""
         return count >= self.min and (self.max is None or count <= self.max)
+
+    @property
+    def successes_needed(self) -> int:
+        """How many of this task's agents must be in success states for the plan to succeed."""
+        required = self.min >= 1 if self.success_required is None else self.success_required
+        return max(self.min, 1) if required else 0
 
 
 @dataclass(frozen=True)

@@ -113,8 +113,8 @@ class RunningPlan:
 
     def succeeded(self) -> bool:
         """A behaviour that reported success, or a plan whose tasks reached success states: every
-        entry point with a minimum cardinality has at least that many agents in success states
-        (and at least one agent succeeded at all)."""
+        entry point that requires success has enough agents in success states
+        (:attr:`alica.model.EntryPoint.successes_needed`), and at least one agent succeeded."""
         if self.is_behaviour:
             return self.status is NodeStatus.SUCCEEDED
         if self.status is not NodeStatus.RUNNING:
@@ -127,7 +127,7 @@ class RunningPlan:
                 done[ep] = done.get(ep, 0) + 1
         if not done:
             return False
-        return all(done.get(ep.name, 0) >= ep.min for ep in plan.entry_points)
+        return all(done.get(ep.name, 0) >= ep.successes_needed for ep in plan.entry_points)
 
     def failed(self) -> bool:
         return self.status is NodeStatus.FAILED or self.fail_handling

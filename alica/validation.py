@@ -14,7 +14,7 @@ import math
 from collections.abc import Iterable
 from dataclasses import dataclass
 
-from alica.model import Behaviour, Condition, Plan, PlanType, Program
+from alica.model import Behaviour, Condition, Plan, PlanType, Program, StateKind
 
 _WEIGHT_TOLERANCE = 1e-9
 
@@ -156,6 +156,11 @@ def _check_plan(plan: Plan, issues: list[PlanIssue]) -> None:
                                                   f"got {ep.max}"))
         if ep.validity is not None and not (ep.validity > 0 and math.isfinite(ep.validity)):
             issues.append(PlanIssue(where, "validity", f"must be a positive time, got {ep.validity!r}"))
+        if (ep.success_required is True and ep.state in states
+                and not any(plan.state(s).kind is StateKind.SUCCESS for s in plan.reachable(ep.state))):
+            issues.append(PlanIssue(where, "success_required",
+                                    f"no success state is reachable from {ep.state!r}, so the plan "
+                                    "could never succeed"))
     for state in plan.states:
         if state.terminal and state.children:
             issues.append(PlanIssue(plan_element(plan.name, "state", state.name), "children",
