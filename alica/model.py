@@ -154,10 +154,22 @@ class Transition:
 
 @dataclass(frozen=True)
 class Synchronisation:
-    """Transitions of one plan that all agents in their source states take together (3.1.3)."""
+    """Transitions of one plan that all agents in their source states take together (3.1.3).
+
+    The timeouts bound one attempt of the handshake (:mod:`alica.sync`), in seconds on each
+    agent's own clock from the attempt's first talk; ``None`` waits for ever. ``talk_timeout``
+    bounds the talk phase, the wait for every participant's condition to hold: past it the agent
+    starts the attempt afresh. ``sync_timeout`` bounds the attempt up to the transition: past it
+    the agent abandons the attempt and does not take the transition for it. Either way a new
+    attempt starts at once while the agent's condition holds. Under message loss a timeout can
+    split the participants (some took the transition, the others abandoned it): no handshake
+    bounded in time avoids that (see :mod:`alica.sync`).
+    """
 
     name: str
     transitions: tuple[str, ...]
+    talk_timeout: float | None = None
+    sync_timeout: float | None = None
 
 
 @dataclass(frozen=True)

@@ -69,7 +69,8 @@ def sync_transition_rule(engine: Engine, node: RunningPlan, now: float) -> bool:
             continue
         holds = engine.holds(t.condition, node, now)
         if engine.sync.step((node.context, sync.name), engine.sync_participants(node, sync), holds,
-                            engine.team.team, now):
+                            engine.team.team, now, talk_timeout=sync.talk_timeout,
+                            sync_timeout=sync.sync_timeout):
             engine.move(node, t, now)
             return True
     return False

@@ -1,7 +1,8 @@
 """Synchronised transitions by a three-way handshake (3.1.3, 3.6.1, 9.4).
 
-All agents of a synchronisation's tasks transition together, or none does. Each agent runs one
-process per synchronisation instance (plan context and synchronisation name):
+All agents of a synchronisation's tasks transition together, or none does (without timeouts; see
+below for what timeouts cost). Each agent runs one process per synchronisation instance (plan
+context and synchronisation name):
 
 1. *talk*: while its transition condition holds in a source state, the agent publishes
    ``SyncTalk(epoch, holds=True)``; ``epoch`` counts its attempts and only grows. If the condition
@@ -20,6 +21,26 @@ do, provided the port keeps delivering the readies (PROViDE resends until acknow
 participant has left the source states. The one escape hatch: a committed agent also gives up when
 a participant is excluded from the team (presumed dead), which can break all-or-none only if that
 agent was in fact alive and had received every ready.
+
+Timeouts (:class:`alica.model.Synchronisation`, after rapyuta-robotics/alica's talk and sync
+timeouts) bound an attempt on the agent's own clock, from the attempt's first talk: past
+``talk_timeout`` still talking, or past ``sync_timeout`` without the transition, the agent gives
+the attempt up like any other (a new epoch, which tells the others that its old one cannot
+complete) and starts a new one at once if its condition holds. Past ``sync_timeout`` it never
+takes the transition for that attempt, whatever arrives later.
+
+With a timeout, all-or-none holds only as long as the readies arrive in time. That is the bound of
+the two generals problem: over a channel that can lose messages no protocol bounded in time makes
+every agent decide alike, since the last message of any exchange may be lost. What holds under
+any loss: an agent takes the transition only once it holds a ready for the same vector from every
+participant (each of whom had seen every participant's condition hold at those epochs), and never
+after its own deadline. A split (some took the transition, the others abandoned it) needs a
+participant to time out committed, its ready already sent, while another receives every ready of
+the vector, that one's included, before its own deadline. Those that abandoned are then left in
+the source state with teammates that have moved on (their new attempts cannot complete): choose
+``sync_timeout`` well above the time the readies take to arrive, and give the source state another
+way out (a transition that is not synchronised, which an agent may take once it is no longer
+committed).
 """
 
 from __future__ import annotations
@@ -47,6 +68,7 @@ class _Process:
     phase: Phase
     vector: tuple[tuple[int, int], ...] = ()
     since: float = 0.0
+    started: float = 0.0
     left: bool = False
 
 
@@ -63,6 +85,7 @@ class SyncModule:
         self.changed = False
         self.completed = 0
         self.aborted = 0
+        self.timed_out = 0
 
     # -- input ---------------------------------------------------------------------------------
     def on_talks(self, sender: int, talks: Iterable[SyncTalk]) -> None:
@@ -87,23 +110,32 @@ class SyncModule:
 
     # -- the handshake -------------------------------------------------------------------------
     def step(self, key: SyncKey, participants: Iterable[int], holds: bool, team: Iterable[int],
-             now: float) -> bool:
+             now: float, *, talk_timeout: float | None = None,
+             sync_timeout: float | None = None) -> bool:
         """Advance the handshake for ``key``; ``True`` when this agent must take the transition.
 
         ``participants`` are the agents of the synchronisation's tasks (this agent included),
-        ``holds`` whether this agent's transition condition holds now, ``team`` the current team.
+        ``holds`` whether this agent's transition condition holds now, ``team`` the current team;
+        the timeouts are the synchronisation's (``None``: none).
         """
         p = self._processes.get(key)
         if p is None:
             if not holds:
                 return False
-            p = self._processes[key] = _Process(self._next_epoch(key), Phase.TALKING, since=now)
+            p = self._processes[key] = _Process(self._next_epoch(key), Phase.TALKING, since=now,
+                                                started=now)
             self.changed = True
         if p.phase is Phase.DONE:
+            return False
+        limit = _limit(p.phase, talk_timeout, sync_timeout)
+        if limit is not None and now - p.started > limit:
+            self.timed_out += 1
+            self._give_up(key, p, holds, now)
             return False
         if p.phase in (Phase.TALKING, Phase.RETRACTED):
             if holds and p.phase is Phase.RETRACTED:
                 p.epoch, p.phase, p.since = self._next_epoch(key), Phase.TALKING, now
+                p.started = now
                 self.changed = True
             elif not holds and p.phase is Phase.TALKING:
                 p.phase, p.since = Phase.RETRACTED, now
@@ -121,11 +153,15 @@ class SyncModule:
                 return True
             if self._cannot_complete(key, p.vector, frozenset(team)):
                 self.aborted += 1
-                p.vector = ()
-                p.epoch, p.since = self._next_epoch(key), now
-                p.phase = Phase.TALKING if holds else Phase.RETRACTED
-                self.changed = True
+                self._give_up(key, p, holds, now)
         return False
+
+    def _give_up(self, key: SyncKey, p: _Process, holds: bool, now: float) -> None:
+        """End the attempt without the transition; a new one starts if the condition holds."""
+        p.vector = ()
+        p.epoch, p.since, p.started = self._next_epoch(key), now, now
+        p.phase = Phase.TALKING if holds else Phase.RETRACTED
+        self.changed = True
 
     def leave(self, key: SyncKey, now: float) -> None:
         """This agent left the source state without the synchronised transition."""
@@ -216,3 +252,12 @@ class SyncModule:
             if r is not None and (r[0] > epoch or (r[0] == epoch and r[1] != vector)):
                 return True
         return False
+
+
+def _limit(phase: Phase, talk_timeout: float | None, sync_timeout: float | None) -> float | None:
+    """How long an attempt may last in ``phase``: the talk phase is bounded by both timeouts, the
+    committed one by the sync timeout; a retracted attempt waits for its condition unbounded."""
+    if phase is Phase.TALKING:
+        bounds = [t for t in (talk_timeout, sync_timeout) if t is not None]
+        return min(bounds) if bounds else None
+    return sync_timeout if phase is Phase.COMMITTED else None

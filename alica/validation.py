@@ -1,8 +1,9 @@
 """Validation of ALICA programs: every reference, cardinality and weight, with where it is wrong.
 
 A well-formed program (3.2, [157, p. 46]) has unique element names, entry points whose initial
-states exist and whose cardinalities make sense, transitions between existing states of the same
-plan, synchronisations over transitions of their own plan, terminal states without outgoing
+states exist and whose cardinalities make sense (and that reach a success state if the plan's
+success requires them), transitions between existing states of the same plan, synchronisations
+over transitions of their own plan with positive timeouts, terminal states without outgoing
 transitions, utility weights summing to one and variables with proper domains. Every problem is
 reported as a :class:`PlanIssue` naming the element and the field, so that a plan file can be
 fixed in one go; :class:`PlanError` carries them all (and the file, when loaded from one).
@@ -189,6 +190,9 @@ def _check_plan(plan: Plan, issues: list[PlanIssue]) -> None:
         where = plan_element(plan.name, "synchronisation", sync.name)
         if not sync.transitions:
             issues.append(PlanIssue(where, "transitions", "a synchronisation needs transitions"))
+        for fld, timeout in (("talk_timeout", sync.talk_timeout), ("sync_timeout", sync.sync_timeout)):
+            if timeout is not None and not (math.isfinite(timeout) and timeout > 0):
+                issues.append(PlanIssue(where, fld, f"must be a positive time or None, got {timeout!r}"))
         for name in sync.transitions:
             if name not in transitions:
                 issues.append(PlanIssue(where, "transitions", f"unknown transition {name!r}"))

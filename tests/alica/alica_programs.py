@@ -75,9 +75,10 @@ def soccer_program(validity: float | None = None, summands=()) -> tuple[Program,
     return Program(match, roles), lib
 
 
-def lift_program(lib: Library | None = None, right: int = 1) -> Program:
+def lift_program(lib: Library | None = None, right: int = 1, talk_timeout: float | None = None,
+                 sync_timeout: float | None = None) -> Program:
     """Lifters (one on the left, ``right`` on the right) wait, then lift a stretcher together
-    (figure 3.2)."""
+    (figure 3.2), within the synchronisation's timeouts if given."""
     lib = lib or Library()
 
     @lib.check
@@ -95,7 +96,7 @@ def lift_program(lib: Library | None = None, right: int = 1) -> Program:
                       EntryPoint("right", right_task, "WaitR", right, right)),
         transitions=(Transition("WaitL", "LiftL", Condition(ready), "liftL"),
                      Transition("WaitR", "LiftR", Condition(ready), "liftR")),
-        synchronisations=(Synchronisation("lift", ("liftL", "liftR")),))
+        synchronisations=(Synchronisation("lift", ("liftL", "liftR"), talk_timeout, sync_timeout),))
     master = Plan("Rescue", states=(State("Carry", (lift,)),),
                   entry_points=(EntryPoint("team", team, "Carry", 1, None),))
     return Program(master, (Role("Lifter"),))

@@ -6,7 +6,7 @@ import random
 
 import pytest
 
-from alica import Engine, Library
+from alica import Engine, Library, PlanError
 from alica.messages import SyncReady, SyncTalk
 from alica.sync import SyncModule
 from alica_memory_port import MemoryHub
@@ -94,6 +94,79 @@ def test_messages_say_talk_ready_and_retraction() -> None:
     m2.leave(KEY, 0.2)
     m2.sweep(1.3, lambda key, agent: True)
     assert m2.talks() == ()
+
+
+def test_talk_timeout_starts_an_unanswered_attempt_afresh() -> None:
+    mods = {a: SyncModule(a, linger=5.0) for a in (1, 2)}
+    team = (1, 2)
+    limits = {"talk_timeout": 0.5}
+    assert not mods[1].step(KEY, team, True, team, 0.0, **limits)
+    assert not mods[1].step(KEY, team, True, team, 0.5, **limits)      # 2 never talked
+    assert mods[1].talks()[0].epoch == 1 and mods[1].timed_out == 0
+    assert not mods[1].step(KEY, team, True, team, 0.6, **limits)
+    assert mods[1].talks()[0].epoch == 2 and mods[1].timed_out == 1    # a new attempt
+    assert not mods[2].step(KEY, team, True, team, 0.6, **limits)
+    exchange(mods)                                                     # the new one completes
+    assert not mods[1].step(KEY, team, True, team, 0.7, **limits)
+    exchange(mods)
+    assert mods[2].step(KEY, team, True, team, 0.7, **limits)          # 2 commits, 1 is ready
+    exchange(mods)
+    assert mods[1].step(KEY, team, True, team, 0.8, **limits)
+
+
+def test_sync_timeout_abandons_the_attempt_and_late_readies_do_not_revive_it() -> None:
+    mods = {a: SyncModule(a, linger=5.0) for a in (1, 2)}
+    team = (1, 2)
+    limits = {"sync_timeout": 1.0}
+    for a in team:
+        mods[a].step(KEY, team, True, team, 0.0, **limits)
+    exchange(mods)
+    for a in team:
+        assert not mods[a].step(KEY, team, True, team, 0.1, **limits)  # both commit
+        assert mods[a].active(KEY)
+    late = {a: m.readies() for a, m in mods.items()}                  # the readies are lost
+    for a in team:
+        assert not mods[a].step(KEY, team, False, team, 1.0, **limits)
+        assert mods[a].active(KEY)                                     # up to the deadline
+        assert not mods[a].step(KEY, team, False, team, 1.05, **limits)
+        assert not mods[a].active(KEY) and mods[a].timed_out == 1     # past it: abandoned
+    mods[1].on_readies(2, late[2])                                     # the lost readies arrive
+    mods[2].on_readies(1, late[1])
+    for a in team:
+        assert not mods[a].step(KEY, team, True, team, 1.1, **limits)
+    for t in (1.2, 1.3, 1.4):                                          # and it can start again
+        exchange(mods)
+        fired = {a: mods[a].step(KEY, team, True, team, t, **limits) for a in team}
+        if any(fired.values()):
+            break
+    assert all(fired.values())
+
+
+def test_sync_timeout_can_split_the_participants_when_the_last_ready_is_lost() -> None:
+    """The two generals bound: 1 holds both readies before its deadline and goes; 1's ready to 2
+    is lost until 2's deadline has passed, so 2 abandons and never goes for that vector."""
+    mods = {a: SyncModule(a, linger=5.0) for a in (1, 2)}
+    team = (1, 2)
+    limits = {"sync_timeout": 1.0}
+    for a in team:
+        mods[a].step(KEY, team, True, team, 0.0, **limits)
+    exchange(mods)
+    for a in team:
+        mods[a].step(KEY, team, True, team, 0.1, **limits)
+    exchange(mods, deliver={(2, 1)})
+    assert mods[1].step(KEY, team, True, team, 0.2, **limits)          # 1 takes the transition
+    assert not mods[2].step(KEY, team, True, team, 1.1, **limits)      # 2 times out first
+    exchange(mods)
+    assert not mods[2].step(KEY, team, True, team, 1.2, **limits)
+    assert (mods[1].completed, mods[2].completed, mods[2].timed_out) == (1, 0, 1)
+
+
+def test_timeouts_must_be_positive_times() -> None:
+    with pytest.raises(PlanError) as err:
+        lift_program(talk_timeout=float("inf"), sync_timeout=0.0)
+    assert [(i.element, i.field) for i in err.value.issues] == [
+        ("plan 'Lift' / synchronisation 'lift'", "talk_timeout"),
+        ("plan 'Lift' / synchronisation 'lift'", "sync_timeout")]
 
 
 def lifted(engine: Engine) -> bool:
