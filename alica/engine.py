@@ -718,13 +718,17 @@ class Engine:
         return [n for n in self.root.walk() if not n.is_behaviour]
 
     def _moved_on(self, key: tuple[str, str], agent: int) -> bool:
-        """Whether ``agent`` has left the source states of synchronisation ``key`` (or the team)."""
+        """Whether ``agent`` has left the source states of synchronisation ``key`` (or the team).
+
+        An agent whose plan tree does not show the place (yet) has not: under loss its talk and
+        ready can arrive before its plan tree does, and it may still need this agent's ready (the
+        synchronisation's linger time ends the wait if it has in fact left the plan)."""
         context, sync_name = key
         if agent not in self.team.team:
             return True
         entry = self.team.entry(agent, context)
         if entry is None:
-            return True
+            return False
         plan = next((n.plan for n in self._plan_nodes() if n.context == context), None)
         if plan is None:
             return True

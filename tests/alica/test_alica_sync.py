@@ -3,11 +3,16 @@
 from __future__ import annotations
 
 import random
+from dataclasses import dataclass
+from typing import Any
 
 import pytest
 
+from provide import LocalClock, Node, NodeConfig, SimNetwork, UniformChannel
+
 from alica import Engine, Library, PlanError
-from alica.messages import SyncReady, SyncTalk
+from alica.messages import MessageKind, Received, SyncReady, SyncTalk
+from alica.provide_port import ProvidePort
 from alica.sync import SyncModule
 from alica_memory_port import MemoryHub
 from alica_programs import World, lift_program
@@ -212,3 +217,120 @@ def test_all_or_none_under_loss(agents: int, loss: float, seed: int) -> None:
 def test_loss_exercises_abandoned_commitments() -> None:
     aborts = sum(lift_run(3, 0.6, seed)[1] for seed in range(12))
     assert aborts > 0
+
+
+class LoggedPort(ProvidePort):
+    """A PROViDE port that logs the synchronisation messages it sends and hands to the engine,
+    with the virtual time (to order events across agents) and the agent's local time."""
+
+    def __init__(self, node: Node, net: SimNetwork) -> None:
+        super().__init__(node)
+        self.net = net
+        self.sent: list[tuple[float, float, MessageKind, Any]] = []
+        self.received: list[tuple[float, int, Any]] = []
+
+    def publish(self, kind: MessageKind, payload: Any, now: float) -> None:
+        if kind in (MessageKind.SYNC_TALK, MessageKind.SYNC_READY):
+            self.sent.append((self.net.now, now, kind, payload))
+        super().publish(kind, payload, now)
+
+    def poll(self, now: float) -> list[Received]:
+        out = super().poll(now)
+        self.received.extend((self.net.now, r.sender, r.payload) for r in out
+                             if r.kind is MessageKind.SYNC_READY)
+        return out
+
+
+@dataclass(frozen=True)
+class Lift:
+    """One agent's synchronised transition: when (virtual and local time) and for which vector."""
+
+    agent: int
+    virtual: float
+    local: float
+    vector: tuple[tuple[int, int], ...]
+
+
+SYNC_TIMEOUT = 0.6
+
+
+def provide_lift_run(agents: int, loss: float, seed: int, talk_timeout: float | None = None,
+                     sync_timeout: float | None = None) -> tuple[list[Lift], dict[int, LoggedPort], int]:
+    """Lifters over PROViDE with seeded loss, drifting clocks and staggered ticks, whose
+    readiness flickers for 4 s and then holds; returns the lifts, the ports' logs and the number
+    of attempts that timed out."""
+    rng = random.Random(seed)
+    program = lift_program(Library(), right=agents - 1, talk_timeout=talk_timeout,
+                           sync_timeout=sync_timeout)
+    net = SimNetwork(seed=seed, channel=UniformChannel(loss=loss, delay=0.01, diversity=0.005))
+    world = World()
+    engines: dict[int, Engine] = {}
+    ports: dict[int, LoggedPort] = {}
+    lifts: list[Lift] = []
+
+    def tick(engine: Engine) -> None:
+        local = net.local_time(engine.agent_id)
+        engine.tick(local)
+        if lifted(engine) and all(lift.agent != engine.agent_id for lift in lifts):
+            ready = next(p for _, _, kind, p in reversed(ports[engine.agent_id].sent)
+                         if kind is MessageKind.SYNC_READY and p)
+            lifts.append(Lift(engine.agent_id, net.now, local, ready[0].vector))
+
+    for agent in range(1, agents + 1):
+        node = Node(agent, NodeConfig(heartbeat_period=0.2, seed=seed))
+        net.add(node, LocalClock(offset=rng.uniform(0.0, 3.0), drift=rng.uniform(-2e-3, 2e-3)))
+        ports[agent] = LoggedPort(node, net)
+        engines[agent] = Engine(program, agent, "Lifter", ports[agent], world=world)
+        net.every(0.1, lambda e=engines[agent]: tick(e), start=rng.uniform(0.0, 0.1))
+    for k in range(120):
+        for agent in engines:
+            key = f"ready{agent}"
+            if k < 40:
+                world.flags[key] = rng.random() < (0.8 if world.flag(key) else 0.3)
+            else:
+                world.flags[key] = True
+        net.run_until((k + 1) * 0.1)
+    return lifts, ports, sum(e.sync.timed_out for e in engines.values())
+
+
+@pytest.mark.parametrize("agents", [2, 3])
+def test_all_or_none_over_provide_with_drifting_clocks(agents: int) -> None:
+    """Without timeouts every lifter lifts, on one vector. (An agent that completed in the tick
+    its teammate's ready arrived, before that teammate's plan tree had, used to stop publishing
+    its own ready at once, stranding the teammate: 5 of these 60 runs.)"""
+    for seed in range(30):
+        lifts, _, _ = provide_lift_run(agents, 0.6, seed)
+        assert sorted(lift.agent for lift in lifts) == list(range(1, agents + 1)), seed
+        assert len({lift.vector for lift in lifts}) == 1
+
+
+def attempt_start(port: LoggedPort, epoch: int) -> float:
+    """The local time at which the agent first talked in ``epoch`` (its attempt's start)."""
+    return next(local for _, local, kind, talks in port.sent
+                if kind is MessageKind.SYNC_TALK and any(t.epoch == epoch and t.holds for t in talks))
+
+
+@pytest.mark.parametrize("agents, loss, sync_timeout",
+                         [(2, 0.0, 0.6), (2, 0.3, 0.6), (2, 0.6, 0.6), (3, 0.6, 0.6), (2, 0.6, 0.3),
+                          (3, 0.6, 0.3)])
+def test_sync_timeouts_under_loss_keep_what_the_two_generals_bound_allows(
+        agents: int, loss: float, sync_timeout: float) -> None:
+    """Over many seeds: an agent takes the synchronised transition only after it received a
+    ready for its vector from every other participant, and never later than the sync timeout
+    after its attempt started, on its own clock. All-or-none is not guaranteed under loss with a
+    timeout (with 0.3 s at 60 % loss most runs of three split); without loss every agent lifts."""
+    runs = [provide_lift_run(agents, loss, seed, 0.4, sync_timeout) for seed in range(12)]
+    for lifts, ports, _ in runs:
+        for lift in lifts:
+            own_epoch = dict(lift.vector)[lift.agent]
+            assert lift.local - attempt_start(ports[lift.agent], own_epoch) <= sync_timeout
+            for other, _ in lift.vector:
+                if other != lift.agent:
+                    assert any(t <= lift.virtual and sender == other and
+                               any(r.vector == lift.vector for r in readies)
+                               for t, sender, readies in ports[lift.agent].received), (lift, other)
+    complete = sum(len(lifts) == agents for lifts, _, _ in runs)
+    if loss == 0.0:
+        assert complete == len(runs)
+    else:   # the checks above were not vacuous: agents lifted, and attempts timed out
+        assert complete > 0 and sum(timed_out for _, _, timed_out in runs) > 0
