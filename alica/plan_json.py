@@ -10,15 +10,17 @@ the file, the element and the field; nothing is built from an invalid file.
 Format (version 1)::
 
     {"format": "alica-program", "version": 1, "master": "<plan>", "default_priority": 0.0,
+     "allow_idling": true,
      "tasks": [{"name": ...}],
      "roles": [{"name": ..., "priorities": {"<task>": 0.5}}],
      "behaviours": [{"name": ..., "implementation": "<behaviour code>", "frequency": null,
                      "precondition": <condition>, "runtime_condition": ..., "postcondition": ...}],
      "plans": [{"name": ..., "states": [{"name": ..., "kind": "normal|success|failure",
                                           "children": [{"plan"|"plantype"|"behaviour": "<name>"}]}],
-                "entry_points": [{"name", "task", "state", "min", "max", "validity"}],
+                "entry_points": [{"name", "task", "state", "min", "max", "validity",
+                                  "success_required": true | false | null}],
                 "transitions": [{"name", "source", "target", "condition"}],
-                "synchronisations": [{"name", "transitions": [...]}],
+                "synchronisations": [{"name", "transitions": [...], "talk_timeout", "sync_timeout"}],
                 "utility": {"priority_weight", "threshold", "summands": [{"weight", "summand"}]},
                 "precondition", "runtime_condition",
                 "variables": [{"name", "lo", "hi", "components", "agent_scope"}]}],
@@ -26,6 +28,10 @@ Format (version 1)::
 
     <condition> = null | {"check": "<check code>" | null, "constraint": "<constraint code>" | null,
                           "variables": ["<plan variable>", ...]}
+
+``allow_idling`` (default true), ``success_required`` (default null) and ``talk_timeout`` and
+``sync_timeout`` (default null: no timeout) are optional, so files written without them load
+with the model's defaults.
 """
 
 from __future__ import annotations
@@ -80,12 +86,14 @@ def program_to_dict(program: Program, library: Library) -> dict[str, Any]:
             "states": [{"name": s.name, "kind": s.kind.value, "children": [child(c) for c in s.children]}
                        for s in plan.states],
             "entry_points": [{"name": e.name, "task": e.task.name, "state": e.state, "min": e.min,
-                              "max": e.max, "validity": e.validity} for e in plan.entry_points],
+                              "max": e.max, "validity": e.validity,
+                              "success_required": e.success_required} for e in plan.entry_points],
             "transitions": [{"name": t.name, "source": t.source, "target": t.target,
                              "condition": condition(t.condition, plan_element(plan.name, "transition", t.name),
                                                     "condition")}
                             for t in plan.transitions],
-            "synchronisations": [{"name": s.name, "transitions": list(s.transitions)}
+            "synchronisations": [{"name": s.name, "transitions": list(s.transitions),
+                                  "talk_timeout": s.talk_timeout, "sync_timeout": s.sync_timeout}
                                  for s in plan.synchronisations],
             "utility": {"priority_weight": plan.utility.priority_weight,
                         "threshold": plan.utility.threshold,
@@ -113,7 +121,7 @@ def program_to_dict(program: Program, library: Library) -> dict[str, Any]:
         raise PlanError(missing)
     return {
         "format": FORMAT, "version": VERSION, "master": program.master.name,
-        "default_priority": program.default_priority,
+        "default_priority": program.default_priority, "allow_idling": program.allow_idling,
         "tasks": [{"name": t.name} for t in program.tasks()],
         "roles": [{"name": r.name, "priorities": dict(r.priorities)} for r in program.roles],
         "behaviours": behaviours,
@@ -220,7 +228,8 @@ class _Decoder:
     # -- elements ------------------------------------------------------------------------------
     def program(self, data: Any) -> Program | None:
         top = self.obj(data, "program", "-", {"format", "version", "master", "default_priority", "tasks",
-                                               "roles", "behaviours", "plans", "plantypes"})
+                                               "roles", "behaviours", "plans", "plantypes",
+                                               "allow_idling"})
         if top is None:
             return None
         if top.get("format") != FORMAT:
@@ -228,6 +237,7 @@ class _Decoder:
         if top.get("version") != VERSION:
             self.issue("program", "version", f"expected {VERSION}, got {top.get('version')!r}")
         default_priority = self.get(top, "default_priority", _is_number, "a number", "program", 0.0)
+        allow_idling = self.get(top, "allow_idling", _is_bool, "true or false", "program", True)
         for i, t in enumerate(self.list_of(top, "tasks", "program")):
             t = self.obj(t, "program", f"tasks[{i}]", {"name"})
             if t is None:
@@ -276,7 +286,8 @@ class _Decoder:
         if self.issues or master is None:
             return None
         try:
-            return Program(master, tuple(roles), default_priority=float(default_priority))
+            return Program(master, tuple(roles), default_priority=float(default_priority),
+                           allow_idling=allow_idling)
         except PlanError as exc:
             self.issues.extend(exc.issues)
             return None
@@ -388,7 +399,8 @@ class _Decoder:
                 states.append(State(sname, tuple(children), StateKind(kind)))
         eps = []
         for i, e in enumerate(self.list_of(p, "entry_points", here, required=True)):
-            e = self.obj(e, here, f"entry_points[{i}]", {"name", "task", "state", "min", "max", "validity"})
+            e = self.obj(e, here, f"entry_points[{i}]", {"name", "task", "state", "min", "max", "validity",
+                                                         "success_required"})
             if e is None:
                 continue
             ename = self.name(e, f"{here} / entry point #{i}")
@@ -402,9 +414,11 @@ class _Decoder:
             hi = self.get(e, "max", lambda v: v is None or _is_int(v), "an integer or null", where, 1)
             validity = self.get(e, "validity", lambda v: v is None or _is_number(v), "a number or null",
                                 where, None)
+            required = self.get(e, "success_required", lambda v: v is None or _is_bool(v),
+                                "true, false or null", where, None)
             if None not in (ename, task, state):
                 eps.append(EntryPoint(ename, self.tasks[task], state, lo, hi,
-                                      None if validity is None else float(validity)))
+                                      None if validity is None else float(validity), required))
         transitions = []
         for i, t in enumerate(self.list_of(p, "transitions", here)):
             t = self.obj(t, here, f"transitions[{i}]", {"name", "source", "target", "condition"})
@@ -420,16 +434,20 @@ class _Decoder:
                 transitions.append(Transition(source, target, cond, tname))
         syncs = []
         for i, s in enumerate(self.list_of(p, "synchronisations", here)):
-            s = self.obj(s, here, f"synchronisations[{i}]", {"name", "transitions"})
+            s = self.obj(s, here, f"synchronisations[{i}]", {"name", "transitions", "talk_timeout",
+                                                             "sync_timeout"})
             if s is None:
                 continue
             sname = self.name(s, f"{here} / synchronisation #{i}")
             where = plan_element(name, "synchronisation", sname)
             names = self.list_of(s, "transitions", where, required=True)
+            timeouts = [self.get(s, fld, lambda v: v is None or _is_number(v), "a number or null",
+                                 where, None) for fld in ("talk_timeout", "sync_timeout")]
             if not all(_is_name(n) for n in names):
                 self.issue(where, "transitions", f"expected transition names, got {names!r}")
             elif sname is not None:
-                syncs.append(Synchronisation(sname, tuple(names)))
+                talk, sync = (None if t is None else float(t) for t in timeouts)
+                syncs.append(Synchronisation(sname, tuple(names), talk, sync))
         utility = self.utility(p.get("utility", {}), here)
         variables = []
         for i, v in enumerate(self.list_of(p, "variables", here)):
@@ -503,6 +521,10 @@ def _kind(value: Any) -> str:
 
 def _is_name(value: Any) -> bool:
     return isinstance(value, str) and bool(value)
+
+
+def _is_bool(value: Any) -> bool:
+    return isinstance(value, bool)
 
 
 def _is_int(value: Any) -> bool:

@@ -36,11 +36,12 @@ def rich_program() -> tuple[Program, Library]:
         "Inner",
         states=(State("S1", (move,)), State("S2", (move,)), State("Ok", kind=StateKind.SUCCESS),
                 State("Bad", kind=StateKind.FAILURE)),
-        entry_points=(EntryPoint("a", t_a, "S1", 1, 1, validity=30.0), EntryPoint("b", t_b, "S2", 0, None)),
+        entry_points=(EntryPoint("a", t_a, "S1", 1, 1, validity=30.0, success_required=False),
+                      EntryPoint("b", t_b, "S2", 0, None, success_required=True)),
         transitions=(Transition("S1", "Ok", Condition(go), "t1"),
                      Transition("S2", "Ok", Condition(go, spread, ("target",)), "t2"),
                      Transition("S1", "Bad", Condition(go))),
-        synchronisations=(Synchronisation("both", ("t1", "t2")),),
+        synchronisations=(Synchronisation("both", ("t1", "t2"), talk_timeout=0.5, sync_timeout=2.0),),
         utility=Utility(0.4, (WeightedSummand(0.6, bids),), threshold=0.2),
         precondition=Condition(go),
         runtime_condition=Condition(None, spread, ("target", "slots")),
@@ -49,7 +50,8 @@ def rich_program() -> tuple[Program, Library]:
     other = Plan("Other", (State("O", (move,)),), (EntryPoint("a2", t_a, "O", 1, None),))
     kind = PlanType("Kind", (inner, other))
     top = Plan("Top", (State("Run", (kind, move)),), (EntryPoint("top", t_top, "Run", 1, None),))
-    return Program(top, (Role("R1", {"a": 0.9, "b": -1.0}), Role("R2")), default_priority=0.1), lib
+    return Program(top, (Role("R1", {"a": 0.9, "b": -1.0}), Role("R2")), default_priority=0.1,
+                   allow_idling=False), lib
 
 
 @pytest.mark.parametrize("make", ["rich", "soccer", "lift", "alternatives"])
@@ -152,6 +154,54 @@ def test_semantic_errors_after_decoding(good, tmp_path: Path) -> None:
     issues = _issues(data, lib, tmp_path)
     assert {("plan 'Inner'", "utility"), ("plan 'Inner' / transition 'out'", "source"),
             ("plan 'Inner' / variable 'target'", "lo/hi")} <= issues
+
+
+def test_idling_success_and_sync_timeouts_are_checked(good, tmp_path: Path) -> None:
+    data, lib = good
+    data["allow_idling"] = 1
+    inner = _plan(data, "Inner")
+    inner["entry_points"][0]["success_required"] = "yes"
+    inner["synchronisations"][0]["talk_timeout"] = "soon"
+    inner["synchronisations"][0]["sync_timeout"] = -1.0
+    _plan(data, "Other")["entry_points"][0]["success_required"] = True    # O reaches no success
+    path = tmp_path / "bad.json"
+    path.write_text(json.dumps(data))
+    with pytest.raises(PlanError) as err:
+        load_program(path, lib)
+    found = {(i.element, i.field): i.message for i in err.value.issues}
+    assert found[("program", "allow_idling")] == "expected true or false, got 1"
+    assert found[("plan 'Inner' / entry point 'a'", "success_required")] == \
+        "expected true, false or null, got 'yes'"
+    assert found[("plan 'Inner' / synchronisation 'both'", "talk_timeout")] == \
+        "expected a number or null, got 'soon'"
+    # the type errors stop the loading before the whole program is validated: fix them and the
+    # semantic ones remain
+    data["allow_idling"] = False
+    inner["entry_points"][0]["success_required"] = None
+    inner["synchronisations"][0]["talk_timeout"] = None
+    path.write_text(json.dumps(data))
+    with pytest.raises(PlanError) as err:
+        load_program(path, lib)
+    found = {(i.element, i.field): i.message for i in err.value.issues}
+    assert "must be a positive time" in found[("plan 'Inner' / synchronisation 'both'", "sync_timeout")]
+    assert "no success state is reachable from 'O'" in \
+        found[("plan 'Other' / entry point 'a2'", "success_required")]
+
+
+def test_files_without_the_newer_fields_load_with_the_defaults(good) -> None:
+    data, lib = good
+    del data["allow_idling"]
+    for plan in data["plans"]:
+        for ep in plan["entry_points"]:
+            del ep["success_required"]
+        for sync in plan["synchronisations"]:
+            del sync["talk_timeout"], sync["sync_timeout"]
+    program = program_from_dict(data, lib)
+    assert program.allow_idling
+    inner = next(p for p in program.plans() if p.name == "Inner")
+    assert [ep.success_required for ep in inner.entry_points] == [None, None]
+    sync = inner.synchronisations[0]
+    assert sync.talk_timeout is None and sync.sync_timeout is None
 
 
 def test_cyclic_hierarchy_and_bad_files(good, tmp_path: Path) -> None:
