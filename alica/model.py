@@ -112,6 +112,11 @@ class EntryPoint:
     Between ``min`` and ``max`` agents (``None``: unbounded) execute the task. ``validity`` is the
     estimated execution time of the task in seconds (9.5): teammates keep an agent that falls
     silent in its task for that long after it last reported, instead of re-allocating at once.
+
+    ``success_required`` says whether the plan's success waits for this task: ``True`` requires
+    at least ``max(min, 1)`` of its agents in success states, ``False`` never waits for it (a
+    watcher task with no success state, say), and ``None``, the default, requires it exactly when
+    ``min >= 1``, the rule plans had before the flag existed.
     """
 
     name: str
@@ -120,10 +125,17 @@ class EntryPoint:
     min: int = 1
     max: int | None = 1
     validity: float | None = None
+    success_required: bool | None = None
 
     def admits(self, count: int) -> bool:
         """Whether ``count`` agents satisfy this entry point's cardinality."""
         return count >= self.min and (self.max is None or count <= self.max)
+
+    @property
+    def successes_needed(self) -> int:
+        """How many of this task's agents must be in success states for the plan to succeed."""
+        required = self.min >= 1 if self.success_required is None else self.success_required
+        return max(self.min, 1) if required else 0
 
 
 @dataclass(frozen=True)
@@ -142,10 +154,22 @@ class Transition:
 
 @dataclass(frozen=True)
 class Synchronisation:
-    """Transitions of one plan that all agents in their source states take together (3.1.3)."""
+    """Transitions of one plan that all agents in their source states take together (3.1.3).
+
+    The timeouts bound one attempt of the handshake (:mod:`alica.sync`), in seconds on each
+    agent's own clock from the attempt's first talk; ``None`` waits for ever. ``talk_timeout``
+    bounds the talk phase, the wait for every participant's condition to hold: past it the agent
+    starts the attempt afresh. ``sync_timeout`` bounds the attempt up to the transition: past it
+    the agent abandons the attempt and does not take the transition for it. Either way a new
+    attempt starts at once while the agent's condition holds. Under message loss a timeout can
+    split the participants (some took the transition, the others abandoned it): no handshake
+    bounded in time avoids that (see :mod:`alica.sync`).
+    """
 
     name: str
     transitions: tuple[str, ...]
+    talk_timeout: float | None = None
+    sync_timeout: float | None = None
 
 
 @dataclass(frozen=True)
@@ -271,11 +295,17 @@ class Program:
     Construction validates the whole program (see :mod:`alica.validation`) and raises
     :class:`alica.validation.PlanError` listing every problem with its element and field.
     ``default_priority`` is the priority of a task that a role does not mention.
+
+    ``allow_idling`` gives every plan an implicit idle entry point (cardinality 0 to unbounded,
+    priority 0): agents that do not fit the plan's entry points, or that no entry point admits,
+    idle in it instead of making the allocation fail (:mod:`alica.allocation`). It belongs to the
+    program, not to one agent's configuration, because every agent must allocate alike.
     """
 
     master: Plan
     roles: tuple[Role, ...]
     default_priority: float = 0.0
+    allow_idling: bool = True
     _role: Mapping[str, Role] = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:

@@ -65,12 +65,14 @@ def program_to_dict(program: Program, library: Library) -> dict[str, Any]:
             "states": [{"name": s.name, "kind": s.kind.value, "children": [child(c) for c in s.children]}
                        for s in plan.states],
             "entry_points": [{"name": e.name, "task": e.task.name, "state": e.state, "min": e.min,
-                              "max": e.max, "validity": e.validity} for e in plan.entry_points],
+                              "max": e.max, "validity": e.validity,
+                              "success_required": e.success_required} for e in plan.entry_points],
             "transitions": [{"name": t.name, "source": t.source, "target": t.target,
                              "condition": condition(t.condition, plan_element(plan.name, "transition", t.name),
                                                     "condition")}
                             for t in plan.transitions],
-            "synchronisations": [{"name": s.name, "transitions": list(s.transitions)}
+            "synchronisations": [{"name": s.name, "transitions": list(s.transitions),
+                                  "talk_timeout": s.talk_timeout, "sync_timeout": s.sync_timeout}
                                  for s in plan.synchronisations],
             "utility": {"priority_weight": plan.utility.priority_weight,
                         "threshold": plan.utility.threshold,
@@ -98,7 +100,7 @@ def program_to_dict(program: Program, library: Library) -> dict[str, Any]:
         raise PlanError(missing)
     return {
         "format": FORMAT, "version": VERSION, "master": program.master.name,
-        "default_priority": program.default_priority,
+        "default_priority": program.default_priority, "allow_idling": program.allow_idling,
         "tasks": [{"name": t.name} for t in program.tasks()],
         "roles": [{"name": r.name, "priorities": dict(r.priorities)} for r in program.roles],
         "behaviours": behaviours,
@@ -118,8 +120,8 @@ def save_program(program: Program, path: str | Path, library: Library) -> None:
 # loading
 # =============================================================================================
 FIELDS: Mapping[str, frozenset[str]] = MappingProxyType({
-    "program": frozenset({"format", "version", "master", "default_priority", "tasks", "roles",
-                          "behaviours", "plans", "plantypes"}),
+    "program": frozenset({"format", "version", "master", "default_priority", "allow_idling", "tasks",
+                          "roles", "behaviours", "plans", "plantypes"}),
     "task": frozenset({"name"}),
     "role": frozenset({"name", "priorities"}),
     "behaviour": frozenset({"name", "implementation", "frequency", "precondition",
@@ -128,9 +130,9 @@ FIELDS: Mapping[str, frozenset[str]] = MappingProxyType({
                        "utility", "precondition", "runtime_condition", "variables"}),
     "state": frozenset({"name", "kind", "children"}),
     "child": frozenset({"plan", "plantype", "behaviour"}),
-    "entry point": frozenset({"name", "task", "state", "min", "max", "validity"}),
+    "entry point": frozenset({"name", "task", "state", "min", "max", "validity", "success_required"}),
     "transition": frozenset({"name", "source", "target", "condition"}),
-    "synchronisation": frozenset({"name", "transitions"}),
+    "synchronisation": frozenset({"name", "transitions", "talk_timeout", "sync_timeout"}),
     "utility": frozenset({"priority_weight", "threshold", "summands"}),
     "summand": frozenset({"weight", "summand"}),
     "variable": frozenset({"name", "lo", "hi", "components", "agent_scope"}),
@@ -290,6 +292,7 @@ class _Decoder:
             if data.get(key) != expected:
                 self.issue("program", key, f"expected {expected!r}, got {data.get(key)!r}")
         default_priority = self.get(data, "default_priority", _is_number, "a number", "program", 0.0)
+        allow_idling = self.get(data, "allow_idling", _is_bool, "true or false", "program", True)
         for i, t in self.items(data, "tasks", "program")[0]:
             name, where = self.named(t, i, "task", lambda n: f"task {n!r}")
             if name in self.tasks:
@@ -318,7 +321,8 @@ class _Decoder:
         if self.issues:
             return None
         try:
-            return Program(self.plans[master], tuple(roles), default_priority=float(default_priority))
+            return Program(self.plans[master], tuple(roles), default_priority=float(default_priority),
+                           allow_idling=allow_idling)
         except PlanError as exc:        # what only the master's hierarchy shows (e.g. a role's task)
             self.issues.extend(exc.issues)
             return None
@@ -491,8 +495,10 @@ class _Decoder:
         hi = self.get(e, "max", lambda v: v is None or _is_int(v), "an integer or null", where, 1)
         validity = self.get(e, "validity", lambda v: v is None or _is_number(v), "a number or null",
                             where, None)
+        required = self.get(e, "success_required", lambda v: v is None or _is_bool(v),
+                            "true, false or null", where, None)
         return EntryPoint(name, self.tasks.get(task) or Task(task or f"#{i}"), state, lo, hi,
-                          None if validity is None else float(validity))
+                          None if validity is None else float(validity), required)
 
     def transition(self, plan: str, i: int, t: dict[str, Any]) -> Transition:
         name, source, target = t.get("name"), t.get("source"), t.get("target")
@@ -507,7 +513,11 @@ class _Decoder:
 
     def synchronisation(self, plan: str, i: int, s: dict[str, Any]) -> Synchronisation:
         name, where = self.named(s, i, "synchronisation", lambda n: plan_element(plan, "synchronisation", n))
-        return Synchronisation(name, tuple(self.names(s, "transitions", "transition", where, required=True)))
+        transitions = tuple(self.names(s, "transitions", "transition", where, required=True))
+        talk, sync = (self.get(s, key, lambda v: v is None or _is_number(v), "a number or null", where, None)
+                      for key in ("talk_timeout", "sync_timeout"))
+        return Synchronisation(name, transitions, None if talk is None else float(talk),
+                               None if sync is None else float(sync))
 
     def variable(self, plan: str, i: int, v: dict[str, Any]) -> Variable:
         name, where = self.named(v, i, "variable", lambda n: plan_element(plan, "variable", n))
@@ -551,6 +561,10 @@ def _is_name(value: Any) -> bool:
 
 def _is_optional_name(value: Any) -> bool:
     return value is None or _is_name(value)
+
+
+def _is_bool(value: Any) -> bool:
+    return isinstance(value, bool)
 
 
 def _is_int(value: Any) -> bool:
