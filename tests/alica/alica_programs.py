@@ -6,9 +6,9 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from alica import (BasicBehaviour, Behaviour, Condition, EntryPoint, Library, Plan, PlanType,
-                   Program, Role, State, StateKind, Status, Synchronisation, Task, Transition,
-                   Utility, WeightedSummand)
+from alica import (AssignmentView, BasicBehaviour, Behaviour, Condition, EntryPoint, Library, Plan,
+                   PlanType, Program, Role, State, StateKind, Status, Synchronisation, Task,
+                   Transition, Utility, WeightedSummand)
 
 
 @dataclass
@@ -21,6 +21,26 @@ class World:
 
     def flag(self, name: str) -> bool:
         return self.flags.get(name, False)
+
+
+@dataclass
+class BeliefWorld(World):
+    """A world in which the agent believes agent ``best`` best placed for a task."""
+
+    best: int = 0
+
+
+@dataclass(frozen=True)
+class BelievedBest:
+    """A summand: 1 if the first agent of ``task`` is the one this agent believes best placed
+    (its world's ``best``), else 0. Agents that believe differently allocate differently: the
+    conflicts authority resolves (3.6.2)."""
+
+    task: str
+
+    def evaluate(self, view: AssignmentView) -> float:
+        agents = view.agents_of(self.task)
+        return 1.0 if not agents or agents[0] == view.context.world.best else 0.0
 
 
 class Scripted(BasicBehaviour):

@@ -2,38 +2,19 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import pytest
 
 from alica import AuthorityOrder, Engine, EngineConfig
 from alica.authority import ChangeReason, CycleDetector
-from alica.utility import AssignmentView
 from alica_memory_port import MemoryHub
-from alica_programs import World, soccer_program
-
-
-@dataclass(frozen=True)
-class BelievedClosest:
-    """1 if the attacker is the agent this agent believes closest to the ball, else 0."""
-
-    def evaluate(self, view: AssignmentView) -> float:
-        attackers = view.agents_of("attack")
-        if not attackers:
-            return 1.0
-        return 1.0 if attackers[0] == view.context.world.closest else 0.0
-
-
-@dataclass
-class BeliefWorld(World):
-    closest: int = 0
+from alica_programs import BelievedBest, BeliefWorld, soccer_program
 
 
 def disagreeing_team(order: AuthorityOrder, seed: int = 0, loss: float = 0.0):
-    program, _ = soccer_program(summands=((0.6, BelievedClosest()),))
+    program, _ = soccer_program(summands=((0.6, BelievedBest("attack")),))
     hub = MemoryHub(seed=seed, loss=loss)
     config = EngineConfig(authority_order=order, adaptation_period=0.3)
-    engines = [Engine(program, i, "Defender", hub.port(i), world=BeliefWorld(closest=i), config=config)
+    engines = [Engine(program, i, "Defender", hub.port(i), world=BeliefWorld(best=i), config=config)
                for i in (1, 2, 3)]
     return hub, engines
 

@@ -2,14 +2,12 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import pytest
 
-from alica import (AssignmentView, Behaviour, Engine, EngineConfig, EntryPoint, Plan, Program, Role,
+from alica import (Behaviour, Engine, EngineConfig, EntryPoint, Plan, Program, Role,
                    Rule, State, Task, Utility, WeightedSummand)
 from alica_memory_port import MemoryHub, run
-from alica_programs import Scripted, World
+from alica_programs import BelievedBest, BeliefWorld, Scripted, World
 
 DUO = "Team/Together/Duo"
 
@@ -118,22 +116,6 @@ def test_a_better_newcomer_takes_a_place_and_the_agent_it_displaces_idles() -> N
     assert displaced.active_behaviours() == [] and ("terminate", "Trail") in world.log
 
 
-@dataclass(frozen=True)
-class BelievedLeader:
-    """1 if the lead is the agent this agent believes best placed to lead, else 0."""
-
-    def evaluate(self, view: AssignmentView) -> float:
-        leads = view.agents_of("lead")
-        if not leads:
-            return 1.0
-        return 1.0 if leads[0] == view.context.world.best else 0.0
-
-
-@dataclass
-class BeliefWorld(World):
-    best: int = 0
-
-
 @pytest.mark.parametrize("loss, seed", [(0.0, 0)] + [(0.3, seed) for seed in range(6)])
 def test_an_authority_that_idles_an_agent_is_obeyed(loss: float, seed: int) -> None:
     """Each agent believes itself the best lead; the authority (agent 1) resolves the conflict
@@ -141,7 +123,7 @@ def test_an_authority_that_idles_an_agent_is_obeyed(loss: float, seed: int) -> N
     teammates do not take its stale claims to a place for an over-full assignment."""
     duo = duo_program().master.states[0].children[0]
     duo = Plan(duo.name, duo.states, duo.entry_points,
-               utility=Utility(0.4, (WeightedSummand(0.6, BelievedLeader()),)))
+               utility=Utility(0.4, (WeightedSummand(0.6, BelievedBest("lead")),)))
     master = Plan("Team", (State("Together", (duo,)),),
                   (EntryPoint("team", Task("team"), "Together", 1, None),))
     program = Program(master, (Role("Walker", {"lead": 0.5, "follow": 0.5}),))
