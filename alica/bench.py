@@ -100,7 +100,11 @@ class _Separate:
 
 
 def measure_allocation(agents: int, seed: int, repeat: int = 3) -> dict[str, Any]:
-    """A* time and expansions for the free-kick plan, joint bound versus separate bounds."""
+    """A* time and expansions for the free-kick plan: the joint bound as the engine runs it
+    (idling allowed), and the joint bound versus separate bounds under the strict rule (every
+    agent in an entry point). The free kick has a place for every agent, so idling never wins
+    here, but each agent's idle choice is one more branch, which separate bounds cannot prune:
+    with idling they do not finish 20 agents in half an hour."""
     program = free_kick_program()
     plan = next(p for p in program.plans() if p.name == "FreeKick")
     u = plan.utility
@@ -114,18 +118,19 @@ def measure_allocation(agents: int, seed: int, repeat: int = 3) -> dict[str, Any
 
     priority = role_priorities(program, {a: program.role(role_of(a)) for a in range(1, agents + 1)})
     row: dict[str, Any] = {"agents": agents}
-    for label, candidate in (("joint", plan), ("separate", separate)):
+    for label, candidate, idling in (("joint", plan, True), ("strict", plan, False), ("separate", separate, False)):
         best = None
         for _ in range(repeat):
             start = time.perf_counter()
-            alloc = allocate([candidate], range(1, agents + 1), priority, context=_World())  # type: ignore[arg-type]
+            alloc = allocate([candidate], range(1, agents + 1), priority, context=_World(),  # type: ignore[arg-type]
+                             allow_idling=idling)
             took = time.perf_counter() - start
             best = took if best is None else min(best, took)
         assert alloc is not None
         row[f"{label}_ms"] = round(1000 * best, 3)
         row[f"{label}_expanded"] = alloc.expanded
         row[f"{label}_utility"] = round(alloc.utility, 6)
-    row["speedup"] = round(row["separate_ms"] / row["joint_ms"], 1)
+    row["speedup"] = round(row["separate_ms"] / row["strict_ms"], 1)
     return row
 
 
@@ -153,9 +158,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         else:
             for r in rows:
                 print(f"{r['agents']:3d} agents: joint bound {r['joint_ms']:9.2f} ms "
-                      f"({r['joint_expanded']} expanded), separate {r['separate_ms']:9.2f} ms "
-                      f"({r['separate_expanded']} expanded), same utility: "
-                      f"{r['joint_utility'] == r['separate_utility']}")
+                      f"({r['joint_expanded']} expanded); strict rule: joint {r['strict_ms']:9.2f} ms "
+                      f"({r['strict_expanded']} expanded), separate {r['separate_ms']:9.2f} ms "
+                      f"({r['separate_expanded']} expanded); same utility: "
+                      f"{r['joint_utility'] == r['strict_utility'] == r['separate_utility']}")
         return 0
     rows = []
     for n in args.agents:

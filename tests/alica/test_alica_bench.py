@@ -21,8 +21,8 @@ def test_bench_json_report(capsys: pytest.CaptureFixture[str]) -> None:
 def test_bench_allocation_mode(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["--allocation", "--agents", "6", "--json"]) == 0
     (row,) = json.loads(capsys.readouterr().out)["runs"]
-    assert row["joint_utility"] == row["separate_utility"]       # both searches are optimal
-    assert row["joint_expanded"] < row["separate_expanded"]
+    assert row["joint_utility"] == row["strict_utility"] == row["separate_utility"]   # all optimal
+    assert row["joint_expanded"] == row["strict_expanded"] < row["separate_expanded"]  # idle choices pruned
 
 
 def test_bench_rejects_bad_arguments() -> None:

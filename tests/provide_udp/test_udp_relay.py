@@ -117,7 +117,9 @@ def test_agents_in_namespaces_replicate_across_the_impaired_hub_and_tcp_crosses_
             fleet[i].wait_decision("/t/x", [1, 2], timeout=8.0)
         time.sleep(2.0)
         links = fleet[1].request("team", "team")["links"]
-        assert 2 * links["2"]["delay_ms"] == pytest.approx(20.0, abs=5.0)    # two impaired crossings
+        # two impaired crossings give 20 ms, one would give 10; a loaded machine adds scheduling
+        # delay on top (28 ms seen with a benchmark beside the suite), never takes it away
+        assert 15.0 <= 2 * links["2"]["delay_ms"] <= 40.0
         counts = net.stats()
         assert counts["lost"] / counts["in"] == pytest.approx(0.3, abs=0.1)
         # TCP through the same hub, impaired less (a lost SYN costs TCP a second)
