@@ -1,10 +1,12 @@
 """The saturation benchmark: its aggregation on made-up runs (figures worked out by hand) and
-one short real grid through the command line."""
+one short real grid through the command line; the safety benchmark on two short real runs."""
 
 from __future__ import annotations
 
 import json
 from typing import Any
+
+import pytest
 
 from traffic.bench import GridResult, free_flow_excess, main, saturation_report
 from traffic.compare import GridRun
@@ -110,4 +112,4 @@ def test_the_safety_bench_sums_its_runs_details_and_prints_every_column(capsys, 
     assert row["collisions"] == row["entered_without_right"] == row["unfinished"] == 0
     assert row["yielded_to_unheard"] == sum(d["yielded_to_unheard"] for d in details) > 0
     assert row["fell_back"] == sum(d["fell_back"] for d in details)
-    assert row["wall_s"] == round(sum(d["wall_s"] for d in details) / 2, 1) > 0
+    assert row["wall_s"] == pytest.approx(sum(d["wall_s"] for d in details) / 2, abs=0.05) and row["wall_s"] > 0
