@@ -119,13 +119,19 @@ def test_talk_timeout_starts_an_unanswered_attempt_afresh() -> None:
     assert mods[1].step(KEY, team, True, team, 0.8, **limits)
 
 
-def test_sync_timeout_abandons_the_attempt_and_late_readies_do_not_revive_it() -> None:
+def _talked_pair() -> tuple[dict[int, SyncModule], tuple[int, int], dict[str, float]]:
+    """Agents 1 and 2 with a 1 s sync timeout, their talks exchanged at time 0."""
     mods = {a: SyncModule(a, linger=5.0) for a in (1, 2)}
     team = (1, 2)
     limits = {"sync_timeout": 1.0}
     for a in team:
         mods[a].step(KEY, team, True, team, 0.0, **limits)
     exchange(mods)
+    return mods, team, limits
+
+
+def test_sync_timeout_abandons_the_attempt_and_late_readies_do_not_revive_it() -> None:
+    mods, team, limits = _talked_pair()
     for a in team:
         assert not mods[a].step(KEY, team, True, team, 0.1, **limits)  # both commit
         assert mods[a].active(KEY)
@@ -150,12 +156,7 @@ def test_sync_timeout_abandons_the_attempt_and_late_readies_do_not_revive_it() -
 def test_sync_timeout_can_split_the_participants_when_the_last_ready_is_lost() -> None:
     """The two generals bound: 1 holds both readies before its deadline and goes; 1's ready to 2
     is lost until 2's deadline has passed, so 2 abandons and never goes for that vector."""
-    mods = {a: SyncModule(a, linger=5.0) for a in (1, 2)}
-    team = (1, 2)
-    limits = {"sync_timeout": 1.0}
-    for a in team:
-        mods[a].step(KEY, team, True, team, 0.0, **limits)
-    exchange(mods)
+    mods, team, limits = _talked_pair()
     for a in team:
         mods[a].step(KEY, team, True, team, 0.1, **limits)
     exchange(mods, deliver={(2, 1)})
