@@ -844,14 +844,16 @@ class Engine:
         self._sense_needed = True
 
     def query(self, ctx: Context, variables: Sequence[str], *, solver: Solver | None = None,
-              time_budget: float | None = None, work_budget: int | None = None) -> QueryResult:
+              time_budget: float | None = None, work_budget: int | None = None,
+              share: bool = True) -> QueryResult:
         """Solve for ``variables`` of ``ctx``'s plan over its active constraints (3.4, 9.1).
 
         Uses ``solver`` or the engine's; with ``time_budget=None`` the solver runs on its work
         budget and the answer is a function of the problem and the shared seeds (deterministic).
+        ``share=False`` keeps the solution from the teammates (see :mod:`alica.varsync`).
         """
         return run_query(self, ctx, variables, solver=solver, time_budget=time_budget,
-                         work_budget=work_budget)
+                         work_budget=work_budget, share=share)
 
     def provide_query(self, ctx: Context, name: str, variables: Sequence[str],
                       negotiation: Negotiation | None = None, *, solver: Solver | None = None,

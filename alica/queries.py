@@ -194,15 +194,16 @@ def _solver(engine: Engine, solver: Solver | None) -> Solver:
 
 def run_query(engine: Engine, ctx: Context, variables: Sequence[str], *, solver: Solver | None = None,
               time_budget: float | None = None, work_budget: int | None = None,
-              seeds: Sequence[Mapping[str, float]] = ()) -> QueryResult:
-    """A solver query (3.4, 9.1): unfold, solve with shared seeds, share the solution."""
+              seeds: Sequence[Mapping[str, float]] = (), share: bool = True) -> QueryResult:
+    """A solver query (3.4, 9.1): unfold, solve with shared seeds, share the solution (keep it
+    as this agent's own seed only, when not ``share``)."""
     built = build_problem(ctx, variables)
     node = ctx.plan_node
     assert node is not None
     all_seeds = engine.varsync.seeds(node.context, tuple(seeds))
     result = _solver(engine, solver).solve(built.problem, time_budget, all_seeds, work_budget=work_budget)
     if result.sat and result.assignment is not None:
-        engine.varsync.publish(node.context, result.assignment)
+        engine.varsync.publish(node.context, result.assignment, share)
         values = _values(built, result.assignment)
     else:
         values = {}

@@ -5,7 +5,10 @@ context, newest first) and every teammate's published solutions are kept, so tha
 their solvers with the same points: the solver then tends to converge to a common solution, and
 old solutions that are still nearly valid make the next solution quick to find. Equal solutions
 are summarised (kept once), and no history is kept beyond each agent's latest solution per
-context. Values negotiated through PROViDE (see :mod:`alica.queries`) are offered as seeds before
+context. A solution of a query the agent asks alone (``share=False``: its problem is bound to the
+agent's own numbers, so no teammate poses the same question) is kept to seed the agent's next
+query and never sent: a teammate would only seed an unrelated problem with it, and every
+publication costs a distribution acknowledged by the whole team. Values negotiated through PROViDE (see :mod:`alica.queries`) are offered as seeds before
 everything else, so that the team converges on what it already agreed.
 """
 
@@ -25,6 +28,7 @@ class VariableSync:
         self.own_id = own_id
         self.capacity = capacity
         self._own: dict[str, dict[str, float]] = {}
+        self._kept: dict[str, dict[str, float]] = {}
         self._received: dict[int, dict[str, dict[str, float]]] = {}
         self.changed = False
 
@@ -35,25 +39,30 @@ class VariableSync:
     def forget(self, agent: int) -> None:
         self._received.pop(agent, None)
 
-    def publish(self, context: str, solution: Solution) -> None:
-        """Record this agent's newest solution for ``context`` (it is sent with the next tick)."""
+    def publish(self, context: str, solution: Solution, share: bool = True) -> None:
+        """Record this agent's newest solution for ``context``: sent with the next tick when
+        ``share``, else only kept as this agent's own seed."""
         values = {k: float(v) for k, v in sorted(solution.items())}
-        if self._own.get(context) == values:
+        store = self._own if share else self._kept
+        if store.get(context) == values:
             return
-        self._own.pop(context, None)
-        self._own[context] = values
-        while len(self._own) > self.capacity:
-            del self._own[next(iter(self._own))]
-        self.changed = True
+        store.pop(context, None)
+        store[context] = values
+        while len(store) > self.capacity:
+            del store[next(iter(store))]
+        self.changed = self.changed or share
 
     def outgoing(self) -> tuple[SolverResult, ...]:
         return tuple(SolverResult(c, tuple(v.items())) for c, v in sorted(self._own.items()))
 
     def seeds(self, context: str, first: tuple[Solution, ...] = ()) -> list[dict[str, float]]:
-        """Seeds for a query in ``context``: ``first`` (negotiated values), then this agent's and
-        its teammates' latest solutions by ascending agent id, each distinct solution once."""
+        """Seeds for a query in ``context``: ``first`` (negotiated values), this agent's latest
+        unshared solution, then this agent's and its teammates' latest shared solutions by
+        ascending agent id, each distinct solution once."""
         out: list[dict[str, float]] = []
         candidates: list[Solution] = list(first)
+        if context in self._kept:
+            candidates.append(self._kept[context])
         own = self._own.get(context)
         by_agent = {self.own_id: own} if own is not None else {}
         for agent, solutions in self._received.items():

@@ -54,7 +54,7 @@ def poison_packet(lamport: int, sender: int = 9) -> bytes:
     """A command for ``/poison`` whose proposal carries logical time ``lamport`` (built by hand,
     so that any time can be sent; the message id is that of a sender at logical time 1)."""
     return msgpack.packb([VERSION, 2, sender, 1, (1 << 16) | sender, "/poison",
-                          [lamport, False, "poison", 0.0, None, int(Distribution.MONOTONIC_UPDATES),
+                          [lamport, False, "poison", 0, None, int(Distribution.MONOTONIC_UPDATES),
                            0], [], False], use_bin_type=True)
 
 

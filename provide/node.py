@@ -36,7 +36,7 @@ from .store import Arrival, Subscriber, Variable, VariableSpec
 from .tasks import AckTask, CommandTask, RequestTask, Transmission
 from .team import Team
 from .wire import (Ack, Bye, Codec, Command, DropReason, Dropped, Heartbeat, Message, MsgType,
-                   Read, Response, ShortAck, Write)
+                   Read, Response, ShortAck, Write, quantised)
 
 #: Timers due within this margin of the wake-up time fire in it (float round trips of drivers).
 _EPSILON = 1e-9
@@ -569,7 +569,9 @@ class Node:
     def _set_own(self, var: Variable, value: Any, now: float, validity: float | None,
                  cause: ChangeCause) -> None:
         spec = var.spec
-        proposal = Proposal(self.id, value, self._tick(), self.sync_time(now), validity,
+        # the times as they travel, so that this copy and the peers' copies order alike
+        proposal = Proposal(self.id, value, self._tick(), quantised(self.sync_time(now)),
+                            None if validity is None else quantised(validity),
                             spec.distribution, spec.ordering.code)
         self._put(var, proposal, cause, now)
         self._accept(var, now, sending=True)
@@ -1098,7 +1100,7 @@ class Node:
         self._beats[self._hb_seq] = now
         if len(self._beats) > _ECHOED_BEATS:
             del self._beats[next(iter(self._beats))]
-        self._emit(None, Heartbeat(self.id, self._hb_seq, self.config.heartbeat_period, now,
+        self._emit(None, Heartbeat(self.id, self._hb_seq, self.config.heartbeat_period,
                                    self._clock.target(now), tuple(peers), seqs, hold, self.incarnation))
         self._schedule(now + self.config.heartbeat_period, _Timer.HEARTBEAT, None)
 

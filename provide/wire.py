@@ -10,12 +10,14 @@ they fit the wire's integers (at most ``MAX_INT``), so a logical time is at most
 :attr:`Codec.max_lamport`. Values (of proposals and write requests) nest at most ``max_depth``
 lists and maps deep and encode in at most :attr:`Codec.max_value` bytes, so that any message a
 node builds from what it received fits a packet again; error details never ``repr`` a whole
-value (see docs/provide.md, "Limits").
+value (see docs/provide.md, "Limits"). Times and durations travel as whole microseconds (version
+4): five bytes for the first 71 minutes of a clock where a 64-bit float takes nine, and a node
+rounds its own proposals' times the same way (:func:`quantised`), so its copy and its peers'
+copies order alike.
 """
 
 from __future__ import annotations
 
-import math
 import reprlib
 from dataclasses import dataclass, replace
 from enum import Enum, IntEnum
@@ -27,13 +29,15 @@ from .methods import Acceptance, Distribution
 from .names import check_name
 from .proposal import EMPTY, Proposal, shape
 
-VERSION = 3
+VERSION = 4
 MAX_INT = 2**63 - 1
 #: Bytes of a packet that are not the value, at most: header, identifiers, a name of 255
 #: four-byte characters, the proposal's other fields (an agent list that does not fit is left out).
 VALUE_OVERHEAD = 1200
-#: An echo's hold time travels in whole microseconds.
+#: Times and durations travel in whole microseconds.
 PER_SECOND = 1_000_000
+#: The largest time (seconds, either sign) that fits the wire's integers.
+MAX_TIME = MAX_INT / PER_SECOND
 _INT = {int}
 
 
@@ -73,12 +77,13 @@ class Heartbeat:
     ``echo_seqs[i]`` was held ``echo_hold[i]`` seconds before this one went out.
 
     An echo names the heartbeat by its number, not its send time, and the hold travels in whole
-    microseconds: three bytes each where two 64-bit floats took eighteen."""
+    microseconds: three bytes each where two 64-bit floats took eighteen. The clock data is the
+    sender's synchronised time alone: a receiver corrects its clock from that (7.3.6), and the
+    sender's local reading, which versions up to 3 carried too, was read by no receiver."""
 
     sender: int
     seq: int
     period: float
-    local_time: float
     sync_time: float
     echo_peers: tuple[int, ...] = ()
     echo_seqs: tuple[int, ...] = ()
@@ -211,14 +216,23 @@ def _int(value: Any, lo: int = 0, hi: int = MAX_INT) -> int:
     return value
 
 
+def microseconds(seconds: float) -> int:
+    """``seconds`` in whole microseconds, as it travels; a time beyond :data:`MAX_TIME` (or not a
+    number) raises ``ValueError``."""
+    if not -MAX_TIME <= seconds <= MAX_TIME:
+        raise ValueError(f"time {seconds} s is beyond the wire's range of +-{MAX_TIME:.3g} s")
+    return round(seconds * PER_SECOND)
+
+
+def quantised(seconds: float) -> float:
+    """``seconds`` as it reads back from the wire."""
+    return microseconds(seconds) / PER_SECOND
+
+
 def _time(value: Any) -> float:
-    if type(value) is float:
-        if not math.isfinite(value):
-            raise _Invalid(f"time is not finite: {value}")
-        return value
-    if type(value) is int:
-        return float(value)
-    raise _Invalid(f"expected a time, got {_brief(value)}")
+    if type(value) is not int or not -MAX_INT <= value <= MAX_INT:
+        raise _Invalid(f"expected a time in whole microseconds, got {_brief(value)}")
+    return value / PER_SECOND
 
 
 def _nonnegative(value: Any) -> float:
@@ -230,6 +244,10 @@ def _nonnegative(value: Any) -> float:
 
 def _optional_time(value: Any) -> float | None:
     return None if value is None else _time(value)
+
+
+def _optional_microseconds(seconds: float | None) -> int | None:
+    return None if seconds is None else microseconds(seconds)
 
 
 def _list(value: Any, length: int | None = None) -> list[Any]:
@@ -282,14 +300,14 @@ class Codec:
         if p is None:
             return None
         empty = p.value is EMPTY
-        return [p.lamport, empty, None if empty else p.value, p.decision_time, p.validity,
-                int(p.distribution), int(p.acceptance)]
+        return [p.lamport, empty, None if empty else p.value, microseconds(p.decision_time),
+                _optional_microseconds(p.validity), int(p.distribution), int(p.acceptance)]
 
     def encode(self, m: Message) -> bytes:
         if isinstance(m, Heartbeat):
-            body: list[Any] = [m.seq, float(m.period), float(m.local_time), float(m.sync_time),
+            body: list[Any] = [m.seq, microseconds(m.period), microseconds(m.sync_time),
                                list(m.echo_peers), list(m.echo_seqs),
-                               [round(x * PER_SECOND) for x in m.echo_hold]]
+                               [microseconds(x) for x in m.echo_hold]]
             kind = MsgType.HEARTBEAT
         elif isinstance(m, Command):
             body = [m.msg_id, m.name, self._proposal(m.proposal), list(m.awaiting), m.update]
@@ -306,7 +324,8 @@ class Codec:
             kind = MsgType.READ
         elif isinstance(m, Write):
             empty = m.value is EMPTY
-            body = [m.msg_id, m.request, m.name, empty, None if empty else m.value, m.validity]
+            body = [m.msg_id, m.request, m.name, empty, None if empty else m.value,
+                    _optional_microseconds(m.validity)]
             kind = MsgType.WRITE
         elif isinstance(m, Response):
             body = [m.msg_id, m.request, m.name, self._proposal(m.proposal)]
@@ -440,14 +459,14 @@ class Codec:
         inc = _int(raw[3], 1)
         f = raw[4:]
         if kind is MsgType.HEARTBEAT:
-            _list(f, 7)
+            _list(f, 6)
             period = _nonnegative(f[1])
             if period == 0.0:
                 raise _Invalid("heartbeat period is zero")
-            peers = self._agents(f[4])
-            return Heartbeat(sender, _int(f[0]), period, _time(f[2]), _time(f[3]), peers,
-                             self._counts(f[5], len(peers)),
-                             tuple(x / PER_SECOND for x in self._counts(f[6], len(peers))), inc)
+            peers = self._agents(f[3])
+            return Heartbeat(sender, _int(f[0]), period, _time(f[2]), peers,
+                             self._counts(f[4], len(peers)),
+                             tuple(x / PER_SECOND for x in self._counts(f[5], len(peers))), inc)
         if kind is MsgType.COMMAND:
             _list(f, 5)
             proposal = self._decode_proposal(f[2], sender, big)

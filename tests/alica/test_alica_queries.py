@@ -118,6 +118,20 @@ def test_solutions_are_shared_and_seed_the_teammates() -> None:
     assert again.sat
 
 
+def test_an_unshared_solution_seeds_only_its_own_agent() -> None:
+    hub, engines, _ = team(2)
+    result = engines[0].query(ctx_of(engines[0], "Work"), ["x"], share=False)
+    run(engines, hub, 0.4, 0.5)
+    assert result.sat
+    assert not [p for kind, p in hub.ports[1].published if kind is MessageKind.SOLUTION]
+    assert engines[1].varsync.seeds("Top/Run/Work") == []
+    assert engines[0].varsync.seeds("Top/Run/Work") == [pytest.approx(dict(result.assignment))]
+    shared = engines[0].query(ctx_of(engines[0], "Work", 0.5), ["x"])
+    run(engines, hub, 0.6, 0.7)
+    published = [p for kind, p in hub.ports[1].published if kind is MessageKind.SOLUTION]
+    assert [dict(r.values) for r in published[-1]] == [pytest.approx(dict(shared.assignment))]
+
+
 def test_query_errors_are_clear() -> None:
     hub = MemoryHub()
     engine = Engine(query_program(), 1, "R", hub.port(1), world=World())

@@ -12,7 +12,7 @@ from provide import (EMPTY, Acceptance, Decision, Distribution, DropReason, Loca
                      NodeConfig, Proposal, SimNetwork, UniformChannel)
 from provide.attackbench import flood, poison_rounds
 from provide.limits import PROPOSAL_COST
-from provide.wire import MAX_INT, Codec, Command, Dropped, Heartbeat, Read, Response, Write
+from provide.wire import MAX_INT, VERSION, Codec, Command, Dropped, Heartbeat, Read, Response, Write
 
 CODEC = Codec()
 CONFIG = NodeConfig(heartbeat_period=0.2)
@@ -46,7 +46,7 @@ def heartbeat(sender: int, sync_time: float, period: float = 0.2, echo: tuple[in
     """A heartbeat of ``sender``, newer than every one built before (unless ``seq`` is given),
     echoing heartbeat ``echo[1]`` of agent ``echo[0]``."""
     peers, seqs, hold = ((echo[0],), (echo[1],), (0.0,)) if echo else ((), (), ())
-    return CODEC.encode(Heartbeat(sender, next(_SEQ) if seq is None else seq, period, sync_time, sync_time,
+    return CODEC.encode(Heartbeat(sender, next(_SEQ) if seq is None else seq, period, sync_time,
                                   peers, seqs, hold))
 
 
@@ -190,7 +190,7 @@ def test_an_echo_of_a_heartbeat_never_sent_gives_no_round_trip_sample():
 def test_a_replayed_heartbeat_counts_as_presence_and_its_old_clock_is_ignored(team_of):
     team = team_of(3, config=CONFIG)
     team.run(3.0)
-    old = CODEC.encode(Heartbeat(2, 3, 0.2, 0.6, 0.6))    # agent 2's third heartbeat, again
+    old = CODEC.encode(Heartbeat(2, 3, 0.2, 0.6))    # agent 2's third heartbeat, again
     for k in range(10):
         team.net.at(3.0 + 0.1 * k, lambda: team[1].receive(old, team.now(1)))
     team.run(6.0)
@@ -202,7 +202,7 @@ def test_a_replayed_heartbeat_counts_as_presence_and_its_old_clock_is_ignored(te
 def test_a_sequence_number_leaping_ahead_does_not_stall_a_peers_heartbeats(team_of):
     team = team_of(2, config=CONFIG)
     team.run(2.0)
-    team[1].receive(CODEC.encode(Heartbeat(2, 2**62, 0.2, 2.0, 2.0)), team.now(1))
+    team[1].receive(CODEC.encode(Heartbeat(2, 2**62, 0.2, 2.0)), team.now(1))
     seq = team[1].link(2).last_seq
     team.run(4.0)
     assert team[1].stats.filtered["stale-heartbeat"] == 1
@@ -218,7 +218,7 @@ def test_a_peer_whose_sequence_numbers_start_again_is_believed_after_the_persist
     assert node.link(2).last_seq > 10
     for k in range(8):                                    # "agent 2 restarted": 1, 2, 3, ...
         team.net.at(3.0 + 0.2 * k, lambda k=k: node.receive(
-            CODEC.encode(Heartbeat(2, 1 + k, 0.2, team.now(1), node.sync_time(team.now(1)))), team.now(1)))
+            CODEC.encode(Heartbeat(2, 1 + k, 0.2, node.sync_time(team.now(1)))), team.now(1)))
     team.net.remove(2)
     team.run(3.7)
     assert node.stats.filtered["stale-heartbeat"] == 4 and node.link(2).last_seq > 10
@@ -228,7 +228,7 @@ def test_a_peer_whose_sequence_numbers_start_again_is_believed_after_the_persist
 
 def test_a_heartbeat_period_above_the_limit_is_dropped():
     node = Node(1, CONFIG)
-    node.receive(heartbeat(9, 0.0, period=1e300), 0.1)
+    node.receive(heartbeat(9, 0.0, period=1e12), 0.1)
     node.receive(heartbeat(8, 0.0, period=CONFIG.max_peer_period), 0.1)
     assert node.stats.dropped[DropReason.PERIOD] == 1
     assert node.team(0.1) == {1, 8}
@@ -240,11 +240,11 @@ def test_a_heartbeat_period_above_the_limit_is_dropped():
 @pytest.mark.parametrize("depth, reason", [(33, DropReason.TOO_DEEP), (1000, DropReason.TOO_DEEP),
                                            (100_000, DropReason.OVERSIZED)])
 def test_values_nested_too_deep_are_dropped_never_raised(depth, reason):
-    packet = with_value([3, 2, 7, 1, CODEC.message_id(3, 7), "/x", [3, False, "@value@", 0.0, None, 2, 0],
+    packet = with_value([VERSION, 2, 7, 1, CODEC.message_id(3, 7), "/x", [3, False, "@value@", 0, None, 2, 0],
                          [], False], nested(depth))
     result = CODEC.decode(packet)
     assert isinstance(result, Dropped) and result.reason is reason
-    ok = with_value([3, 2, 7, 1, CODEC.message_id(3, 7), "/x", [3, False, "@value@", 0.0, None, 2, 0],
+    ok = with_value([VERSION, 2, 7, 1, CODEC.message_id(3, 7), "/x", [3, False, "@value@", 0, None, 2, 0],
                      [], False], nested(31))
     assert isinstance(CODEC.decode(ok), Command)           # 31 lists around an integer: depth 31
 
@@ -263,10 +263,10 @@ def test_deep_structures_in_any_field_are_dropped_with_a_short_detail(packet):
 def test_a_remote_write_nested_deep_is_dropped_and_writes_within_the_limit_are_answered(depth):
     node = Node(2, CONFIG)
     node.declare("/goal", Distribution.LOCAL)
-    deep = with_value([3, 6, 1, 1, CODEC.message_id(5, 1), 1, "/goal", False, "@value@", None], nested(depth))
+    deep = with_value([VERSION, 6, 1, 1, CODEC.message_id(5, 1), 1, "/goal", False, "@value@", None], nested(depth))
     node.receive(deep, 0.1)
     assert node.stats.dropped[DropReason.TOO_DEEP] == 1 and node.own("/goal", 0.1) is EMPTY
-    fits = with_value([3, 6, 1, 1, CODEC.message_id(6, 1), 2, "/goal", False, "@value@", None], nested(31))
+    fits = with_value([VERSION, 6, 1, 1, CODEC.message_id(6, 1), 2, "/goal", False, "@value@", None], nested(31))
     node.receive(fits, 0.2)
     responses = [CODEC.decode(o.data) for o in node.take_outgoing() if o.dest == 1]
     assert len(responses) == 1 and isinstance(responses[0], Response)

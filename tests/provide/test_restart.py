@@ -140,7 +140,7 @@ def test_a_lower_incarnation_is_a_restart_only_once_the_old_run_has_left_the_tea
     node.add_listener(lambda e: joined.append(e.agent) if isinstance(e, AgentJoined) else None)
 
     def heartbeat(seq: int, incarnation: int, t: float) -> bytes:
-        return codec.encode(Heartbeat(5, seq, 0.2, t, t, incarnation=incarnation))
+        return codec.encode(Heartbeat(5, seq, 0.2, t, incarnation=incarnation))
 
     node.receive(heartbeat(1, 1000, 0.0), 0.0)
     node.receive(heartbeat(1, 999, 0.1), 0.1)
@@ -243,7 +243,7 @@ def test_an_adoption_caused_by_an_engagement_update_reaches_the_agents_its_answe
     its own to all the others, 286,000 messages per vehicle on cross2 with provide-mutex.)"""
     node = Node(1, CONFIG)
     node.declare(NAME, Distribution.MONOTONIC_ACCEPTS, Acceptance.HAPPENED_AFTER, Decision.UNANIMOUS)
-    node.receive(codec.encode(Heartbeat(6, 1, 0.2, 0.0, 0.0)), 0.0)      # a third agent in range
+    node.receive(codec.encode(Heartbeat(6, 1, 0.2, 0.0)), 0.0)      # a third agent in range
     p = Proposal(5, "a", 50, 0.0, None, Distribution.MONOTONIC_ACCEPTS, Acceptance.HAPPENED_AFTER)
     node.receive(codec.encode(Command(5, codec.message_id(51, 5), NAME, p, (), True)), 0.1)
     assert node.own(NAME, 0.1) == "a"

@@ -5,7 +5,7 @@ import pytest
 
 from provide import EMPTY, Acceptance, Distribution, DropReason, Node, NodeConfig, Proposal
 from provide.wire import (Ack, Bye, Codec, Command, Dropped, Heartbeat, Read, Response, ShortAck,
-                          Write)
+                          Write, microseconds, quantised)
 
 codec = Codec()
 P = Proposal(7, {"a": [1, 2.5, "x"]}, 12, 3.25, 9.0, Distribution.MONOTONIC_ACCEPTS, Acceptance.MOST_RECENT)
@@ -13,8 +13,8 @@ E = Proposal(7, EMPTY, 13, 3.5, None, Distribution.MONOTONIC_UPDATES, Acceptance
 MID = codec.message_id(40, 7)
 
 MESSAGES = [
-    Heartbeat(7, 3, 0.5, 12.0, 12.5, (2, 9), (41, 2**40), (0.1, 0.0)),
-    Heartbeat(7, 1, 0.5, 12.0, 12.5),
+    Heartbeat(7, 3, 0.5, 12.5, (2, 9), (41, 2**40), (0.1, 0.0)),
+    Heartbeat(7, 1, 0.5, -0.000125),
     Command(7, MID, "/a/b", P, (), False),
     Command(7, MID, "/a/b", E, (2, 3), True),
     Ack(7, MID, "/a/b", 2, codec.message_id(5, 2), P, (1, 3), True),
@@ -44,31 +44,59 @@ def raw(*fields):
 @pytest.mark.parametrize("data, reason", [
     (b"\xc1", DropReason.MALFORMED),
     (b"\x93\x02", DropReason.TRUNCATED),
-    (raw(3, 8, 7, 1, False) + b"\x00", DropReason.MALFORMED),
+    (raw(4, 8, 7, 1, False) + b"\x00", DropReason.MALFORMED),
     (raw(1, 8, 7, False), DropReason.VERSION),                  # version 1: no incarnation
     (raw(2, 8, 7, 1, False), DropReason.VERSION),              # version 2: echoes by send time
-    (raw(4, 8, 7, 1, False), DropReason.VERSION),
+    (raw(3, 8, 7, 1, False), DropReason.VERSION),              # version 3: times as floats
+    (raw(5, 8, 7, 1, False), DropReason.VERSION),
     (raw(True, 8, 7, 1, False), DropReason.VERSION),
-    (raw(3, 99, 7, 1, False), DropReason.UNKNOWN_TYPE),
-    (raw(3, 8, 0, 1, False), DropReason.INVALID_FIELD),        # agent id 0
-    (raw(3, 8, 7, 0, False), DropReason.INVALID_FIELD),        # incarnation 0
-    (raw(3, 8, 7, "1", False), DropReason.INVALID_FIELD),
-    (raw(3, 8, 7), DropReason.INVALID_FIELD),                  # no incarnation
-    (raw(3, 8, 7, 1, False, "extra"), DropReason.INVALID_FIELD),
-    (raw(3, 5, 7, 1, codec.message_id(3, 8), 3, "/x"), DropReason.INVALID_FIELD),   # id of another sender
-    (raw(3, 5, 7, 1, MID, 3, "no-slash"), DropReason.INVALID_FIELD),
-    (raw(3, 1, 7, 1, 1, 0.5, 1.0, 1.0, [2], [1], [-1]), DropReason.INVALID_FIELD),     # negative hold
-    (raw(3, 1, 7, 1, 1, 0.5, 1.0, 1.0, [2], [1.0], [1]), DropReason.INVALID_FIELD),    # a number as a time
-    (raw(3, 1, 7, 1, 1, 0.5, 1.0, 1.0, [2, 3], [1], [1]), DropReason.INVALID_FIELD),   # an echo short
-    (raw(3, 1, 7, 1, 1, 0.5, 1.0, float("nan"), [], [], []), DropReason.INVALID_FIELD),
-    (raw(3, 2, 7, 1, MID, "/x", [1, False, 0, 0.0, None, 9, 0], [], False), DropReason.INVALID_FIELD),
+    (raw(4, 99, 7, 1, False), DropReason.UNKNOWN_TYPE),
+    (raw(4, 8, 0, 1, False), DropReason.INVALID_FIELD),        # agent id 0
+    (raw(4, 8, 7, 0, False), DropReason.INVALID_FIELD),        # incarnation 0
+    (raw(4, 8, 7, "1", False), DropReason.INVALID_FIELD),
+    (raw(4, 8, 7), DropReason.INVALID_FIELD),                  # no incarnation
+    (raw(4, 8, 7, 1, False, "extra"), DropReason.INVALID_FIELD),
+    (raw(4, 5, 7, 1, codec.message_id(3, 8), 3, "/x"), DropReason.INVALID_FIELD),   # id of another sender
+    (raw(4, 5, 7, 1, MID, 3, "no-slash"), DropReason.INVALID_FIELD),
+    (raw(4, 1, 7, 1, 1, 500_000, 10**6, [2], [1], [-1]), DropReason.INVALID_FIELD),    # negative hold
+    (raw(4, 1, 7, 1, 1, 500_000, 10**6, [2], [1.0], [1]), DropReason.INVALID_FIELD),   # a float as a number
+    (raw(4, 1, 7, 1, 1, 500_000, 10**6, [2, 3], [1], [1]), DropReason.INVALID_FIELD),  # an echo short
+    (raw(4, 1, 7, 1, 1, 500_000, 1.0, [], [], []), DropReason.INVALID_FIELD),          # seconds, not µs
+    (raw(4, 1, 7, 1, 1, 500_000, float("nan"), [], [], []), DropReason.INVALID_FIELD),
+    (raw(4, 1, 7, 1, 1, 500_000, 2**64 - 1, [], [], []), DropReason.INVALID_FIELD),     # past the range
+    (raw(4, 1, 7, 1, 1, 0, 10**6, [], [], []), DropReason.INVALID_FIELD),               # period zero
+    (raw(4, 1, 7, 1, 1, 0.5, 1.0, 1.0, [], [], []), DropReason.INVALID_FIELD),          # version 3's layout
+    (raw(4, 2, 7, 1, MID, "/x", [1, False, 0, 0, None, 9, 0], [], False), DropReason.INVALID_FIELD),
+    (raw(4, 2, 7, 1, MID, "/x", [1, False, 0, 0.0, None, 2, 0], [], False), DropReason.INVALID_FIELD),
     (b"\x00" * 70000, DropReason.OVERSIZED),
-    (raw(3, 2, 7, 1, MID, "/x", [1, False, 0, 0.0, None, 2, 0], [[1]], False), DropReason.INVALID_FIELD),
-    (raw(3, 8, [1], 1), DropReason.INVALID_FIELD),
+    (raw(4, 2, 7, 1, MID, "/x", [1, False, 0, 0, None, 2, 0], [[1]], False), DropReason.INVALID_FIELD),
+    (raw(4, 8, [1], 1), DropReason.INVALID_FIELD),
 ])
 def test_invalid_packets_are_dropped_with_a_reason(data, reason):
     result = codec.decode(data)
     assert isinstance(result, Dropped) and result.reason is reason, result
+
+
+def test_times_travel_in_whole_microseconds_and_read_back_exactly():
+    assert codec.decode(codec.encode(Heartbeat(7, 1, 0.1, 12.3456784))).sync_time == 12.345678
+    assert quantised(quantised(1 / 3)) == quantised(1 / 3) == 0.333333
+    # a heartbeat with two echoes: 33 bytes (version 3's floats and local time made it 50)
+    assert len(codec.encode(Heartbeat(7, 13, 0.1, 3.913, (3, 4), (9, 8), (0.088, 0.0879)))) == 33
+    for bad in (float("nan"), float("inf"), 1e14):
+        with pytest.raises(ValueError, match="beyond the wire's range"):
+            microseconds(bad)
+
+
+def test_a_nodes_own_proposal_is_the_copy_its_peers_read():
+    node = Node(1, NodeConfig())
+    node.declare("/x", Distribution.MONOTONIC_ACCEPTS)
+    node.propose("/x", 1, 1 / 3, validity=2 / 3)
+    own = node.proposals("/x", 1 / 3)[1]
+    assert (own.decision_time, own.validity) == (0.333333, 0.666667)
+    sent = [codec.decode(o.data) for o in node.take_outgoing()]
+    assert [m.proposal for m in sent if isinstance(m, Command)] == [own]
+    with pytest.raises(ValueError, match="beyond the wire's range"):
+        node.propose("/x", 2, 0.5, validity=1e300)
 
 
 def test_oversized_messages_are_refused_on_encode():

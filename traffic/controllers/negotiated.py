@@ -72,9 +72,12 @@ ECHOES_PER_HEARTBEAT = 2
 #: few shapes (a slot query's shape is the number of windows it must respect), and one vehicle
 #: asks too few for a cache of its own to pay.
 LOWERED_PROBLEMS = 64
-#: ALICA plan trees every half second: the vehicles share one plan and one task, so the team
-#: observer needs little, and the radio carries heartbeats at the beacon rate anyway.
-PLAN_TREE_PERIOD_S = 0.5
+#: ALICA plan trees every two seconds: a tree also goes out at once whenever the plan's state
+#: changes, the vehicles share one plan and one task (no allocation waits on a teammate's tree),
+#: and a goodbye makes the engines forget a vehicle, so the refresh only repairs a lost change.
+#: Every half second they were 2.2 of a vehicle's 12.4 kB per crossing at the design demand, every
+#: two seconds 0.7 (time loss the same; docs/benchmarks.md, "Saturation").
+PLAN_TREE_PERIOD_S = 2.0
 #: A vehicle queued out of its junction's team joins at the latest this long (at its speed)
 #: before it would need the stopping envelope.
 ADMIT_HORIZON_S = 2.0

@@ -415,7 +415,9 @@ class SlotStrategy:
             blocking=tuple(Window(w.area, w.enter - now, w.exit - now) for w in blocking
                            if w.exit - now + self._planning_gap > max(dt_min, follow)),
             follow=follow)
-        result = ctx.query(["dt", "v"], work_budget=self.params.work_budget)
+        # the query is bound to this vehicle's own distance, speed and windows: no other vehicle
+        # asks it, so its solution seeds only this vehicle's next query (docs/alica.md)
+        result = ctx.query(["dt", "v"], work_budget=self.params.work_budget, share=False)
         if not result.sat:
             return old
         slot = self._checked(b, now + result.value("dt"), result.value("v"), link, spans, blocking,
