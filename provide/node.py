@@ -740,6 +740,12 @@ class Node:
         own = var.proposals.get(self.id)
         if own is not None and not own.valid_at(self.sync_time(now)):
             own = None
+        if own is not None and not confirm and origin in var.acknowledged:
+            # a level-2 answer need not repeat the proposal to an origin that acknowledged this
+            # very one; every other member has it from the own distribution, which waits for
+            # each, or gets it by engagement (an answer to every command carried it to every
+            # receiver: a vehicle's largest share of traffic after its heartbeats)
+            own = None
         if own is not None and own.lamport == var.undistributed and dest is None and confirm and not awaiting:
             var.undistributed = None             # this level-3 acknowledgement, awaited from all, carries it
         self._emit(dest, Ack(self.id, msg_id, var.name, origin, acked_id, own, awaiting, confirm,
@@ -924,7 +930,8 @@ class Node:
     def _engage(self, agent: int, now: float, trusted: frozenset[str] | None) -> None:
         """Restore consistency with a newly seen agent (7.5.4): unicast updates for every own
         proposal of level >= 2 (7.37) in a variable the application declared, inside the node's
-        scopes (7.40), whose value differs from the agent's (7.39). An own proposal in an
+        scopes (7.40), whose value differs from the agent's (7.39; not under collection, where
+        an agent holding the same value as ours still lacks our proposal). An own proposal in an
         undeclared variable is only a copy adopted from packets; spreading it in this agent's
         name would spread whatever packets brought. Condition 7.38 (skip an agent whose proposal
         is the newer) is not applied: a newer Lamport time does not mean the agent has seen ours,
@@ -953,7 +960,7 @@ class Node:
         if not any(within(scope_of(var.name), s) for s in self._scopes):
             return
         replica = var.proposals.get(agent)
-        if trust and replica is not None and replica.value == own.value:
+        if trust and var.spec.ordering.adopts and replica is not None and replica.value == own.value:
             return                               # 7.39
         if (var.name, agent) in self._commands:
             return

@@ -6,7 +6,8 @@ import pytest
 
 from provide import (EMPTY, Acceptance, AgentLeft, ChangeCause, Decision, Distributed,
                      Distribution, LeaveReason, MsgType, NodeConfig, Ordering, Proposal, priority)
-from provide.wire import Codec, Command
+from provide.sim import LinkModel
+from provide.wire import Ack, Codec, Command
 
 NAME = "/team/x"
 EXACT = dict(diversity=0.0)          # constant delay: no spurious resends at zero loss
@@ -256,6 +257,75 @@ def test_no_update_when_the_replica_already_has_the_value(team_of):
     team.run(3.0)                                      # ... its next heartbeat re-engages it
     assert 2 in team[1].team(team.now(1))
     assert sent(team, MsgType.COMMAND)[0] == before    # 2 already holds "v": nothing to resend
+
+
+def test_under_collection_an_agent_holding_our_value_is_still_engaged(team_of):
+    """7.39 skips an update when the agent's value equals ours; under collection, where every
+    agent keeps its own proposal, the same value does not mean it holds ours. Agent 2 changes its
+    proposal to agent 1's value while their link is cut, runs out of retries, drops 1 from its
+    team and engages it when it is heard again; 1 never lost 2, so only 2's update can replace
+    the stale replica that 1 holds."""
+    team = team_of(2)
+    left: list[tuple[int, int]] = []
+    for i in (1, 2):
+        team[i].add_listener(lambda e, i=i: left.append((i, e.agent)) if isinstance(e, AgentLeft) else None)
+    team.declare_all(NAME, Distribution.MONOTONIC_UPDATES, Acceptance.COLLECTION)
+    team.run(1.0)
+    team.propose(1, NAME, "a")
+    team.propose(2, NAME, "b")
+    team.run(2.0)
+    team.net.channel.set_link(1, 2, LinkModel(loss=1.0))
+    team.propose(2, NAME, "a")
+    team.run(2.4)
+    team.net.channel.set_link(1, 2, LinkModel(delay=0.010, diversity=0.001))
+    team.run(6.0)
+    assert left == [(2, 1)]                            # only 2 lost the other, and took it back
+    assert team[2].team(team.now(2)) == {1, 2}
+    assert team.values(1, NAME) == team.values(2, NAME) == {1: "a", 2: "a"}
+
+
+def test_a_level_2_answer_repeats_the_own_proposal_only_to_an_origin_without_it():
+    """An answer carries the answering agent's proposal to an origin that has not acknowledged
+    that very proposal, and nothing to one that has: the answer to every command carried it to
+    every receiver, the largest share of a vehicle's traffic after its heartbeats."""
+    from provide import Node
+    nodes = {i: Node(i, NodeConfig(heartbeat_period=0.2)) for i in (1, 2)}
+    answers: list[tuple[int, int, int | None]] = []
+    codec = Codec()
+
+    def pump(now: float) -> None:
+        busy = True
+        while busy:
+            busy = False
+            for node in nodes.values():
+                for out in node.take_outgoing():
+                    busy = True
+                    message = codec.decode(out.data)
+                    if isinstance(message, Ack):
+                        answers.append((message.sender, message.origin,
+                                        None if message.proposal is None else message.proposal.lamport))
+                    for other in nodes.values():
+                        if other is not node and out.dest in (None, other.id):
+                            other.receive(out.data, now)
+
+    for node in nodes.values():
+        node.declare(NAME, Distribution.MONOTONIC_UPDATES, Acceptance.COLLECTION)
+    for k in range(3):                                 # heartbeats: each in the other's team
+        for node in nodes.values():
+            node.wake(0.2 * k)
+        pump(0.2 * k)
+    nodes[2].propose(NAME, "b", 0.5)
+    pump(0.5)
+    nodes[1].propose(NAME, "a", 0.6)
+    pump(0.6)
+    # 1 had no proposal to carry; 1 acknowledged 2's "b", so 2's answer repeats nothing
+    assert answers == [(1, 2, None), (2, 1, None)]
+    nodes[1].propose(NAME, "a2", 0.7)
+    nodes[2].propose(NAME, "b2", 0.7)                  # crossing: neither acknowledged the other's
+    pump(0.7)
+    assert answers[2:] == [(2, 1, nodes[2].proposals(NAME, 0.7)[2].lamport),
+                           (1, 2, nodes[1].proposals(NAME, 0.7)[1].lamport)]
+    assert {a: p.value for a, p in nodes[1].proposals(NAME, 0.7).items()} == {1: "a2", 2: "b2"}
 
 
 def test_announced_disengagement(team_of):

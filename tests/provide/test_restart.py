@@ -211,7 +211,10 @@ def test_engagement_updates_an_agent_whose_proposal_differs_whatever_the_lamport
     assert [(u.update, u.proposal.value) for u in updates] == [(True, "a")]
     same = Proposal(6, "a", 9, 0.0, None, Distribution.MONOTONIC_UPDATES, Acceptance.COLLECTION)
     node.receive(codec.encode(Command(6, codec.message_id(9, 6), NAME, same, (), False)), 0.2)
-    assert not [o for o in node.take_outgoing() if o.kind is MsgType.COMMAND]   # 7.39: same value
+    # the same value, but under collection 6 holds its own "a", not ours: 7.39 does not skip it
+    # (test_protocol.py's collection test; 7.39 itself: test_no_update_when_the_replica_...)
+    updates = [codec.decode(o.data) for o in node.take_outgoing() if o.kind is MsgType.COMMAND]
+    assert [(u.update, u.proposal.agent, u.proposal.value) for u in updates] == [(True, 1, "a")]
 
 
 def test_an_election_with_restarts_converges_where_7_38_left_it_stuck():
