@@ -8,8 +8,9 @@ are summarised (kept once), and no history is kept beyond each agent's latest so
 context. A solution of a query the agent asks alone (``share=False``: its problem is bound to the
 agent's own numbers, so no teammate poses the same question) is kept to seed the agent's next
 query and never sent: a teammate would only seed an unrelated problem with it, and every
-publication costs a distribution acknowledged by the whole team. Values negotiated through PROViDE (see :mod:`alica.queries`) are offered as seeds before
-everything else, so that the team converges on what it already agreed.
+publication costs a distribution acknowledged by the whole team. Values negotiated through
+PROViDE (see :mod:`alica.queries`) are offered as seeds before everything else, so that the team
+converges on what it already agreed.
 """
 
 from __future__ import annotations

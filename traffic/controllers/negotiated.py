@@ -75,8 +75,8 @@ LOWERED_PROBLEMS = 64
 #: ALICA plan trees every two seconds: a tree also goes out at once whenever the plan's state
 #: changes, the vehicles share one plan and one task (no allocation waits on a teammate's tree),
 #: and a goodbye makes the engines forget a vehicle, so the refresh only repairs a lost change.
-#: Every half second they were 2.2 of a vehicle's 12.4 kB per crossing at the design demand, every
-#: two seconds 0.7 (time loss the same; docs/benchmarks.md, "Saturation").
+#: Every half second they were 2.2 kB of a vehicle's traffic per crossing at the design demand,
+#: every two seconds 0.7 kB, at the same time loss.
 PLAN_TREE_PERIOD_S = 2.0
 #: A vehicle queued out of its junction's team joins at the latest this long (at its speed)
 #: before it would need the stopping envelope.
