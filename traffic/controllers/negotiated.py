@@ -75,6 +75,8 @@ LOWERED_PROBLEMS = 64
 #: ALICA plan trees every two seconds: a tree also goes out at once whenever the plan's state
 #: changes, the vehicles share one plan and one task (no allocation waits on a teammate's tree),
 #: and a goodbye makes the engines forget a vehicle, so the refresh only repairs a lost change.
+#: (One that vanishes without a goodbye stays in the others' ALICA teams for equation 3.2's 22
+#: trees, 44 s; no right rests on that team, rights rest on PROViDE's and on the sensors.)
 #: Every half second they were 2.2 kB of a vehicle's traffic per crossing at the design demand,
 #: every two seconds 0.7 kB, at the same time loss.
 PLAN_TREE_PERIOD_S = 2.0
