@@ -14,8 +14,8 @@ dynamic nodes are grouped by DAG level and operator, and each group is a few num
 of its nodes and all seeds at once (rows are nodes, columns are seeds). A group of linear nodes is
 summed as term-major blocks in one reduction. The forward pass also stores every local
 partial derivative, so the backward pass is operator-agnostic: per level, one gather, one multiply
-and one reduction accumulate the adjoints of that level's children. This is the grouping DESIGN.md
-measured at about 470x a tree walk. A generated ``prelude`` computes the static rows, the
+and one reduction accumulate the adjoints of that level's children. This is the grouping measured at about
+470x a tree walk (docs/design.md, "Solver figures"). A generated ``prelude`` computes the static rows, the
 coefficients and the constant derivatives whenever the parameter values change.
 
 Numerical faults (``log`` of a negative number, ``0/0``) produce NaN values; callers run kernels

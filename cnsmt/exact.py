@@ -1,6 +1,6 @@
 """Exact re-evaluation of terms and formulas at a point, in Python floats.
 
-This is the independent check behind item 9: every solution a solver reports is re-evaluated
+This is the independent check behind every answer: every solution a solver reports is re-evaluated
 here on the *original* terms (not the compiled, flattened program the search used), and only an
 assignment under which the constraint evaluates to true is returned as SAT. Operations follow IEEE
 double semantics of Python's ``math`` module; an undefined value (``log(-1)``, ``0/0``) makes every

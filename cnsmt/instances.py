@@ -9,7 +9,7 @@ Every generator takes a numpy ``Generator`` so an instance is a function of its 
 - :func:`allocation` - 10.2: ``n`` robots' targets ``t_i`` in a 10 x 10 km square must each be
   within ``eps = 50 m`` of one of ``n`` locations ``p_k`` (10.2), and the locations must be covered
   exactly once in one of three formulations: every location covered (10.3); no location shared,
-  as a 2-SAT structure (10.4); or robots pairwise apart (10.5). As DESIGN.md notes, "apart" must
+  as a 2-SAT structure (10.4); or robots pairwise apart (10.5). As docs/design.md notes, "apart" must
   be ``2 eps`` (not ``eps``) to force distinct locations; locations are drawn at least ``4 eps``
   apart so that every formulation means "a perfect assignment".
 - :func:`chain` - 10.3 (equations 10.6-10.8): relay nodes between a base station and a goal

@@ -266,7 +266,7 @@ COMPILE_CHECK_AFTER = 3  # exact checks of a problem by walking its terms before
 
 
 def verified(problem: Problem, assignment: Mapping[str, float], eq_tolerance: float) -> tuple[bool, float | None]:
-    """Exact re-evaluation (item 9): whether ``assignment`` lies in the domains (the bounds of a
+    """Exact re-evaluation (cnsmt/exact.py): whether ``assignment`` lies in the domains (the bounds of a
     bound problem) and satisfies the original constraint with the bound parameter values, and
     the utility there (None without a utility, NaN if undefined).
 

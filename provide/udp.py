@@ -2,7 +2,8 @@
 
 The transport feeds every datagram to ``node.receive(data, now)``, fires the node's timers with
 ``node.wake(now)`` at ``node.next_wakeup()``, and sends what ``node.take_outgoing()`` returns. The
-node's local clock is ``time.monotonic()``; the protocol never sees anything else (DESIGN 2.1).
+node's local clock is ``time.monotonic()``; the protocol never sees anything else (docs/design.md,
+"Protocol code without I/O").
 
 Addressing (8.4). Team broadcasts go to a UDP multicast group, or to a static list of peer
 addresses (one unicast copy each, which also works where multicast does not, and through the

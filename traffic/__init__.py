@@ -1,2 +1,2 @@
 """The cooperative intersection on SUMO: junction geometry, scenarios, the simulation session,
-controllers, metrics and the ``traffic`` command line (DESIGN.md section 6)."""
+controllers, metrics and the ``traffic`` command line (docs/design.md)."""

@@ -9,7 +9,7 @@
     python -m traffic.bench saturation [--networks ...] [--scales 1,1.5,2] [--losses 0,0.1,0.3,0.5]
         [--seeds 5] [--controllers ...] [--duration T] [--jobs 2] [--out DIR] [--quick] [--json]
 
-``baseline`` reproduces DESIGN.md 6.1 on the single 4-arm junction (the bundled ``cross``
+``baseline`` reproduces the design demand's figures (docs/design.md) on the single 4-arm junction (the bundled ``cross``
 scenario: 600 veh/h per direction N-S, 400 veh/h per direction E-W, 600 s): SUMO's static and
 actuated traffic lights and its priority rule against the central ``reservation`` manager and no
 coordination, over several seeds. It reports means and spreads over the seeds, the reference
@@ -41,7 +41,7 @@ from traffic.options import COUNT, CONTROLLER_LIST, DURATION_OPTION, LOSS_LIST, 
 from traffic.scenario import bundled_scenarios, load_scenario
 
 REFERENCE = {"sumo-tls-static": 17.7, "sumo-priority": 68.7}
-"""DESIGN.md 6.1: mean time loss (s) measured with SUMO 1.28 on this demand."""
+"""Mean time loss (s) measured with SUMO 1.28 on the design demand (docs/design.md)."""
 
 BASELINE_CONTROLLERS = ("sumo-tls-static", "sumo-tls-actuated", "sumo-priority", "reservation", "none")
 
@@ -116,7 +116,7 @@ NEGOTIATED_BASELINES = ("sumo-tls-static", "sumo-priority", "reservation")
 def negotiated(controllers: list[str], scales: list[float], losses: list[float], seeds: int,
                duration: float, jobs: int, out: Path) -> dict[str, Any]:
     """The issue's benchmark: the PROViDE controllers on the single junction at several demands
-    (``scale`` times DESIGN.md 6.1's) and base losses, over seeds, beside SUMO's control and the
+    (``scale`` times the design demand) and base losses, over seeds, beside SUMO's control and the
     central reservation manager at the same demand. Figures per (controller, demand, loss): sums
     of collisions over the seeds, means over the seeds of the rest, and bytes per crossing; the
     free-flow bound at each demand and every row's excess time loss over it."""
@@ -418,7 +418,7 @@ def _parser() -> argparse.ArgumentParser:
     parser = Parser(prog="python -m traffic.bench", description=__doc__,
                     formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="bench", required=True)
-    base = sub.add_parser("baseline", help="DESIGN.md 6.1 on the single junction")
+    base = sub.add_parser("baseline", help="the design demand's figures on the single junction")
     base.add_argument("--seeds", type=COUNT, default=5)
     base.add_argument("--duration", type=DURATION_OPTION, default=600.0)
     base.add_argument("--jobs", type=COUNT, default=1)
@@ -426,7 +426,7 @@ def _parser() -> argparse.ArgumentParser:
     base.add_argument("--json", action="store_true", help="print the report as JSON")
     neg = sub.add_parser("negotiated", help="the PROViDE controllers across demand and loss")
     neg.add_argument("--controllers", type=CONTROLLER_LIST, default="provide-slots,provide-mutex")
-    neg.add_argument("--scales", type=SCALE_LIST, default="0.5,1,2", help="demand, times DESIGN.md 6.1's")
+    neg.add_argument("--scales", type=SCALE_LIST, default="0.5,1,2", help="demand, times the design demand")
     neg.add_argument("--loss", type=LOSS_LIST, default="0,0.1,0.3,0.5", help="base loss rates of the radio")
     neg.add_argument("--seeds", type=COUNT, default=5)
     neg.add_argument("--duration", type=DURATION_OPTION, default=600.0)

@@ -7,7 +7,7 @@ conflict area the link passes, the *occupancy window* from the front reaching th
 the rear leaving its exit (:meth:`EntryPlan.windows`); two vehicles of conflicting links are
 separated when their windows on their common area are at least a safety gap apart
 (:meth:`Window.separated`), the disjunction ``exit_a + gap <= enter_b or exit_b + gap <= enter_a``
-of DESIGN.md 6.3.
+of docs/design.md, "Vehicles and controllers".
 
 Before the line, three rules drive the vehicle (they are what a controller calls each step):
 

@@ -1,6 +1,6 @@
 """On-board perception, and the right of way a vehicle owes the vehicles it sees but cannot hear.
 
-Hearing nobody cannot be told apart from being deaf (DESIGN.md 6.5): a vehicle whose radio hears
+Hearing nobody cannot be told apart from being deaf (docs/design.md, "Perception"): a vehicle whose radio hears
 nothing sees a team of one, and weak agreement among a team of one is no evidence that the
 junction is free. Real connected vehicles cross-check V2X with their own sensors, and so do ours:
 every vehicle *sees* the vehicles of its junction within ``perception.range_m`` of it (position,

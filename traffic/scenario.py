@@ -119,7 +119,7 @@ class BurstLoss:
 
 @dataclass(frozen=True)
 class RadioConfig:
-    """The Car2Car broadcast medium (DESIGN.md 6.2); parsed and checked here, used by the radio.
+    """The Car2Car broadcast medium (docs/design.md, "The radio"); parsed and checked here, used by the radio.
 
     Loss to a receiver at distance ``d`` is ``base_loss + (1 - base_loss) * distance_loss *
     (d / range_m) ** distance_exponent`` inside the range and 1 outside it; delay is
@@ -148,7 +148,7 @@ class RadioConfig:
 
 @dataclass(frozen=True)
 class PerceptionConfig:
-    """On-board sensors (DESIGN.md 6.5): every vehicle sees the vehicles of its junction within
+    """On-board sensors (docs/design.md, "Perception"): every vehicle sees the vehicles of its junction within
     ``range_m`` of it, and never takes a right that a seen vehicle it cannot hear could contest
     (:mod:`traffic.perception`). The negotiating controllers check that the range is long enough
     for the net before the simulation starts."""

@@ -1,6 +1,6 @@
 """One headless SUMO simulation on libsumo, with the per-step state read by subscriptions.
 
-libsumo runs one simulation per process (DESIGN.md 6.1), so a session is the only one of its
+libsumo runs one simulation per process (docs/design.md, "SUMO facts"), so a session is the only one of its
 process; parallel runs are separate processes (``traffic compare``). Junction collisions are
 checked (``--collision.check-junctions``) and only reported (``--collision.action warn``), so the
 vehicles stay and every collision can be counted; the tripinfo file is written for every vehicle,
@@ -30,7 +30,7 @@ __all__ = ["CollisionAction", "LANE_CHANGE_MODE_LOCKED", "LANE_CHANGE_MODE_STRAT
 SPEED_MODE_SUMO = 31
 """SUMO's default: safe speed, accel/decel limits, right of way at junctions, red lights."""
 SPEED_MODE_OWN_RIGHT_OF_WAY = 55
-"""Safe following and accel/decel limits kept, junction right of way ignored (DESIGN.md 6.1)."""
+"""Safe following and accel/decel limits kept, junction right of way ignored (docs/design.md, "SUMO facts")."""
 
 LANE_CHANGE_MODE_SUMO = 1621
 """SUMO's default lane-change mode: strategic, cooperative, speed-gain and keep-right changes."""

@@ -389,7 +389,7 @@ SEEDS = int(os.environ.get("PROVIDE_PROPERTY_SEEDS", "20"))
 
 
 def test_strict_mutex_property_exclusion_and_eventual_grant_under_loss_delay_and_crashes():
-    """DESIGN 3 / issue 3: under random loss (0-40 %, and bursts), Laplace delay (2-20 ms) and a
+    """Under random loss (0-40 %, and bursts), Laplace delay (2-20 ms) and a
     crash, two
     agents never both believe they hold the strict mutex at the same virtual time, and once loss
     stops every live agent's request is granted. ``PROVIDE_PROPERTY_SEEDS`` runs more seeds."""
