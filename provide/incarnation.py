@@ -7,9 +7,9 @@ counted from the old run and engages the newcomer (7.5.4) instead of counting su
 longer exists.
 
 Where the number comes from is the transport's business (the protocol never reads a clock,
-docs/design.md, "Protocol code without I/O"): on the simulated medium it is a constructor argument of the node; a real agent
-takes :func:`at_start`, the wall clock at start in nanoseconds, raised above the last incarnation
-recorded in a state directory when one is given. The clock alone makes every run larger than the
+docs/design.md, "Protocol code without I/O"): on the simulated medium it is a constructor
+argument of the node; a real agent takes :func:`at_start`, the wall clock at start in
+nanoseconds, raised above the last incarnation recorded in a state directory when one is given. The clock alone makes every run larger than the
 previous one as long as the clock does not go back by more than the previous run lasted; the
 durable counter alone would repeat a number if its file were lost. Together they fail only when
 both do, and even then nobody is locked out (see :class:`Incarnations`).

@@ -1,4 +1,4 @@
-"""A deterministic discrete-event broadcast medium in virtual time (docs/design.md, "Protocol code without I/O", "Time").
+"""A deterministic discrete-event broadcast medium in virtual time (docs/design.md, "Time").
 
 ``SimNetwork`` drives sans-I/O nodes: it delivers every datagram and fires every protocol timer
 and application callback at its exact virtual time, in time order, so a 12 ms resend timer is

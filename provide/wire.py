@@ -217,9 +217,9 @@ def _int(value: Any, lo: int = 0, hi: int = MAX_INT) -> int:
 
 
 def microseconds(seconds: float) -> int:
-    """``seconds`` in whole microseconds, as it travels; a time beyond :data:`MAX_TIME` (or not a
-    number) raises ``ValueError``."""
-    if not -MAX_TIME <= seconds <= MAX_TIME:
+    """``seconds`` in whole microseconds, as it travels; a time not within :data:`MAX_TIME` (or
+    not a number) raises ``ValueError``."""
+    if not -MAX_TIME < seconds < MAX_TIME:
         raise ValueError(f"time {seconds} s is beyond the wire's range of +-{MAX_TIME:.3g} s")
     return round(seconds * PER_SECOND)
 
