@@ -151,9 +151,7 @@ class Engine:
         self.port = port
         self.world = world
         self.config = config or EngineConfig()
-        # with one role every agent holds it: a role message would tell teammates nothing
-        self._only_role = program.roles[0].name if len(program.roles) == 1 else None
-        self.team = TeamObserver(agent_id, name, self.config.timeout, self._only_role)
+        self.team = TeamObserver(agent_id, name, self.config.timeout)
         self.sync = SyncModule(agent_id, self.config.sync_linger)
         self.varsync = VariableSync(agent_id)
         self.negotiations = NegotiationMemo()
@@ -167,7 +165,7 @@ class Engine:
         self._tree_shape: tuple[tuple[str, str, str, str], ...] = ()
         self._last_tree = -math.inf
         self._tree_dirty = True
-        self._role_dirty = self._only_role is None
+        self._role_dirty = True
         self._sense_needed = True
         self._refreshed: set[int] = set()
         self._authority_in: dict[str, dict[int, AuthorityInfo]] = {}
@@ -836,14 +834,13 @@ class Engine:
     # application interface
     # =========================================================================================
     def switch_role(self, role: Role | str, now: float) -> None:
-        """Change this agent's role (role switch, 3.1.4); teammates learn it by a role message
-        (none in a program with one role, which every agent holds)."""
+        """Change this agent's role (role switch, 3.1.4); teammates learn it by a role message."""
         name = role.name if isinstance(role, Role) else role
         if not self.program.has_role(name):
             raise ValueError(f"role {name!r} is not a role of the program")
         self.role = self.program.role(name)
         self.team.own_role = name
-        self._role_dirty = self._only_role is None
+        self._role_dirty = True
         self._sense_needed = True
 
     def query(self, ctx: Context, variables: Sequence[str], *, solver: Solver | None = None,

@@ -17,8 +17,7 @@ sync ready          ``/alica/syncready``  L2 mon.upd. collection    ready delive
                                                                     saves a round trip
 allocation          ``/alica/authority``  L2 mon.upd. collection    a claim must reach every teammate
 authority
-role switch         ``/alica/role``       L3 mon.acc. collection    rare and must not be lost;
-                                                                    none with one role
+role switch         ``/alica/role``       L3 mon.acc. collection    rare and must not be lost
 solver results      ``/alica/solution``   L2 mon.upd. collection    seeds for teammates' solvers
 ==================  ====================  ==========  ============  ==================================
 

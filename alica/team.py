@@ -47,12 +47,10 @@ class _Member:
 class TeamObserver:
     """The engine's view of its teammates, built from the plan trees and role messages it gets."""
 
-    def __init__(self, own_id: int, own_role: str, timeout: float, implied_role: str | None = None) -> None:
+    def __init__(self, own_id: int, own_role: str, timeout: float) -> None:
         self.own_id = own_id
         self.own_role = own_role
         self.timeout = timeout
-        #: The role of every agent no role message named: the program's only role, if it has one.
-        self.implied_role = implied_role
         self._members: dict[int, _Member] = {}
         self._team: tuple[int, ...] = (own_id,)
         self._silent: frozenset[int] = frozenset()
@@ -96,7 +94,7 @@ class TeamObserver:
         silent = []
         for agent in sorted(self._members):
             m = self._members[agent]
-            if (m.role is None and self.implied_role is None) or m.tree is None:
+            if m.role is None or m.tree is None:
                 continue
             if now - m.last_heard <= self.timeout:
                 team.append(agent)
@@ -126,7 +124,7 @@ class TeamObserver:
         if agent == self.own_id:
             return self.own_role
         m = self._members.get(agent)
-        return None if m is None else m.role if m.role is not None else self.implied_role
+        return None if m is None else m.role
 
     def entry(self, agent: int, context: str) -> PlanTreeEntry | None:
         """What ``agent``'s latest plan tree says it runs in ``context``, if anything."""

@@ -189,21 +189,6 @@ def test_role_switch_is_announced_and_adapts_the_assignment() -> None:
     assert [r.role for r in roles] == ["Defender", "Striker"]
 
 
-def test_with_one_role_no_role_message_is_sent_and_teammates_hold_it() -> None:
-    """A role message in a program with one role tells nothing: every agent holds that role.
-    (In the traffic scenario the role messages and their acknowledgements were 1.3 kB of a
-    vehicle's 10 kB per crossing.)"""
-    hub = MemoryHub()
-    engines = [Engine(_runtime_program(), i, "R", hub.port(i), world=World()) for i in (1, 2)]
-    run(engines, hub, 0.0, 1.0)
-    engines[0].switch_role("R", 1.0)
-    run(engines, hub, 1.1, 1.5)
-    for e in engines:
-        assert not [p for kind, p in hub.ports[e.agent_id].published if kind is MessageKind.ROLE]
-        assert e.team.team == (1, 2)
-        assert [e.team.role_of(a) for a in (1, 2)] == ["R", "R"]
-
-
 def test_unknown_role_and_bad_arguments() -> None:
     program, _ = soccer_program()
     hub = MemoryHub()

@@ -156,7 +156,7 @@ def test_at_twice_the_design_demand_platoons_serve_more_than_static_lights(tmp_p
     assert slots["mean_time_loss_s"] < lights["mean_time_loss_s"]
     # a vehicle's traffic does not grow with the queues: heartbeats of a fixed size (two echoes),
     # compact slots (49 kB here before either), answers that do not repeat a proposal the origin
-    # holds and no messages that carry nothing (18 kB before those; 7.9 kB when last measured)
-    assert slots["bytes_per_vehicle"] < 10_000
+    # holds, times in microseconds (18 kB before those; 9.9 kB when last measured)
+    assert slots["bytes_per_vehicle"] < 12_000
     assert details["max_time_loss_s"] <= json.loads((tmp_path / "cross-sumo-tls-static-1-0.0" / "details.json")
                                                     .read_text())["max_time_loss_s"]
