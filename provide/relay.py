@@ -1,9 +1,9 @@
 """Loss and delay on real sockets without netem: two userspace impairment relays.
 
 The kernels this runs on may lack the netem qdisc (docs/provide-udp.md), so impairment is done in
-userspace, with the simulated medium's model: every datagram is lost with probability ``loss``, otherwise delayed by
-a Laplace(``delay``, ``diversity``) sample truncated at zero (eq. 7.11), and optionally
-duplicated. One seeded generator draws every fate in arrival order; the arrival order itself
+userspace, with the simulated medium's model: every datagram is lost with probability ``loss``,
+otherwise delayed by a Laplace(``delay``, ``diversity``) sample truncated at zero (eq. 7.11), and
+optionally duplicated. One seeded generator draws every fate in arrival order; the arrival order itself
 depends on real timing, so a seed fixes the model, not the exact pattern.
 
 - :class:`UdpRelay` (``python -m provide.relay udp``) stands between agents on one host: it

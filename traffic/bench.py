@@ -9,8 +9,8 @@
     python -m traffic.bench saturation [--networks ...] [--scales 1,1.5,2] [--losses 0,0.1,0.3,0.5]
         [--seeds 5] [--controllers ...] [--duration T] [--jobs 2] [--out DIR] [--quick] [--json]
 
-``baseline`` reproduces the design demand's figures (docs/design.md) on the single 4-arm junction (the bundled ``cross``
-scenario: 600 veh/h per direction N-S, 400 veh/h per direction E-W, 600 s): SUMO's static and
+``baseline`` reproduces the design demand's figures (docs/design.md) on the single 4-arm
+junction (the bundled ``cross`` scenario: 600 veh/h per direction N-S, 400 veh/h per direction E-W, 600 s): SUMO's static and
 actuated traffic lights and its priority rule against the central ``reservation`` manager and no
 coordination, over several seeds. It reports means and spreads over the seeds, the reference
 figures beside them, and the real-time factor of each controller, with ``reservation``'s as a
